@@ -16,7 +16,7 @@ Prints, in microseconds:
    chassis, four wheels on revolute joints, 20 more bodies), with and without
    the TireSystem; the difference is what the tires add to a step.
 
-Run: ``/work/venv/bin/python benchmarks/bench_tire.py``.
+Run: ``python benchmarks/bench_tire.py``.
 """
 
 from __future__ import annotations

@@ -2,6 +2,9 @@
 
     python benchmarks/run_all.py [--events acceleration skidpad ...] [--set KEY=VALUE ...]
 
+Every registered event (fst_drake.events.registry) with a scenario file of its
+name in scenarios/ is run unless --events names some.
+
 Runs each scenario headless on one core (Drake's simulator is single-threaded)
 and prints simulated time, wall time and the real-time factor (simulated
 seconds per wall second). The settle that starts each dynamic event is done
@@ -20,7 +23,13 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 REPO = Path(__file__).resolve().parents[1]
-EVENTS = ["static", "acceleration", "braking", "skidpad", "constant_radius", "step_steer"]
+
+
+def default_events() -> list[str]:
+    """The registered events that have a scenario file of their name."""
+    from fst_drake.events.registry import event_names
+
+    return [n for n in event_names() if (REPO / "scenarios" / f"{n}.yaml").is_file()]
 
 
 def main() -> int:
@@ -30,12 +39,12 @@ def main() -> int:
     from fst_drake.vehicle.vehicle import load_vehicle
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--events", nargs="*", default=EVENTS)
+    ap.add_argument("--events", nargs="*", default=None)
     ap.add_argument("--set", dest="overrides", action="append", default=[])
     args = ap.parse_args()
     vehicle = load_vehicle()
     print(f"{'event':<16} {'status':<10} {'sim [s]':>8} {'wall [s]':>9} {'RTF':>6}")
-    for name in args.events:
+    for name in args.events or default_events():
         sc = load_scenario(REPO / "scenarios" / f"{name}.yaml", args.overrides)
         if name != "static":
             settled_state(vehicle, sc.compliant_links, sc.time_step, sc.road.friction_scale)

@@ -27,8 +27,8 @@ def register(sub) -> None:
                    help="an instant covers a link's extreme at this fraction of it (default 0.95; 1 = exact)")
     p.add_argument("--min-force", type=float, default=100.0,
                    help="extremes below this (N) need no case (default 100)")
-    p.add_argument("--include-diverged", action="store_true",
-                   help="use runs whose simulation diverged (their last loads are not physical)")
+    p.add_argument("--allow-incomplete", action="store_true",
+                   help="use runs that diverged or were interrupted (their last loads are not a result)")
     p.add_argument("--no-plots", action="store_true")
     p.set_defaults(func=_loads)
 
@@ -70,6 +70,8 @@ def register(sub) -> None:
     c.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
                    help="summarise over A's time window only (e.g. a steady part of the event)")
     c.add_argument("--out", type=Path, default=None, help="output folder (default: loads/compare-<time>)")
+    c.add_argument("--allow-incomplete", action="store_true",
+                   help="compare runs that diverged or were interrupted")
     c.add_argument("--no-plots", action="store_true")
     c.set_defaults(func=_compare)
 
@@ -87,7 +89,7 @@ def _loads(args) -> int:
     import sys
 
     from fst_drake.errors import InputError
-    from fst_drake.loads.run_folder import RunFolder
+    from fst_drake.events.run_folder import RunFolder
     from fst_drake.loads.run_loads import analyse_runs, summary_lines
 
     if not 0.0 < args.cover <= 1.0:
@@ -95,11 +97,8 @@ def _loads(args) -> int:
     runs = []
     for path in args.runs:
         run = RunFolder(path)
-        status = run.summary.get("status", "ok")
-        if status == "diverged" and not args.include_diverged:
-            print(f"fst-drake: skipping {path}: the run diverged ({run.summary.get('reason', '')}); "
-                  "--include-diverged to use it", file=sys.stderr)
-            continue
+        run.require_complete(args.allow_incomplete)
+        status = run.status
         if status != "ok":
             print(f"fst-drake: note: {path} ended '{status}' ({run.summary.get('reason', '')})", file=sys.stderr)
         runs.append(run)
@@ -148,10 +147,12 @@ def _loadcase(args) -> int:
 
 
 def _compare(args) -> int:
+    from fst_drake.events.run_folder import RunFolder
     from fst_drake.loads.compare import compare_runs, summary_lines, write_comparison
-    from fst_drake.loads.run_folder import RunFolder
 
     a, b = RunFolder(args.run_a), RunFolder(args.run_b)
+    for run in (a, b):
+        run.require_complete(args.allow_incomplete)
     out = _out_folder(args.out, "compare")
     cmp = compare_runs(a, b, by=args.by)
     summary = write_comparison(cmp, out, tuple(args.window) if args.window else None, plots=not args.no_plots)

@@ -11,6 +11,10 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import time
+
+# When the command began, for the start-up time a run reports (summary.json).
+_START = time.perf_counter()
 
 # Sub-command modules, in the order ``--help`` lists them (imported when the
 # parser is built; each imports Drake only when its command runs).
@@ -41,6 +45,7 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.command_start = _START if argv is None else time.perf_counter()
     try:
         status = args.func(args)
     except InputError as exc:

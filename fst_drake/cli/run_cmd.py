@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -17,6 +16,8 @@ def register(sub) -> None:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. --set road.friction_scale=0.7 (repeatable)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--graphviz", type=Path, default=None, metavar="FILE",
+                   help="also write the car's Drake diagram (systems and their named ports) as Graphviz DOT")
     from fst_drake.viewer.options import add_view_arguments  # --view, --host, --port (no Drake import)
 
     add_view_arguments(p)
@@ -26,18 +27,28 @@ def register(sub) -> None:
 def _run(args) -> int:
     from fst_drake.events.runner import run_scenario
 
-    meshcat = None
+    meshcat = extra = None
     if args.view:  # the car live in Meshcat while it is simulated (fst_drake.viewer.live)
         from fst_drake.viewer.live import open_live_view
+        from fst_drake.viewer.live_overlay import live_overlay_extra
 
         meshcat = open_live_view(args.scenario, args.overrides, args.host, args.port)
+        extra = live_overlay_extra(meshcat)  # links, coilovers, tire arrows and the CG trail, live
     folder, run = run_scenario(args.scenario, args.vehicle, args.out, args.overrides, progress=not args.quiet,
-                               meshcat=meshcat)
-    summary = json.loads((folder / "summary.json").read_text())
+                               meshcat=meshcat, extra=extra, command_start=args.command_start)
+    if args.graphviz is not None:
+        args.graphviz.write_text(run.cd.diagram.GetGraphvizString(max_depth=1))
+        print(f"diagram: {args.graphviz}")
+    from fst_drake.events.run_folder import RunFolder
+
+    summary = RunFolder(folder).summary
     print(f"{summary['event']}: {summary['status']}" + (f" ({summary['reason']})" if summary["reason"] else ""))
     print(f"run folder: {folder}")
     print(f"simulated {summary['sim_time_s']:.2f} s in {summary['wall_time_s']:.1f} s "
-          f"(real-time factor {summary['real_time_factor'] or 0:.2f})")
+          f"(real-time factor {summary['real_time_factor'] or 0:.2f}); the whole command "
+          f"{summary['command_time_s']:.1f} s")
+    for w in summary.get("warnings", []):
+        print(f"warning: {w}", file=sys.stderr)
     results = summary.get("results", {})
     for k, v in results.items():
         if not isinstance(v, (dict, list)):

@@ -40,10 +40,10 @@ def _view(args) -> int:
         return 0
 
     from fst_drake.viewer.replay import record_replay
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
     from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, web_url
 
-    run = load_run_folder(args.run_folder)
+    run = RunFolder(args.run_folder)
     meshcat = start_meshcat(args.host, args.port, quiet=True)  # the URL is printed below
     replay = record_replay(meshcat, run, fps=args.fps, follow=not args.fixed_camera)
     print(f"replay of {args.run_folder} ({replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps): "

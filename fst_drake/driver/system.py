@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.driver.config import DriverDef, InputChannelDef, build_path
 from fst_drake.driver.control import pure_pursuit, rate_limit, speed_pi
 from fst_drake.driver.path import Path

@@ -6,18 +6,37 @@ holding it on the lane's centre line (y = 0). The time runs from the start
 line to the finish line, as the timing beams see the nose cross them.
 """
 
-from __future__ import annotations
 
 import copy
 import math
 
 import numpy as np
 
+import dataclasses as dc
+
 from fst_drake.driver.path import Path as DriverPath
-from fst_drake.events import plots as event_plots
-from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
+from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
+from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import G, first_crossing
+from fst_drake.vehicle.yaml_io import optional, positive
+
+# The braking zone drawn past the run-out (not simulated), m.
+BRAKING_ZONE_M = 30.0
+
+
+@dc.dataclass
+class AccelerationDef:
+    """FS acceleration: 75 m from a standing start (FSAE D.10 / FS rules)."""
+
+    length_m: float = positive(75.0, unit="m", optional=True)
+    staging_m: float = positive(0.30, unit="m", doc="timing point behind the start line at rest", optional=True)
+    # The point that trips the timing beams: the car's nose, this far ahead of
+    # the front axle (typical FS overhang; a vehicle-specific number).
+    timing_point_x_m: float = optional(0.75, unit="m")
+    lane_width_m: float = positive(4.9, unit="m", optional=True)
+    run_out_m: float = positive(3.0, unit="m", doc="simulated past the finish line", optional=True)
+    launch_control: bool = optional(True)
 
 
 def _origin_x(a) -> float:
@@ -95,16 +114,32 @@ def results(run) -> dict:
     }
 
 
-def plots_layout(a):
-    w = a.lane_width_m / 2
-    x0, x1 = -5.0, a.length_m + 10.0
-    lines = [([x0, x1], [w, w]), ([x0, x1], [-w, -w]), ([0, 0], [-w, w]), ([a.length_m, a.length_m], [-w, w])]
-    xs = np.arange(0.0, a.length_m + 0.1, 5.0)
-    cones = np.concatenate([np.column_stack([xs, np.full_like(xs, w)]), np.column_stack([xs, np.full_like(xs, -w)])])
-    return lines, cones
+def layout(a: AccelerationDef) -> GroundLayout:
+    """The lane, the start line at x = 0 and the finish line ``length_m`` on, with their timing cones."""
+    lay = GroundLayout("acceleration")
+    straight_lane(lay, -5.0, a.length_m + a.run_out_m + BRAKING_ZONE_M, a.lane_width_m)
+    w2 = a.lane_width_m / 2.0
+    for name, x in (("start", 0.0), ("finish", a.length_m)):
+        lay.bands.append(Band(f"{name}_line", np.array([[x, -w2], [x, w2]]), width=0.15))
+        lay.cones += [Cone(f"{name}_left", x, w2 + 0.6, CONE_ORANGE, BIG_CONE),
+                      Cone(f"{name}_right", x, -w2 - 0.6, CONE_ORANGE, BIG_CONE)]
+    lay.pad = (-10.0, a.length_m + a.run_out_m + BRAKING_ZONE_M + 5.0, -w2 - 4.0, w2 + 4.0)
+    lay.notes = {"start_line_x": 0.0, "finish_line_x": a.length_m}
+    return lay
 
 
-def plots(run, folder) -> None:
-    event_plots.standard(run, folder)
-    lines, cones = plots_layout(run.scenario.acceleration)
-    event_plots.track(run, folder, lines, cones, title="acceleration")
+class Acceleration(Event):
+    """FS acceleration (this module's functions, bound to the event contract)."""
+
+    name = "acceleration"
+    title = "acceleration"
+    settings = AccelerationDef
+    adjust_vehicle = staticmethod(adjust_vehicle)
+    make_driver = staticmethod(make_driver)
+    initialize = staticmethod(initialize)
+    make_stop_condition = staticmethod(make_stop_condition)
+    results = staticmethod(results)
+    layout = staticmethod(layout)
+
+
+EVENT = Acceleration()

@@ -7,17 +7,35 @@ the moment the pedal starts to move; a wheel is locked when it turns slower
 than ``lock_fraction`` of the car's speed while the car moves faster than 2 m/s.
 """
 
-from __future__ import annotations
+
+import dataclasses as dc
 
 import numpy as np
 
+from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import plots as event_plots
-from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
+from fst_drake.events.base import Event, GroundLayout
+from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
-from fst_drake.events.timing import G
 from fst_drake.plant.layout import CORNERS
+from fst_drake.vehicle.yaml_io import positive
+
+# The CG this far outside the lane's edge puts the tires past the edge cones: off the track.
+OFF_LANE_M = 0.55
+
+
+@dc.dataclass
+class BrakingDef:
+    initial_speed_kmh: float = positive(100.0, unit="km/h", optional=True)
+    pedal_force_N: float = positive(700.0, unit="N", optional=True)
+    pedal_ramp_s: float = positive(0.15, unit="s", doc="pedal force rise time", optional=True)
+    hold_s: float = positive(1.0, unit="s", doc="at speed before the brakes go on", optional=True)
+    # A wheel counts as locked when it turns slower than this fraction of the
+    # car's speed while the car still moves faster than 2 m/s.
+    lock_fraction: float = positive(0.1, optional=True)
+    lane_width_m: float = positive(4.9, unit="m", optional=True)
 
 
 def make_driver(scenario, vehicle, car):
@@ -47,7 +65,7 @@ def make_stop_condition(scenario, cd):
         v = float(np.hypot(*x[lay.chassis_v[3:5]]))
         if t > b.hold_s + b.pedal_ramp_s and v < 0.05:
             return ("ok", f"stopped at t = {t:.2f} s")
-        if abs(x[lay.chassis_q[5]]) > 3.0:
+        if abs(x[lay.chassis_q[5]]) > b.lane_width_m / 2.0 + OFF_LANE_M:
             return ("off_track", f"left the lane at t = {t:.2f} s")
         return None
 
@@ -93,3 +111,36 @@ def results(run) -> dict:
 
 def plots(run, folder) -> None:
     event_plots.standard(run, folder)
+
+
+def runway_length_m(b: BrakingDef) -> float:
+    """At speed for ``hold_s``, then a stop at 1 g: a generous runway (FS cars brake harder)."""
+    v0 = b.initial_speed_kmh / 3.6
+    return v0 * b.hold_s + v0 * v0 / (2.0 * G) + 20.0
+
+
+def layout(b: BrakingDef) -> GroundLayout:
+    """A straight lane long enough to stop in."""
+    lay = GroundLayout("braking")
+    length = runway_length_m(b)
+    straight_lane(lay, -10.0, length, b.lane_width_m)
+    lay.pad = (-15.0, length + 5.0, -b.lane_width_m / 2.0 - 4.0, b.lane_width_m / 2.0 + 4.0)
+    lay.notes = {"length": length}
+    return lay
+
+
+class Braking(Event):
+    """Straight-line braking (this module's functions, bound to the event contract)."""
+
+    name = "braking"
+    title = "braking"
+    settings = BrakingDef
+    make_driver = staticmethod(make_driver)
+    initialize = staticmethod(initialize)
+    make_stop_condition = staticmethod(make_stop_condition)
+    results = staticmethod(results)
+    plots = staticmethod(plots)
+    layout = staticmethod(layout)
+
+
+EVENT = Braking()

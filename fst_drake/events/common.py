@@ -1,4 +1,4 @@
-"""What the dynamic events share: the driver they build, the car's steering ratio."""
+"""What the dynamic events share: the driver they build, the car's steering ratio, a straight lane."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import numpy as np
 
 from fst_drake.driver.config import DriverDef, InputChannelDef, PathFollowDef, SpeedControlDef, SpeedTargetDef
 from fst_drake.driver.system import DriverSystem
+from fst_drake.events.base import CONE_BLUE, CONE_YELLOW, Band, Cone, GroundLayout
 from fst_drake.plant.geometry import steering_ratio_estimate, wheelbase  # noqa: F401 (re-exported)
 
 
@@ -47,3 +48,20 @@ def channel(mode: str, value: float = 0.0, table=None) -> InputChannelDef:
 
 def ch_at(run, name: str) -> np.ndarray:
     return np.asarray(run.channels[name], float)
+
+
+# Cone spacing along a straight lane's edges, m (a typical FS layout).
+LANE_CONE_SPACING_M = 5.0
+
+
+def straight_lane(lay: GroundLayout, x0: float, x1: float, width: float,
+                  spacing: float = LANE_CONE_SPACING_M) -> None:
+    """A straight lane along x from ``x0`` to ``x1``, centred on y = 0: its painted edges and
+    cones just outside them (blue on the left, yellow on the right, as the FS rules colour them)."""
+    w2 = width / 2.0
+    for y, edge in ((w2, "left"), (-w2, "right")):
+        lay.bands.append(Band(f"lane_{edge}", np.array([[x0, y], [x1, y]])))
+        n = int(np.floor((x1 - x0) / spacing)) + 1
+        colour = CONE_BLUE if y > 0 else CONE_YELLOW
+        lay.cones += [Cone(f"lane_{edge}_{i:03d}", x0 + i * spacing, y + np.copysign(0.25, y), colour)
+                      for i in range(n)]

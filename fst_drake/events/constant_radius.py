@@ -7,18 +7,31 @@ mean front road-wheel steer against lateral acceleration (delta = L/R + K a_y,
 ISO 4138 / SAE J266), fitted up to ``fit_max_g``.
 """
 
-from __future__ import annotations
 
 import math
 
 import numpy as np
 
+import dataclasses as dc
+
+from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import plots as event_plots
+from fst_drake.events.base import Band, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, wheelbase
 from fst_drake.events.initial import start_settled
-from fst_drake.events.timing import G, understeer_gradient
+from fst_drake.events.timing import understeer_gradient
+from fst_drake.vehicle.yaml_io import positive
+
+
+@dc.dataclass
+class ConstantRadiusDef:
+    radius_m: float = positive(30.0, unit="m", optional=True)
+    speed_start_mps: float = positive(6.0, unit="m/s", optional=True)
+    speed_end_mps: float = positive(18.0, unit="m/s", optional=True)
+    ramp_s: float = positive(40.0, unit="s", optional=True)
+    fit_max_g: float = positive(0.6, unit="g", doc="upper end of the linear range for the fit", optional=True)
 
 
 def make_driver(scenario, vehicle, car):
@@ -83,3 +96,32 @@ def plots(run, folder) -> None:
     fig.tight_layout()
     fig.savefig(folder / "steer_vs_lateral_acceleration.png", dpi=110)
     plt.close(fig)
+
+
+def layout(cr: ConstantRadiusDef) -> GroundLayout:
+    """The left-hand circle of ``radius_m`` the car drives, centred at (0, radius_m)."""
+    lay = GroundLayout("constant_radius")
+    r = cr.radius_m
+    n = max(160, int(8 * r))
+    a = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    lay.bands.append(Band("circle", np.column_stack([r * np.cos(a), r + r * np.sin(a)]), closed=True))
+    lay.pad = (-r - 5.0, r + 5.0, -5.0, 2.0 * r + 5.0)
+    lay.notes = {"radius": r, "centre_y": r}
+    return lay
+
+
+class ConstantRadius(Event):
+    """The constant-radius test (this module's functions, bound to the event contract)."""
+
+    name = "constant_radius"
+    title = "constant radius"
+    settings = ConstantRadiusDef
+    make_driver = staticmethod(make_driver)
+    initialize = staticmethod(initialize)
+    make_stop_condition = staticmethod(make_stop_condition)
+    results = staticmethod(results)
+    plots = staticmethod(plots)
+    layout = staticmethod(layout)
+
+
+EVENT = ConstantRadius()

@@ -13,6 +13,7 @@ import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
 
+from fst_drake.assembly.settle import settle
 from fst_drake.errors import SimulationDiverged
 from fst_drake.plant.layout import CORNERS
 
@@ -21,21 +22,16 @@ _CACHE: dict[tuple, np.ndarray] = {}
 
 def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0) -> np.ndarray:
     """The plant state [q, v] of the car settled at rest on flat ground."""
-    from fst_drake.events.runner import simulate
-    from fst_drake.events.scenario import Scenario, StaticDef
-
     # Keyed by the car's content, so a sweep that changes a spring settles again.
     key = (repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.steering, vehicle.materials,
                  vehicle.aero, vehicle.brakes)), compliant, time_step, friction_scale)
     if key not in _CACHE:
-        sc = Scenario(event="static", time_step=time_step, duration=4.0, compliant_links=compliant,
-                      static=StaticDef(settle_speed_tol=2e-3, min_time=1.0))
-        sc.road.friction_scale = friction_scale
-        sc.output.sample_rate_hz = 10.0
-        run = simulate(sc, vehicle, collect=False)
-        if run.status != "ok":
-            raise SimulationDiverged(run.end_time, f"the car could not be settled before the event: {run.reason}")
-        _CACHE[key] = run.final_state.copy()
+        try:
+            _CACHE[key] = settle(vehicle, compliant, time_step, friction_scale, tol=2e-3, min_time=1.0,
+                                 max_time=4.0)
+        except SimulationDiverged as exc:
+            raise SimulationDiverged(exc.time_s, f"the car could not be settled before the event: {exc.reason}") \
+                from None
     return _CACHE[key].copy()
 
 

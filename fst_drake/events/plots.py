@@ -62,22 +62,31 @@ def tire_loads(run, folder: Path) -> None:
     _save(fig, folder / "tire_loads.png")
 
 
-def track(run, folder: Path, lines=(), cones=None, title: str = "") -> None:
-    """The CG's path over the event's layout: ``lines`` are (xs, ys) polylines,
-    ``cones`` an (n, 2) array."""
+# Plot colours of the layout's named colours (fst_drake.events.base).
+_CONE_COLOURS = {"blue": "tab:blue", "yellow": "gold", "orange": "darkorange"}
+
+
+def track(run, folder: Path, layout, title: str = "") -> None:
+    """The CG's path over the event's ground layout (a :class:`~fst_drake.events.base.GroundLayout`)."""
     ch = run.channels
     fig, ax = plt.subplots(figsize=(8, 6))
-    for xs, ys in lines:
-        ax.plot(xs, ys, color="0.6", lw=1)
-    if cones is not None and len(cones):
-        cones = np.asarray(cones)
-        ax.plot(cones[:, 0], cones[:, 1], "^", color="orange", ms=4, label="cones")
+    for band in layout.bands:
+        p = np.asarray(band.points, float)
+        if band.closed:
+            p = np.vstack([p, p[:1]])
+        ax.plot(p[:, 0], p[:, 1], color="0.6", lw=1)
+    by_colour: dict[str, list] = {}
+    for cone in layout.cones:
+        by_colour.setdefault(cone.colour, []).append((cone.x, cone.y))
+    for colour, xy in by_colour.items():
+        xy = np.asarray(xy)
+        ax.plot(xy[:, 0], xy[:, 1], "^", color=_CONE_COLOURS.get(colour, "0.3"), ms=4, label=f"{colour} cones")
     ax.plot(ch["x_m"], ch["y_m"], color="C3", lw=1.5, label="CG path")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title)
-    ax.legend()
+    ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
     _save(fig, folder / "track.png")
 

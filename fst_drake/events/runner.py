@@ -1,33 +1,34 @@
 """Run a scenario headless and write its run folder.
 
-The folder is written as ``NAME.partial`` and renamed to ``NAME`` only when it
-is complete, so a folder without the suffix is always whole; an existing folder
-is never overwritten. A run that diverges, goes off track or is interrupted
-keeps what it computed up to there, with that status in ``summary.json``.
+The runner asks the scenario's event (:mod:`fst_drake.events.base`, found by
+:mod:`fst_drake.events.registry`) for everything event-specific: the car as the
+event runs it, the driver, the initial state, the stop condition, the results
+and the plots. It owns the simulation loop (one Drake ``Simulator``), the
+checks for a car that has come apart, and the channels; the run folder itself
+is :mod:`fst_drake.events.run_folder`'s. A run that diverges, goes off track
+or is interrupted keeps what it computed up to there, with that status in
+``summary.json``.
 """
 
 from __future__ import annotations
 
-import hashlib
-import importlib
-import json
 import math
-import platform
-import shutil
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 from pydrake.systems.analysis import Simulator
 
+from fst_drake.assembly.car_diagram import CarDiagram, build_car_diagram
 from fst_drake.errors import InputError, SimulationDiverged
+from fst_drake.events import run_folder
 from fst_drake.events.channels import chassis_channels, chassis_rotation, link_channels, wheel_channels
-from fst_drake.events.scenario import Scenario, load_scenario
-from fst_drake.plant.car_diagram import CarDiagram, build_car_diagram
-from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle, write_resolved_vehicle
+from fst_drake.events.registry import get_event
+from fst_drake.events.scenario import Scenario, load_scenario, time_step_warnings
+from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
 
 # How often the run loop looks at the car (progress, stop conditions, divergence).
 CHECK_PERIOD_S = 0.02
@@ -55,10 +56,16 @@ class RunData:
     full_tire_rows: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     tire_channel_names: list[str] = field(default_factory=list)
     full_drive_torques: Any = None
+    warnings: list[str] = field(default_factory=list)
+    # Wall time of each stage of the command, s (summary.json "time_split_s").
+    timings: dict[str, float] = field(default_factory=dict)
 
-
-def event_module(name: str):
-    return importlib.import_module(f"fst_drake.events.{name}")
+    def sample_states(self) -> np.ndarray:
+        """The plant state at each sample instant (``times``), (n, nq + nv)."""
+        if not len(self.full_states):
+            return np.zeros((0, 0))
+        idx = np.clip(np.searchsorted(self.full_times, self.times - 1e-9), 0, len(self.full_times) - 1)
+        return self.full_states[idx]
 
 
 class _Progress:
@@ -84,42 +91,39 @@ class _Progress:
 
 
 def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshcat=None,
-             collect: bool = True) -> RunData:
+             extra: Callable | None = None, collect: bool = True) -> RunData:
     """Build the car for the scenario's event, simulate it, collect the channels.
 
-    ``collect=False`` skips building the channels (used for a settle whose only
-    product is its final state).
+    ``meshcat`` and ``extra`` (more systems for the diagram, e.g. the live
+    viewer's overlays: ``extra(builder, car, spatial) -> [ChannelSource]``)
+    come from the caller; ``collect=False`` skips building the channels.
     """
-    ev = event_module(scenario.event)
-    if hasattr(ev, "adjust_vehicle"):
-        vehicle = ev.adjust_vehicle(scenario, vehicle)
-    driver = (lambda car: ev.make_driver(scenario, vehicle, car)) if hasattr(ev, "make_driver") else None
+    ev = get_event(scenario.event)
+    vehicle = ev.adjust_vehicle(scenario, vehicle)
     sample_period = 1.0 / scenario.output.sample_rate_hz
-    extra = None
-    if meshcat is not None:
-        # Links, coilovers, tire-force arrows and the CG trail drawn live too.
-        from fst_drake.viewer.live_overlay import live_overlay_extra
-
-        extra = live_overlay_extra(meshcat)
+    t_build = time.perf_counter()
     cd = build_car_diagram(vehicle, time_step=scenario.time_step, compliant=scenario.compliant_links,
-                           friction_scale=scenario.road.friction_scale, driver=driver,
+                           friction_scale=scenario.road.friction_scale,
+                           driver=lambda car: ev.make_driver(scenario, vehicle, car),
                            sample_period=sample_period, meshcat=meshcat, extra=extra,
                            full_rate_loads=scenario.output.full_rate_loads)
-    run = RunData(scenario=scenario, vehicle=vehicle, cd=cd)
+    run = RunData(scenario=scenario, vehicle=vehicle, cd=cd, warnings=time_step_warnings(scenario))
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
+    run.timings["build"] = time.perf_counter() - t_build
     settle_failed = None
-    if hasattr(ev, "initialize"):
-        try:
-            ev.initialize(scenario, cd, context)
-        except SimulationDiverged as exc:
-            settle_failed = exc
+    t_settle = time.perf_counter()
+    try:
+        ev.initialize(scenario, cd, context)
+    except SimulationDiverged as exc:
+        settle_failed = exc
+    run.timings["settle"] = time.perf_counter() - t_settle
     simulator.Initialize()
     plant = cd.plant
     plant_ctx = plant.GetMyContextFromRoot(context)
     lay = cd.car.layout
     bar = _Progress(scenario.duration, progress)
-    stop = ev.make_stop_condition(scenario, cd) if hasattr(ev, "make_stop_condition") else None
+    stop = ev.make_stop_condition(scenario, cd)
     wall0 = time.perf_counter()
     t = 0.0
     try:
@@ -148,10 +152,13 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     finally:
         bar.close()
     run.wall_time = time.perf_counter() - wall0
+    run.timings["simulation"] = run.wall_time
     run.end_time = context.get_time()
     run.final_state = plant.GetPositionsAndVelocities(plant_ctx).copy()
     if collect:
+        t_collect = time.perf_counter()
         _collect(run, context)
+        run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
     return run
 
 
@@ -190,7 +197,7 @@ def _collect(run: RunData, context) -> None:
     n = len(times)
     run.times = times
     idx = np.clip(np.searchsorted(run.full_times, times - 1e-9), 0, max(len(run.full_times) - 1, 0))
-    states = run.full_states[idx] if len(run.full_states) else np.zeros((0, 0))
+    states = run.sample_states()
     ch: dict[str, np.ndarray] = {"time_s": times}
     if len(states):
         ch.update(chassis_channels(states, times, cd.car.layout, run.full_states, run.full_times))
@@ -211,121 +218,70 @@ def _collect(run: RunData, context) -> None:
 
 
 # ----------------------------------------------------------------------------
-# The run folder.
-
-
-def _hash_file(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
-def _versions() -> dict[str, str]:
-    import importlib.metadata as md
-
-    out = {"python": platform.python_version()}
-    for pkg in ("fst-drake", "drake", "numpy", "pyyaml", "matplotlib"):
-        try:
-            out[pkg] = md.version(pkg)
-        except md.PackageNotFoundError:
-            pass
-    return out
-
-
-def _jsonable(obj: Any) -> Any:
-    if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
-    if isinstance(obj, (np.floating, float)):
-        f = float(obj)
-        return f if math.isfinite(f) else None
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, np.ndarray):
-        return _jsonable(obj.tolist())
-    if isinstance(obj, Path):
-        return str(obj)
-    return obj
-
-
-def write_timeseries(path: Path, channels: dict[str, np.ndarray]) -> None:
-    names = list(channels)
-    n = len(channels["time_s"])
-    cols = [np.asarray(channels[k], float)[:n] for k in names]
-    data = np.column_stack(cols) if cols else np.zeros((0, 0))
-    np.savetxt(path, data, delimiter=",", header=",".join(names), comments="", fmt="%.9g")
-
-
-def run_folder_name(scenario_path: Path) -> Path:
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    return Path("runs") / f"{Path(scenario_path).stem}-{stamp}"
+# A scenario file to a run folder.
 
 
 def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path | None = None,
-                 overrides: list[str] | None = None, progress: bool = True, meshcat=None) -> tuple[Path, RunData]:
-    """Load, simulate, and write the run folder. Returns (folder, run)."""
+                 overrides: list[str] | None = None, progress: bool = True, meshcat=None,
+                 extra: Callable | None = None, command_start: float | None = None) -> tuple[Path, RunData]:
+    """Load, simulate, and write the run folder. Returns (folder, run).
+
+    ``command_start`` (a ``time.perf_counter()`` reading) is when the command
+    began, for the start-up time and ``command_time_s``; default: now.
+    """
+    t0 = time.perf_counter() if command_start is None else command_start
     scenario_path = Path(scenario_path)
     if not scenario_path.is_file():
         raise InputError(scenario_path, None, "scenario file not found")
+    overrides = list(overrides or [])
     scenario = load_scenario(scenario_path, overrides)
-    vehicle = load_vehicle(vehicle_dir or DEFAULT_VEHICLE_DIR,
-                           [o for o in overrides or [] if o.startswith("vehicle.")])
-    out = Path(out) if out is not None else run_folder_name(scenario_path)
-    partial = out.with_name(out.name + ".partial")
-    if out.exists():
-        raise InputError(out, None, "already exists; choose another --out (a run folder is never overwritten)")
-    if partial.exists():
-        shutil.rmtree(partial)
-    partial.mkdir(parents=True)
+    vehicle = load_vehicle(vehicle_dir or DEFAULT_VEHICLE_DIR, [o for o in overrides if o.startswith("vehicle.")])
+    out = Path(out) if out is not None else run_folder.default_folder(scenario_path)
+    partial = run_folder.begin(out)
+    startup = time.perf_counter() - t0
 
-    run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat)
-    ev = event_module(scenario.event)
+    run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat, extra=extra)
+    run.timings = {"startup": startup + run.timings.pop("build", 0.0), **run.timings}
+    ev = get_event(scenario.event)
+    t_results = time.perf_counter()
     try:
-        run.results = ev.results(run) if hasattr(ev, "results") else {}
+        run.results = ev.results(run)
     except Exception as exc:  # a result that cannot be computed from a cut-short run
         if run.status == "ok":
             raise
         run.results = {"error": f"results incomplete: {exc}"}
-    write_run_folder(partial, run, scenario_path, overrides or [])
-    if hasattr(ev, "plots"):
+    t_plots = time.perf_counter()
+    run.timings["results"] = t_plots - t_results
+    if run.status != "interrupted":  # the user asked to stop: no time for figures
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
         ev.plots(run, plots)
-    partial.rename(out)
-    return out, run
+    t_write = time.perf_counter()
+    run.timings["plots"] = t_write - t_plots
+    run_folder.write_data(partial, run.scenario, run.vehicle, run.times, run.channels, run.sample_states(),
+                          run.cd.car.layout.nq, run.cd.car.layout.nv)
+    run.timings["writing"] = time.perf_counter() - t_write
+    run_folder.write_summary(partial, _summary(run, scenario_path, overrides, time.perf_counter() - t0))
+    return run_folder.finish(partial, out, run.status), run
 
 
-def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides: list[str]) -> None:
-    from pydrake.common.yaml import yaml_dump_typed
-
+def _summary(run: RunData, scenario_path: Path, overrides: list[str], command_time: float) -> dict[str, Any]:
     sc, v = run.scenario, run.vehicle
-    write_timeseries(folder / "timeseries.csv", run.channels)
-    # The plant's full state at the sample instants: what a replay needs to pose
-    # every body exactly as simulated (fst-drake view), without simulating again.
-    idx = np.clip(np.searchsorted(run.full_times, run.times - 1e-9), 0, max(len(run.full_times) - 1, 0))
-    states = run.full_states[idx] if len(run.full_states) else np.zeros((0, 0))
-    np.savez_compressed(folder / "states.npz", time_s=run.times, x=states,
-                        nq=run.cd.car.layout.nq, nv=run.cd.car.layout.nv,
-                        compliant_links=sc.compliant_links, time_step_s=sc.time_step)
-    (folder / "scenario.yaml").write_text(yaml_dump_typed(sc))
-    write_resolved_vehicle(v, folder / "vehicle")
-    inputs = {str(scenario_path): _hash_file(scenario_path)}
-    for p in sorted(v.folder.rglob("*")):
-        if p.is_file():
-            inputs[str(p.relative_to(v.folder.parent))] = _hash_file(p)
-    sim_time = run.end_time
-    summary = {
+    return {
         "status": run.status,
         "reason": run.reason,
+        "warnings": run.warnings,
         "event": sc.event,
         "vehicle": v.files.name,
         "results": run.results,
-        "sim_time_s": sim_time,
+        "sim_time_s": run.end_time,
         "time_step_s": sc.time_step,
         "compliant_links": sc.compliant_links,
         "wall_time_s": run.wall_time,
-        "real_time_factor": sim_time / run.wall_time if run.wall_time > 0 else None,
+        "real_time_factor": run.end_time / run.wall_time if run.wall_time > 0 else None,
+        "command_time_s": command_time,
+        "time_split_s": run.timings,
         "overrides": overrides,
-        "versions": _versions(),
-        "input_hashes_sha256": inputs,
+        "versions": run_folder.package_versions(),
+        "input_hashes_sha256": run_folder.input_hashes(scenario_path, v),
     }
-    (folder / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2) + "\n")

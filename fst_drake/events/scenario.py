@@ -1,19 +1,30 @@
 """Scenario files: what to simulate, loaded into typed dataclasses.
 
-A scenario names its event and its settings; ``--set KEY=VALUE`` on the command
-line overrides any key (dotted paths into the file) before the file is checked.
+A scenario names its event and its settings. The settings every event shares
+(the plant step, the duration, the road, the outputs, the driver) are the
+fields of :class:`Scenario`; the event's own section, the mapping named after
+the event, has the dataclass its event declares (``Event.settings``, see
+:mod:`fst_drake.events.base`), and :func:`scenario_class` adds it as one more
+field. ``--set KEY=VALUE`` on the command line overrides any key (dotted paths
+into the file) before the file is checked.
 """
 
+
 import dataclasses as dc
+import functools
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional
 
 from fst_drake.driver.config import DriverDef
 from fst_drake.driver.config import validate as validate_driver
 from fst_drake.errors import InputError
-from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, number, optional, positive, read_yaml
+from fst_drake.events.base import Event
+from fst_drake.events.registry import UnknownEvent, get_event
+from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, optional, positive, read_yaml
 
-EVENTS = ("static", "acceleration", "braking", "skidpad", "constant_radius", "step_steer")
+# The plant step each event's results were shown converged at (README); a run
+# with a coarser step is flagged (summary.json "warnings").
+CONVERGED_TIME_STEP_S = 0.002
 
 
 @dc.dataclass
@@ -33,80 +44,9 @@ class OutputDef:
 
 
 @dc.dataclass
-class StaticDef:
-    # Settle until every velocity is below this, or until duration.
-    settle_speed_tol: float = positive(1e-3, unit="m/s or rad/s", optional=True)
-    min_time: float = positive(1.0, unit="s", optional=True)
-
-
-@dc.dataclass
-class AccelerationDef:
-    """FS acceleration: 75 m from a standing start (FSAE D.10 / FS rules)."""
-
-    length_m: float = positive(75.0, unit="m", optional=True)
-    staging_m: float = positive(0.30, unit="m", doc="timing point behind the start line at rest", optional=True)
-    # The point that trips the timing beams: the car's nose, this far ahead of
-    # the front axle (typical FS overhang; a vehicle-specific number).
-    timing_point_x_m: float = optional(0.75, unit="m")
-    lane_width_m: float = positive(4.9, unit="m", optional=True)
-    run_out_m: float = positive(3.0, unit="m", doc="simulated past the finish line", optional=True)
-    launch_control: bool = optional(True)
-
-
-@dc.dataclass
-class BrakingDef:
-    initial_speed_kmh: float = positive(100.0, unit="km/h", optional=True)
-    pedal_force_N: float = positive(700.0, unit="N", optional=True)
-    pedal_ramp_s: float = positive(0.15, unit="s", doc="pedal force rise time", optional=True)
-    hold_s: float = positive(1.0, unit="s", doc="at speed before the brakes go on", optional=True)
-    # A wheel counts as locked when it turns slower than this fraction of the
-    # car's speed while the car still moves faster than 2 m/s.
-    lock_fraction: float = positive(0.1, optional=True)
-
-
-@dc.dataclass
-class SkidpadDef:
-    """The FS figure of eight (FS rules / FSAE D.6)."""
-
-    inner_diameter_m: float = positive(15.25, unit="m", optional=True)
-    outer_diameter_m: float = positive(21.25, unit="m", optional=True)
-    centre_distance_m: float = positive(18.25, unit="m", optional=True)
-    entry_length_m: float = positive(12.0, unit="m", optional=True)
-    exit_length_m: float = positive(10.0, unit="m", optional=True)
-    # Rule-book lateral acceleration from a lap time: a_y [g] = k D / t^2.
-    rule_D_m: float = positive(17.10, unit="m", optional=True)
-    rule_k: float = positive(2.012, optional=True)
-    # The driver finds the limit on the untimed laps: the target speed rises
-    # while the car stays within this distance of the lane's centre line.
-    initial_speed_mps: float = positive(9.0, unit="m/s", optional=True)
-    max_offset_target_m: float = positive(0.5, unit="m", optional=True)
-    speed_gain_mps_per_s: float = positive(0.25, unit="m/s^2", optional=True)
-    limit_margin_mps: float = positive(0.3, unit="m/s", optional=True, doc="below the last speed that held the line")
-    # The end of the timed right lap is driven this much slower, over this
-    # fraction of the lap, to make the crossover to the left circle in the lane.
-    crossover_slowdown: float = positive(0.08, optional=True)
-    crossover_fraction: float = positive(0.2, optional=True)
-
-
-@dc.dataclass
-class ConstantRadiusDef:
-    radius_m: float = positive(30.0, unit="m", optional=True)
-    speed_start_mps: float = positive(6.0, unit="m/s", optional=True)
-    speed_end_mps: float = positive(18.0, unit="m/s", optional=True)
-    ramp_s: float = positive(40.0, unit="s", optional=True)
-    fit_max_g: float = positive(0.6, unit="g", doc="upper end of the linear range for the fit", optional=True)
-
-
-@dc.dataclass
-class StepSteerDef:
-    speed_kmh: float = positive(60.0, unit="km/h", optional=True)
-    steering_wheel_deg: float = number(30.0, unit="deg", optional=True)
-    step_time_s: float = positive(1.0, unit="s", optional=True)
-    step_duration_s: float = positive(0.1, unit="s", doc="ramp time of the step (ISO 7401: < 0.15 s)")
-
-
-@dc.dataclass
 class Scenario:
+    """The settings every event shares; :func:`scenario_class` adds the event's own section."""
+
     event: str = ""
     description: str = optional("")
     time_step: float = positive(1e-3, unit="s")
@@ -114,32 +54,61 @@ class Scenario:
     compliant_links: bool = optional(True)
     road: RoadDef = optional(RoadDef)
     output: OutputDef = optional(OutputDef)
-    static: Optional[StaticDef] = optional(None)
-    acceleration: Optional[AccelerationDef] = optional(None)
-    braking: Optional[BrakingDef] = optional(None)
-    skidpad: Optional[SkidpadDef] = optional(None)
-    constant_radius: Optional[ConstantRadiusDef] = optional(None)
-    step_steer: Optional[StepSteerDef] = optional(None)
     # The driver's settings; each event fills in what it needs (its path,
     # its speed target) and keeps what the file sets.
     driver: Optional[DriverDef] = optional(None)
 
+    @property
+    def settings(self) -> Any:
+        """The event's own section (the dataclass its event declares)."""
+        return getattr(self, self.event)
+
+
+@functools.cache
+def scenario_class(event: Event) -> type:
+    """The scenario dataclass of ``event``: :class:`Scenario` plus its section, named after it."""
+    section = dc.field(default_factory=event.settings, metadata={"optional": True})
+    return dc.make_dataclass(f"{event.settings.__name__}Scenario", [(event.name, event.settings, section)],
+                             bases=(Scenario,))
+
+
+def make_scenario(event_name: str, **fields: Any) -> Scenario:
+    """A scenario for ``event_name`` built in code (tests, the settle, the K&C rig)."""
+    return scenario_class(get_event(event_name))(event=event_name, **fields)
+
 
 def load_scenario(path: Path, overrides: Optional[list[str]] = None) -> Scenario:
+    """Load and check a scenario file with the ``--set`` overrides applied (``vehicle.*`` ones are skipped)."""
     path = Path(path)
     data = read_yaml(path)
     if not isinstance(data, dict):
         raise InputError(path, None, "expected a mapping of scenario fields")
     data = apply_overrides(data, [o for o in overrides or [] if not o.startswith("vehicle.")], str(path))
-    scenario = load_typed(path, Scenario, data=data, display=str(path))
-    if scenario.event not in EVENTS:
-        raise InputError(path, "event", f"expected one of {', '.join(EVENTS)}, got {scenario.event!r}")
+    return parse_scenario(data, str(path))
+
+
+def parse_scenario(data: Any, file: str) -> Scenario:
+    """A scenario from its parsed mapping (a file's, or a run folder's ``scenario.yaml``), checked."""
+    if not isinstance(data, dict):
+        raise InputError(file, None, "expected a mapping of scenario fields")
+    if "event" not in data:
+        raise InputError(file, "event", "missing key")
+    try:
+        event = get_event(data["event"])
+    except UnknownEvent as exc:
+        raise InputError(file, "event", str(exc)) from None
+    scenario = load_typed(Path(file), scenario_class(event), data=data, display=file)
     if scenario.output.sample_rate_hz * scenario.time_step > 1.0 + 1e-9:
-        raise InputError(path, "output.sample_rate_hz", "expected no more than one row per plant step")
-    defaults = {"static": StaticDef, "acceleration": AccelerationDef, "braking": BrakingDef,
-                "skidpad": SkidpadDef, "constant_radius": ConstantRadiusDef, "step_steer": StepSteerDef}
-    if getattr(scenario, scenario.event) is None:
-        setattr(scenario, scenario.event, defaults[scenario.event]())
+        raise InputError(file, "output.sample_rate_hz", "expected no more than one row per plant step")
+    event.check_settings(scenario.settings, file)
     if scenario.driver is not None:
-        validate_driver(scenario.driver, str(path))
+        validate_driver(scenario.driver, file)
     return scenario
+
+
+def time_step_warnings(scenario: Scenario) -> list[str]:
+    """Warnings for settings the results were not shown converged at."""
+    if scenario.time_step > CONVERGED_TIME_STEP_S * (1 + 1e-9):
+        return [f"time_step {scenario.time_step:g} s is coarser than the {CONVERGED_TIME_STEP_S:g} s the events "
+                "were shown converged at: the results may be off (halve it and compare)"]
+    return []

@@ -12,19 +12,64 @@ target speed rises while the CG stays within ``max_offset_target_m`` of the
 centre line and falls when it does not; it is held on the timed laps.
 """
 
-from __future__ import annotations
 
 import math
 
 import numpy as np
 
+import dataclasses as dc
+
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.driver.system import DriverSystem
+from fst_drake.errors import InputError
 from fst_drake.events import plots as event_plots
+from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import segment_crossings, skidpad_lateral_g
+from fst_drake.vehicle.yaml_io import positive
+
+
+@dc.dataclass
+class SkidpadDef:
+    """The FS figure of eight (FS rules / FSAE D.6)."""
+
+    inner_diameter_m: float = positive(15.25, unit="m", optional=True)
+    outer_diameter_m: float = positive(21.25, unit="m", optional=True)
+    # The lanes' centre lines touch at the crossing: the centres are the lane's
+    # centre diameter apart, (inner + outer) / 2 (18.25 m by the rules).
+    centre_distance_m: float = positive(18.25, unit="m", optional=True)
+    entry_length_m: float = positive(12.0, unit="m", optional=True)
+    exit_length_m: float = positive(10.0, unit="m", optional=True)
+    # Rule-book lateral acceleration from a lap time: a_y [g] = k D / t^2.
+    rule_D_m: float = positive(17.10, unit="m", optional=True)
+    rule_k: float = positive(2.012, optional=True)
+    # The driver finds the limit on the untimed laps: the target speed rises
+    # while the car stays within this distance of the lane's centre line.
+    initial_speed_mps: float = positive(9.0, unit="m/s", optional=True)
+    max_offset_target_m: float = positive(0.5, unit="m", optional=True)
+    speed_gain_mps_per_s: float = positive(0.25, unit="m/s^2", optional=True)
+    limit_margin_mps: float = positive(0.3, unit="m/s", optional=True, doc="below the last speed that held the line")
+    # The end of the timed right lap is driven this much slower, over this
+    # fraction of the lap, to make the crossover to the left circle in the lane.
+    crossover_slowdown: float = positive(0.08, optional=True)
+    crossover_fraction: float = positive(0.2, optional=True)
+    # Cones drawn per circle (FSAE D.6): inside each inner circle, outside each outer one.
+    inner_cones: int = dc.field(default=16, metadata={"optional": True})
+    outer_cones: int = dc.field(default=13, metadata={"optional": True})
+
+
+def check_settings(sp: SkidpadDef, file: str) -> None:
+    """The figure of eight only closes when the centre lines touch at the crossing."""
+    if sp.outer_diameter_m <= sp.inner_diameter_m:
+        raise InputError(file, "skidpad.outer_diameter_m",
+                         f"expected more than inner_diameter_m ({sp.inner_diameter_m:g} m), got {sp.outer_diameter_m:g}")
+    want = 2.0 * centre_radius(sp)
+    if abs(sp.centre_distance_m - want) > 1e-3:
+        raise InputError(file, "skidpad.centre_distance_m",
+                         f"expected (inner + outer diameter) / 2 = {want:g} m, so the lanes touch at the crossing, "
+                         f"got {sp.centre_distance_m:g}")
 
 
 def centre_radius(sp) -> float:
@@ -234,23 +279,70 @@ def results(run) -> dict:
     return out
 
 
-def layout(sp):
-    """Circles (as polylines) and cones of the figure of eight."""
-    R = centre_radius(sp)
-    th = np.linspace(0, 2 * np.pi, 181)
-    lines = []
-    cones = []
-    for cy in (R, -R):
-        for dia in (sp.inner_diameter_m, sp.outer_diameter_m):
-            r = dia / 2
-            lines.append((r * np.cos(th), cy + r * np.sin(th)))
-        for r, n in ((sp.inner_diameter_m / 2, 16), (sp.outer_diameter_m / 2, 13)):
-            a = np.linspace(0, 2 * np.pi, n, endpoint=False)
-            cones.append(np.column_stack([r * np.cos(a), cy + r * np.sin(a)]))
-    return lines, np.vstack(cones)
+def layout(sp: SkidpadDef) -> GroundLayout:
+    """The figure of eight as the car drives it: circles, lanes, cones and the timing line."""
+    lay = GroundLayout("skidpad")
+    r_in, r_out = sp.inner_diameter_m / 2.0, sp.outer_diameter_m / 2.0
+    half = sp.centre_distance_m / 2.0
+    w2 = lane_half_width(sp)  # the entry and exit lanes are as wide as the circles' lane
+    for side, cy in (("left", half), ("right", -half)):
+        lay.bands.append(Band(f"{side}_inner_circle", _circle(0.0, cy, r_in), closed=True))
+        lay.bands.append(Band(f"{side}_outer_circle", _circle(0.0, cy, r_out), closed=True))
+        # Cones stand just off the lane: inside the inner circle, outside the outer.
+        lay.cones += _ring_cones(f"{side}_inner", 0.0, cy, r_in - 0.25, sp.inner_cones, CONE_BLUE)
+        # Outer cones only where the pad is not open: not in the entry/exit lane
+        # and not inside the other pair of circles, where the figure of eight crosses.
+        for cone in _ring_cones(f"{side}_outer", 0.0, cy, r_out + 0.25, sp.outer_cones, CONE_YELLOW):
+            in_lane = abs(cone.y) < w2 + 0.5
+            in_other = math.hypot(cone.x, cone.y + cy) < r_out
+            if not (in_lane or in_other):
+                lay.cones.append(cone)
+    # Entry and exit lane edges: from where each edge leaves the outer circles.
+    x_cross = math.sqrt(max(r_out**2 - (half - w2) ** 2, 0.0))
+    for name, x0, x1 in (("entry", -max(sp.entry_length_m, x_cross + 1.0), -x_cross),
+                         ("exit", x_cross, max(sp.exit_length_m, x_cross + 1.0))):
+        for y, edge in ((w2, "left"), (-w2, "right")):
+            lay.bands.append(Band(f"{name}_lane_{edge}", np.array([[x0, y], [x1, y]])))
+    # Timing line across the crossing, big orange cones at its ends.
+    lay.bands.append(Band("timing_line", np.array([[0.0, -w2], [0.0, w2]])))
+    lay.cones += [Cone("timing_left", 0.0, w2 + 0.3, CONE_ORANGE, BIG_CONE),
+                  Cone("timing_right", 0.0, -w2 - 0.3, CONE_ORANGE, BIG_CONE)]
+    ext = half + r_out + 2.0
+    lay.pad = (-max(sp.entry_length_m, r_out) - 3.0, max(sp.exit_length_m, r_out) + 3.0, -ext, ext)
+    lay.notes = {"inner_radius": r_in, "outer_radius": r_out, "left_centre_y": half, "right_centre_y": -half,
+                 "lane_width": 2.0 * w2}
+    return lay
+
+
+def _circle(cx: float, cy: float, r: float, n: int = 160) -> np.ndarray:
+    a = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    return np.column_stack([cx + r * np.cos(a), cy + r * np.sin(a)])
+
+
+def _ring_cones(prefix: str, cx: float, cy: float, r: float, n: int, colour: str) -> list[Cone]:
+    # Half a step off the axes, so no cone stands on the timing line.
+    a = (np.arange(n) + 0.5) * (2.0 * math.pi / n)
+    return [Cone(f"{prefix}_{i:02d}", cx + r * math.cos(t), cy + r * math.sin(t), colour) for i, t in enumerate(a)]
 
 
 def plots(run, folder) -> None:
     event_plots.standard(run, folder)
-    lines, cones = layout(run.scenario.skidpad)
-    event_plots.track(run, folder, lines, cones, title="skid pad")
+    event_plots.track(run, folder, layout(run.scenario.skidpad), title="skid pad")
+
+
+class Skidpad(Event):
+    """The FS skid pad (this module's functions, bound to the event contract)."""
+
+    name = "skidpad"
+    title = "skid pad"
+    settings = SkidpadDef
+    check_settings = staticmethod(check_settings)
+    make_driver = staticmethod(make_driver)
+    initialize = staticmethod(initialize)
+    make_stop_condition = staticmethod(make_stop_condition)
+    results = staticmethod(results)
+    plots = staticmethod(plots)
+    layout = staticmethod(layout)
+
+
+EVENT = Skidpad()

@@ -5,11 +5,21 @@ camber and toe as settled, coilover lengths and forces, and every link's axial
 force ({corner}_{link}_N, positive in tension).
 """
 
-from __future__ import annotations
+
+import dataclasses as dc
 
 import numpy as np
 
+from fst_drake.events.base import Event
 from fst_drake.plant.layout import CORNERS
+from fst_drake.vehicle.yaml_io import positive
+
+
+@dc.dataclass
+class StaticDef:
+    # Settle until every velocity is below this, or until duration.
+    settle_speed_tol: float = positive(1e-3, unit="m/s or rad/s", optional=True)
+    min_time: float = positive(1.0, unit="s", optional=True)
 
 
 def make_stop_condition(scenario, cd):
@@ -49,3 +59,24 @@ def results(run) -> dict:
     out["spring_force_N"] = {c: last[f"{c}_spring_N"] for c in CORNERS}
     out["link_forces_N"] = {l.channel: last[l.channel] for l in run.cd.car.links()}
     return out
+
+
+def plots(run, folder) -> None:
+    """The settle over time: tire loads (the standard plots need a moving car)."""
+    from fst_drake.events import plots as event_plots
+
+    event_plots.tire_loads(run, folder)
+
+
+class Static(Event):
+    """The static settle (this module's functions, bound to the event contract)."""
+
+    name = "static"
+    title = "static settle"
+    settings = StaticDef
+    make_stop_condition = staticmethod(make_stop_condition)
+    results = staticmethod(results)
+    plots = staticmethod(plots)
+
+
+EVENT = Static()

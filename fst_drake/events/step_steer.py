@@ -6,17 +6,29 @@ at ``step_time_s`` and held. The yaw rate's 10-90 % rise time and overshoot
 are measured from the moment the step is half done.
 """
 
-from __future__ import annotations
 
 import math
 
 import numpy as np
 
+import dataclasses as dc
+
+from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.events import plots as event_plots
+from fst_drake.events.base import Event
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
 from fst_drake.events.initial import start_settled
-from fst_drake.events.timing import G, step_response
+from fst_drake.events.timing import step_response
+from fst_drake.vehicle.yaml_io import number, positive
+
+
+@dc.dataclass
+class StepSteerDef:
+    speed_kmh: float = positive(60.0, unit="km/h", optional=True)
+    steering_wheel_deg: float = number(30.0, unit="deg", optional=True)
+    step_time_s: float = positive(1.0, unit="s", optional=True)
+    step_duration_s: float = positive(0.1, unit="s", doc="ramp time of the step (ISO 7401: < 0.15 s)")
 
 
 def make_driver(scenario, vehicle, car):
@@ -59,3 +71,18 @@ def plots(run, folder) -> None:
     fig.tight_layout()
     fig.savefig(folder / "yaw_rate.png", dpi=110)
     plt.close(fig)
+
+
+class StepSteer(Event):
+    """The ISO 7401 step steer (this module's functions, bound to the event contract)."""
+
+    name = "step_steer"
+    title = "step steer"
+    settings = StepSteerDef
+    make_driver = staticmethod(make_driver)
+    initialize = staticmethod(initialize)
+    results = staticmethod(results)
+    plots = staticmethod(plots)
+
+
+EVENT = StepSteer()

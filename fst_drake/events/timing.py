@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-G = 9.80665  # standard gravity, m/s^2 (for results quoted in g)
+from fst_drake.constants import G  # noqa: F401 (re-exported: results quoted in g)
 
 
 def first_crossing(t: np.ndarray, s: np.ndarray, level: float, start: int = 0) -> float | None:

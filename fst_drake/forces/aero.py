@@ -25,7 +25,7 @@ from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
-from fst_drake.driver.chassis_state import ChassisIndex, ChassisState, read_chassis
+from fst_drake.plant.chassis_state import ChassisIndex, ChassisState, read_chassis
 from fst_drake.plant.layout import CarLayout
 from fst_drake.vehicle.aero_def import AeroDef
 

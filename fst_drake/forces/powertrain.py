@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.plant.layout import REAR_CORNERS, CarLayout
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS, MotorDef, PowertrainDef
 

@@ -30,7 +30,8 @@ from fst_drake.loads.case_tables import write_csv
 from fst_drake.loads.compliance_series import compliance_angles
 from fst_drake.loads.envelopes import LINK_COLUMNS
 from fst_drake.loads.plots import compare_plot
-from fst_drake.loads.run_folder import RunFolder, link_columns
+from fst_drake.events.run_folder import RunFolder
+from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.layout import CORNERS
 
 CHASSIS = ["speed_mps", "ax_mps2", "ay_mps2", "yaw_rate_radps", "roll_rad", "pitch_rad", "steering_wheel_rad",

@@ -22,7 +22,8 @@ import numpy as np
 
 from fst_drake.loads.case_tables import CaseLoads, CornerCase, ExtraForce
 from fst_drake.loads.pose import PoseReader
-from fst_drake.loads.run_folder import RunFolder, link_columns
+from fst_drake.events.run_folder import RunFolder
+from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.layout import CORNERS
 
 LINK_COLUMNS = [name for c in CORNERS for name in link_columns(c)]

@@ -35,7 +35,8 @@ from fst_drake.loads.envelopes import (
 )
 from fst_drake.loads.plots import envelope_plot
 from fst_drake.loads.pose import PoseReader
-from fst_drake.loads.run_folder import RunFolder, link_columns
+from fst_drake.events.run_folder import RunFolder
+from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
 

@@ -28,7 +28,8 @@ import numpy as np
 from fst_drake.loads.load_case_file import LoadCaseDef
 from fst_drake.loads.pose import PoseReader
 from fst_drake.loads.quasi_static import QuasiStaticCar, corner_wrench
-from fst_drake.loads.run_folder import RunFolder, link_columns
+from fst_drake.events.run_folder import RunFolder
+from fst_drake.plant.geometry import link_columns
 from fst_drake.loads.upright_statics import link_tensions
 from fst_drake.loads.weight_transfer import G, ContactLoads
 from fst_drake.plant.geometry import LINK_NAMES, link_label

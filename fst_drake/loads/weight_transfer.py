@@ -39,8 +39,7 @@ from fst_drake.loads.contact import design_contact_frame
 from fst_drake.plant.geometry import all_corners
 from fst_drake.plant.layout import CORNERS
 
-# Standard gravity; Drake's plant uses the same 9.81 m/s^2.
-G = 9.81
+from fst_drake.constants import G  # noqa: F401 (the plant's gravity; re-exported)
 
 
 @dc.dataclass(frozen=True)

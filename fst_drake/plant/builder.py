@@ -32,6 +32,7 @@ import math
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
+from fst_drake.constants import G
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
@@ -146,6 +147,9 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
                              use_sampled_output_ports=False), builder)
+    # Standard gravity, the number every hand model and every result in g uses
+    # (Drake's default is 9.81).
+    plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -G])
     car = plant.AddModelInstance("car")
     steering_inst = plant.AddModelInstance("steering")
     geo = all_corners(vehicle)

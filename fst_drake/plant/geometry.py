@@ -185,3 +185,8 @@ def steering_ratio_estimate(vehicle) -> float:
     kingpin_x = lo[0] + f * (up[0] - lo[0])
     arm = abs(tro[0] - kingpin_x)
     return 2.0 * math.pi * arm / vehicle.steering.c_factor
+
+
+def link_columns(corner: str) -> list[str]:
+    """A run's channel names of a corner's six link forces, in LINK_NAMES order."""
+    return [f"{corner}_{link_label(corner, n)}_N" for n in LINK_NAMES]

@@ -7,10 +7,12 @@ stopped), so the two always agree.
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
+
+from fst_drake.errors import InputError
+from fst_drake.events.run_folder import RunFolder
 
 # Leading columns of every row, in this order; the varied parameters follow,
 # then the flattened event results.
@@ -89,19 +91,14 @@ def one_line(text: str) -> str:
 def read_finished_summary(folder: Path) -> dict[str, Any] | None:
     """The ``summary.json`` of a whole, finished run folder, or None.
 
-    A folder counts as finished when it exists under its final name (the runner
-    renames ``NAME.partial`` only when the folder is complete), its summary can
-    be read, and its run was not interrupted (an interrupted run is cut short
-    by Ctrl-C, not by the car, so it is run again).
+    A folder counts as finished when the run-folder reader takes it (it exists
+    under its final name, in this format) and its run was not interrupted (an
+    interrupted run is cut short by Ctrl-C, not by the car, so it is run again).
     """
-    path = Path(folder) / "summary.json"
     try:
-        summary = json.loads(path.read_text())
-    except (OSError, ValueError):
+        run = RunFolder(folder)
+    except InputError:
         return None
-    if not isinstance(summary, dict):
+    if not run.status or run.status == INTERRUPTED:
         return None
-    status = summary.get("status")
-    if not isinstance(status, str) or not status or status == INTERRUPTED:
-        return None
-    return summary
+    return run.summary

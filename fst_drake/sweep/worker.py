@@ -29,7 +29,6 @@ the kill, so the rerun survives); ``=3:always`` kills it on every attempt.
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import socket
@@ -42,6 +41,7 @@ from typing import Any
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 from fst_drake.errors import InputError, SimulationDiverged  # noqa: E402
+from fst_drake.events.run_folder import INTERRUPTED_SUFFIX, RunFolder  # noqa: E402
 from fst_drake.sweep.rows import failed_row, read_finished_summary, row_from_summary  # noqa: E402
 
 TEST_KILL_ENV = "FST_DRAKE_TEST_KILL_POINT"
@@ -63,17 +63,18 @@ def run_point(scenario: str, vehicle: str | None, folder: str, overrides: list[s
     summary = read_finished_summary(out)
     if summary is not None:  # already run by an attempt whose result was lost
         return row_from_summary(point, params, summary, None, worker_name())
-    if out.exists():
-        # Whole but interrupted, or unreadable: the sweep owns points/, and the
-        # runner never overwrites a folder, so clear it and run the point again.
-        shutil.rmtree(out)
+    for stale in (out, out.with_name(out.name + INTERRUPTED_SUFFIX)):
+        if stale.exists():
+            # Interrupted, or unreadable: the sweep owns points/, and the runner
+            # never overwrites a folder, so clear it and run the point again.
+            shutil.rmtree(stale)
     _test_kill_hook(point, out)
 
     from fst_drake.events.runner import run_scenario
 
     t0 = time.perf_counter()
     try:
-        run_scenario(Path(scenario), Path(vehicle) if vehicle else None, out, overrides, progress=False)
+        folder, _ = run_scenario(Path(scenario), Path(vehicle) if vehicle else None, out, overrides, progress=False)
     except InputError as exc:
         return failed_row(point, params, exc.line(), time.perf_counter() - t0, worker_name())
     except SimulationDiverged as exc:
@@ -85,10 +86,9 @@ def run_point(scenario: str, vehicle: str | None, folder: str, overrides: list[s
                           status="diverged")
     wall = time.perf_counter() - t0
     try:
-        summary = json.loads((out / "summary.json").read_text())
-    except (OSError, ValueError) as exc:  # the runner always writes it; say so if it did not
-        return failed_row(point, params, f"the run folder has no readable summary.json ({exc})", wall,
-                          worker_name())
+        summary = RunFolder(folder).summary
+    except InputError as exc:  # the runner always writes it; say so if it did not
+        return failed_row(point, params, f"the run folder cannot be read ({exc.line()})", wall, worker_name())
     # Any status, "interrupted" included (a signal reached the worker): the row
     # says so, and a restart runs that point again (rows.read_finished_summary).
     return row_from_summary(point, params, summary, wall, worker_name())

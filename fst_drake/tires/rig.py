@@ -32,7 +32,6 @@ from fst_drake.tires.vertical import VerticalModel
 
 __all__ = ["SingleWheelRig", "build_single_wheel_rig", "static_height"]
 
-GRAVITY = 9.81
 
 
 @dataclass

@@ -55,13 +55,14 @@ from __future__ import annotations
 import math
 
 from fst_drake.tires.coefficients import MFCoefficients
+from fst_drake.constants import G
 
 __all__ = ["SlipDynamics"]
 
 _FALLBACK_SIGMA_KAPPA = 0.4  # times R0, at nominal load
 _FALLBACK_SIGMA_ALPHA = 1.0  # times R0, at nominal load
 _SIGMA_MIN = 1e-3  # m; keeps kappa' = u / sigma finite as the load goes to zero
-_INV_G = 1.0 / 9.81
+_INV_G = 1.0 / G  # standard gravity, as the plant
 
 
 class SlipDynamics:

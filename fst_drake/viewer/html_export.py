@@ -12,7 +12,7 @@ import os
 from pathlib import Path
 
 from fst_drake.viewer.replay import DEFAULT_FPS, Replay, record_replay
-from fst_drake.viewer.run_folder import load_run_folder
+from fst_drake.events.run_folder import RunFolder
 from fst_drake.viewer.server import start_meshcat
 
 
@@ -33,7 +33,7 @@ def export_html(run_path: Path, out: Path, fps: float = DEFAULT_FPS, follow: boo
     Returns the page's size in bytes and the replay. The Meshcat is only a
     recorder here; it is dropped when the caller drops the replay.
     """
-    run = load_run_folder(run_path)
+    run = RunFolder(run_path)
     meshcat = start_meshcat("localhost", quiet=True)
     replay = record_replay(meshcat, run, fps=fps, follow=follow)
     size = write_html(meshcat.StaticHtml(), out)

@@ -8,10 +8,9 @@ folder is written the same page turns into its replay (links coloured by
 force, tire force arrows, CG trail, playback controls) and stays served until
 Ctrl-C.
 
-During the run only the bodies move: the links, coilovers, ARBs, tire arrows
-and trail need a system in the car's diagram, and ``run_scenario`` does not
-yet take extra systems. :mod:`fst_drake.viewer.live_overlay` is that system,
-ready to be passed as ``build_car_diagram(..., extra=live_overlay_extra(meshcat))``.
+The links, coilovers, ARBs, tire arrows and the CG trail are drawn live too,
+by :mod:`fst_drake.viewer.live_overlay`, the system the command passes to
+``run_scenario(..., extra=live_overlay_extra(meshcat))``.
 """
 
 from __future__ import annotations
@@ -21,7 +20,7 @@ from pathlib import Path
 
 from pydrake.geometry import Meshcat
 
-from fst_drake.viewer.layout import draw_layout, event_layout
+from fst_drake.viewer.layout import draw_layout
 from fst_drake.viewer.options import DEFAULT_HOST
 from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, wait_for_browser, web_url
 
@@ -30,14 +29,6 @@ from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, wait
 BROWSER_WAIT_S = 15.0
 # The car is staged at the origin: look at it from behind and to its right.
 LIVE_CAMERA = ([-3.2, -3.6, 2.2], [-0.8, 0.0, 0.3])  # camera, target (m, world)
-
-
-def _scenario_mapping(scenario_path: Path, overrides: list[str]) -> dict:
-    from fst_drake.events.scenario import apply_overrides
-    from fst_drake.vehicle.yaml_io import read_yaml
-
-    data = read_yaml(scenario_path)
-    return apply_overrides(data, overrides, str(scenario_path)) if isinstance(data, dict) else {}
 
 
 def open_live_view(scenario_path: Path, overrides: list[str], host: str = DEFAULT_HOST,
@@ -49,7 +40,11 @@ def open_live_view(scenario_path: Path, overrides: list[str], host: str = DEFAUL
     """
     meshcat = start_meshcat(host, port, quiet=True)  # the URL is printed below
     print(f"meshcat: {web_url(meshcat, host)}", flush=True)
-    draw_layout(meshcat, event_layout(_scenario_mapping(scenario_path, overrides)))
+    from fst_drake.events.registry import get_event
+    from fst_drake.events.scenario import load_scenario
+
+    scenario = load_scenario(scenario_path, overrides)  # the same settings the run simulates
+    draw_layout(meshcat, get_event(scenario.event).layout(scenario.settings))
     meshcat.SetCameraPose(*LIVE_CAMERA)
     if wait_s is None:
         wait_s = BROWSER_WAIT_S if sys.stdin.isatty() and sys.stdout.isatty() else 0.0
@@ -62,9 +57,9 @@ def open_live_view(scenario_path: Path, overrides: list[str], host: str = DEFAUL
 def show_finished_run(meshcat: Meshcat, folder: Path, serve: bool = True):
     """Replace the live scene by the run folder's replay and, with ``serve``, keep serving until Ctrl-C."""
     from fst_drake.viewer.replay import record_replay
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
 
-    replay = record_replay(meshcat, load_run_folder(folder))
+    replay = record_replay(meshcat, RunFolder(folder))
     print(f"meshcat: the replay of {folder} is at {meshcat.web_url()}", flush=True)
     if serve:
         serve_until_interrupted(meshcat)

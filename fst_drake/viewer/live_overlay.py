@@ -96,7 +96,7 @@ class LiveOverlay(LeafSystem):
 
 
 def live_overlay_extra(meshcat: Meshcat) -> Callable:
-    """An ``extra`` for :func:`fst_drake.plant.car_diagram.build_car_diagram` that adds a LiveOverlay."""
+    """An ``extra`` for :func:`fst_drake.assembly.car_diagram.build_car_diagram` that adds a LiveOverlay."""
 
     def extra(builder, car: CarModel, spatial: list) -> list:
         overlay = builder.AddSystem(LiveOverlay(car, meshcat))

@@ -26,8 +26,9 @@ from fst_drake.plant.builder import CarModel, build_car
 from fst_drake.plant.layout import CORNERS
 from fst_drake.viewer.car_overlay import CarOverlay
 from fst_drake.viewer.colors import force_rgb
-from fst_drake.viewer.layout import GroundLayout, draw_layout, event_layout
-from fst_drake.viewer.run_folder import RunFolder
+from fst_drake.events.base import GroundLayout
+from fst_drake.events.run_folder import RunFolder
+from fst_drake.viewer.layout import draw_layout
 from fst_drake.viewer.trail import draw_trail
 
 DEFAULT_FPS = 30.0
@@ -74,7 +75,7 @@ def plan_frames(times: np.ndarray, fps: float = DEFAULT_FPS) -> FramePlan:
 def build_replay_plant(run: RunFolder, meshcat: Meshcat):
     """The car's plant with its visuals, and a MeshcatVisualizer on ``meshcat``."""
     builder = DiagramBuilder()
-    car = build_car(builder, run.vehicle, time_step=run.time_step, compliant=run.compliant_links, visuals=True)
+    car = build_car(builder, run.vehicle, time_step=run.time_step, compliant=run.compliant, visuals=True)
     if car.layout.nq != run.nq or car.layout.nv != run.nv:
         raise InputError(run.path / "states.npz", "x",
                          f"was saved for a plant with nq = {run.nq}, nv = {run.nv}; the run's vehicle/ builds "
@@ -118,12 +119,12 @@ def record_replay(meshcat: Meshcat, run: RunFolder, fps: float = DEFAULT_FPS, fo
     context = diagram.CreateDefaultContext()
     plant = car.plant
     pctx = plant.GetMyContextFromRoot(context)
-    plan = plan_frames(run.times, fps)
+    plan = plan_frames(run.time, fps)
 
     # Static scene first: the layout and the car at its first frame, so the page
     # shows the right thing even before (or without) the animation.
     plant.SetPositions(pctx, run.positions(0))
-    layout = event_layout(run.scenario)
+    layout = run.layout()
     draw_layout(meshcat, layout)
     overlay = CarOverlay(car, meshcat)
     tire0 = _tire_forces(run, 0)

@@ -12,7 +12,8 @@ import numpy as np
 from pydrake.geometry import Meshcat
 
 from fst_drake.viewer import colors
-from fst_drake.viewer.layout import Band, band_mesh
+from fst_drake.events.base import Band
+from fst_drake.viewer.layout import band_mesh
 
 ROOT = "/fst/cg_trail"
 TRAIL_WIDTH = 0.08

@@ -12,7 +12,8 @@ import json
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.events.runner import event_module, simulate
+from fst_drake.events.registry import get_event
+from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import SCENARIOS
@@ -21,7 +22,7 @@ from tests.conftest import SCENARIOS
 def _run(event: str, *overrides: str):
     sc = load_scenario(SCENARIOS / f"{event}.yaml", list(overrides))
     run = simulate(sc, load_vehicle())
-    run.results = event_module(event).results(run)
+    run.results = get_event(event).results(run)
     return run
 
 

@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from fst_drake.events import acceleration, braking, skidpad
-from fst_drake.events.scenario import AccelerationDef, BrakingDef, OutputDef, SkidpadDef
+from fst_drake.events.acceleration import AccelerationDef
+from fst_drake.events.braking import BrakingDef
+from fst_drake.events.scenario import OutputDef
+from fst_drake.events.skidpad import SkidpadDef
 
 
 def _run(channels, **scenario):

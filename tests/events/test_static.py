@@ -100,14 +100,15 @@ def test_rigid_car_static_link_forces_match_the_compliant_car(static_run):
     vertical load path (pushrod) must agree closely; the wishbone legs also carry
     the lateral force each tire holds from the settle (the two cars' track
     changes differ by the links' stretch), which differs by some newtons."""
-    from fst_drake.events.runner import event_module, simulate
+    from fst_drake.events.registry import get_event
+from fst_drake.events.runner import simulate
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
 
     _, compliant = static_run
     sc = load_scenario(SCENARIOS / "static.yaml", ["compliant_links=false"])
     rigid = simulate(sc, load_vehicle())
-    rigid.results = event_module("static").results(rigid)
+    rigid.results = get_event("static").results(rigid)
     a = compliant.results["link_forces_N"]
     b = rigid.results["link_forces_N"]
     for name, fa in a.items():

@@ -13,7 +13,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, VectorLogSink
 
-from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.forces.aero import AeroSystem, aero_loads
 from fst_drake.vehicle.aero_def import AeroDef, validate
 from fst_drake.vehicle.yaml_io import load_typed

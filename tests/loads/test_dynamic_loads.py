@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from fst_drake.loads.free_body import force_residuals, upright_closure
-from fst_drake.loads.run_folder import RunFolder
+from fst_drake.events.run_folder import RunFolder
 from fst_drake.loads.statics_check import StaticsCheck, steady_samples, worst_relative_error
 from fst_drake.loads.weight_transfer import G, mass_properties
 from fst_drake.plant.layout import CORNERS
@@ -29,7 +29,7 @@ def test_uprights_close_as_free_bodies_through_the_turn_in(skidpad_run):
     # A dynamic window: the loads swing by hundreds of newtons and the car turns hard.
     swing = np.ptp(res.from_constraints, axis=0).max()
     assert swing > 500.0
-    ay = run.channels["ay_mps2"][(run.times >= 0.8) & (run.times <= 3.5)]
+    ay = run.channels["ay_mps2"][(run.time >= 0.8) & (run.time <= 3.5)]
     assert np.abs(ay).max() > 0.8 * G
     assert res.max_residual_N < 2.0, f"free-body residual {res.max_residual_N:.3g} N"
     hand = force_residuals(run.cd.car, run.full_states, tire_rows, tire_names, res.steps, res.from_constraints)

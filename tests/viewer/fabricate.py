@@ -3,8 +3,8 @@
 The car's plant alone (no tires, no gravity) is given a rigid-body motion -
 moving forward, yawing, rolling a little, wheels spinning - and simulated, so
 every body really moves as a simulated plant moves. The folder is written in
-the runner's format: ``states.npz`` (time_s, x, nq, nv, compliant_links,
-time_step_s), ``timeseries.csv`` with ``time_s``, the chassis channels (by the
+the runner's format (:mod:`fst_drake.events.run_folder`): ``states.npz``,
+``timeseries.csv`` with ``time_s``, the chassis channels (by the
 runner's own :func:`fst_drake.events.channels.chassis_channels`), made-up tire
 forces in ISO-W axes and made-up link forces with known signs, a
 ``scenario.yaml`` and ``vehicle/``.
@@ -21,7 +21,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from fst_drake.events.channels import chassis_channels
-from fst_drake.events.runner import write_timeseries
+from fst_drake.events import run_folder
+from fst_drake.events.scenario import make_scenario
 from fst_drake.plant.builder import build_car
 from fst_drake.plant.geometry import LINK_NAMES, link_label
 from fst_drake.plant.layout import CORNERS
@@ -99,11 +100,10 @@ def make_run_folder(out: Path, duration: float = 1.5, event: str = "skidpad") ->
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    write_timeseries(out / "timeseries.csv", channels)
-    np.savez_compressed(out / "states.npz", time_s=times, x=states, nq=car.layout.nq, nv=car.layout.nv,
-                        compliant_links=True, time_step_s=time_step)
-    (out / "scenario.yaml").write_text(
-        f"event: {event}\ndescription: fabricated for the viewer tests\ntime_step: {time_step}\n"
-        f"duration: {duration}\ncompliant_links: true\noutput:\n  sample_rate_hz: {SAMPLE_RATE_HZ}\n")
-    shutil.copytree(vehicle.folder, out / "vehicle")
+    scenario = make_scenario(event, description="fabricated for the viewer tests", time_step=time_step,
+                             duration=duration, compliant_links=True)
+    scenario.output.sample_rate_hz = SAMPLE_RATE_HZ
+    run_folder.write_data(out, scenario, vehicle, times, channels, states, car.layout.nq, car.layout.nv)
+    run_folder.write_summary(out, {"status": "ok", "reason": "", "event": event, "results": {},
+                                   "time_step_s": time_step, "compliant_links": True})
     return out

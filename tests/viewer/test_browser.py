@@ -41,13 +41,13 @@ def test_exported_html_renders_the_car(exported, tmp_path):
 @pytest.mark.usefixtures("chromium")
 def test_live_url_renders_the_car_and_the_server_stops(run_folder, tmp_path):
     from fst_drake.viewer.replay import record_replay
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
     from fst_drake.viewer.server import start_meshcat
 
     meshcat = start_meshcat("localhost", quiet=True)
     url, port = meshcat.web_url(), meshcat.port()
     assert url.startswith("http://localhost:")
-    replay = record_replay(meshcat, load_run_folder(run_folder))
+    replay = record_replay(meshcat, RunFolder(run_folder))
     try:
         with delayed_page(url, delay_s=4.0) as page:
             png = screenshot(page, tmp_path / "live.png", budget_ms=None, timeout_s=40.0)

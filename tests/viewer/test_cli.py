@@ -91,13 +91,13 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     assert main(["view", str(out), "--html", str(html)]) == 0
     anim = animation(meshcat_commands(html.read_text(encoding="utf-8")))
     from fst_drake.viewer.replay import CHASSIS_PATH
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
 
-    run = load_run_folder(out)
+    run = RunFolder(out)
     last = max(anim.tracks[CHASSIS_PATH][".position"])
     from fst_drake.viewer.replay import plan_frames
 
-    i = plan_frames(run.times).sample_index[last]
+    i = plan_frames(run.time).sample_index[last]
     np.testing.assert_allclose(anim.value(CHASSIS_PATH, ".position", last),
                                [run.channels[k][i] for k in ("x_m", "y_m", "z_m")], atol=1e-6)
 

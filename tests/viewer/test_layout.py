@@ -1,4 +1,5 @@
-"""The event's layout on the ground follows the rules' numbers, and the scenario's own keys."""
+"""The event's layout on the ground follows the rules' numbers and the scenario's own keys,
+and is where the simulated car drives."""
 
 from __future__ import annotations
 
@@ -8,9 +9,17 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
+from fst_drake.errors import InputError
+from fst_drake.events.registry import get_event
+from fst_drake.events.scenario import parse_scenario
 from fst_drake.plant.builder import build_car
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
-from fst_drake.viewer.layout import event_layout
+
+
+def event_layout(mapping):
+    """The layout of a scenario given as a mapping, as the viewer and the plots get it."""
+    sc = parse_scenario({"time_step": 0.002, "duration": 1.0, **mapping}, "test.yaml")
+    return get_event(sc.event).layout(sc.settings)
 
 
 def _band(layout, name):
@@ -38,25 +47,32 @@ def test_skidpad_circles_and_cones_follow_the_rules():
     assert _band(lay, "entry_lane_left").points[0, 0] == pytest.approx(-12.0)
 
 
-def test_scenario_keys_override_the_defaults_and_unknown_keys_are_ignored():
-    lay = event_layout({"event": "skidpad", "skidpad": {"inner_diameter_m": 16.0, "rule_k": 2.012}})
+def test_scenario_keys_override_the_defaults_and_unknown_keys_are_refused():
+    lay = event_layout({"event": "skidpad", "skidpad": {"inner_diameter_m": 16.0, "centre_distance_m": 18.625}})
     assert lay.notes["inner_radius"] == pytest.approx(8.0)
     assert lay.notes["outer_radius"] == pytest.approx(21.25 / 2)
+    with pytest.raises(InputError, match="skidpad.cone_colour: unknown key"):
+        event_layout({"event": "skidpad", "skidpad": {"cone_colour": "red"}})
 
 
-def test_layout_keys_are_the_events_own():
-    """Every geometry key the viewer reads is a key of the events' scenario sections."""
-    import dataclasses as dc
+def test_the_drawn_skidpad_is_the_driven_one():
+    """The driver's path lies on the drawn lane's centre line, for the rules' pad and a larger one;
+    a centre distance that would not close the figure of eight is refused."""
+    from fst_drake.events.skidpad import skidpad_path
 
-    from fst_drake.events import scenario as sc
-    from fst_drake.viewer import layout as lay
-
-    for ours, theirs in ((lay.SkidpadGeometry, sc.SkidpadDef), (lay.AccelerationGeometry, sc.AccelerationDef),
-                         (lay.BrakingGeometry, sc.BrakingDef), (lay.ConstantRadiusGeometry, sc.ConstantRadiusDef)):
-        shared = {f.name for f in dc.fields(ours)} & {f.name for f in dc.fields(theirs)}
-        assert shared, f"{ours.__name__} reads none of {theirs.__name__}'s keys"
-        for name in shared:  # and the same defaults
-            assert getattr(ours(), name) == getattr(theirs(), name), name
+    for settings in ({}, {"inner_diameter_m": 17.0, "outer_diameter_m": 23.0, "centre_distance_m": 20.0}):
+        sc = parse_scenario({"event": "skidpad", "time_step": 0.002, "duration": 1.0, "skidpad": settings}, "t.yaml")
+        lay = get_event("skidpad").layout(sc.settings)
+        path = skidpad_path(sc.settings)
+        xy, s = path.points, path.arc_lengths
+        on_pad = xy[(s > sc.settings.entry_length_m + 0.5)
+                    & (s < s[-1] - sc.settings.exit_length_m - 31.0)]
+        mid = 0.5 * (lay.notes["inner_radius"] + lay.notes["outer_radius"])
+        r = np.minimum(np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["left_centre_y"]),
+                       np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["right_centre_y"]))
+        np.testing.assert_allclose(r, mid, atol=0.02)
+    with pytest.raises(InputError, match="skidpad.centre_distance_m: expected"):
+        event_layout({"event": "skidpad", "skidpad": {"centre_distance_m": 20.0}})
 
 
 def test_acceleration_lane_is_75_m_from_the_start_line_at_the_origin():
@@ -72,10 +88,10 @@ def test_acceleration_lane_is_75_m_from_the_start_line_at_the_origin():
 
 
 def test_other_events():
-    for event in ("static", "step_steer", ""):
+    for event in ("static", "step_steer"):
         lay = event_layout({"event": event})
         assert lay.bands == [] and lay.cones == []
-    assert event_layout({"event": "braking"}).notes["length"] > 100 / 3.6 + (100 / 3.6) ** 2 / (2 * 9.81)
+    assert event_layout({"event": "braking"}).notes["length"] > 100 / 3.6 + (100 / 3.6) ** 2 / (2 * 9.80665)
     circle = _band(event_layout({"event": "constant_radius", "constant_radius": {"radius_m": 20.0}}), "circle")
     np.testing.assert_allclose(np.hypot(circle.points[:, 0], circle.points[:, 1] - 20.0), 20.0, atol=1e-9)
 
@@ -85,7 +101,7 @@ def test_drawn_nose_is_the_acceleration_timing_point():
     picture shows it staged 0.30 m behind the start line."""
     from pydrake.geometry import Box, Cylinder, Role, Sphere
 
-    from fst_drake.events.scenario import AccelerationDef
+    from fst_drake.events.acceleration import AccelerationDef
 
     car = build_car(DiagramBuilder(), load_vehicle(DEFAULT_VEHICLE_DIR), visuals=True)
     inspector = car.scene_graph.model_inspector()

@@ -20,7 +20,7 @@ from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.vehicle import load_vehicle
 from fst_drake.viewer.colors import COMPRESSION_RGB, UNLOADED_RGB, force_rgb
 from fst_drake.viewer.replay import CHASSIS_PATH, FOLLOW_ROOTS, plan_frames
-from fst_drake.viewer.run_folder import load_run_folder
+from fst_drake.events.run_folder import RunFolder
 from tests.viewer.fabricate import PUSHROD_N, SAMPLE_RATE_HZ, TIE_ROD_N
 from tests.viewer.html_commands import animation, meshcat_commands
 
@@ -34,7 +34,7 @@ def page(exported):
 
 @pytest.fixture(scope="module")
 def run(run_folder):
-    return load_run_folder(run_folder)
+    return RunFolder(run_folder)
 
 
 @pytest.fixture(scope="module")
@@ -56,12 +56,12 @@ def test_frames_are_whole_samples_at_about_30_fps(page, run):
     # 100 Hz samples -> every third one: 33.3 frames per second, 51 frames for 1.5 s.
     assert plan.fps == pytest.approx(SAMPLE_RATE_HZ / 3)
     assert anim.fps == pytest.approx(plan.fps)
-    assert list(plan.sample_index) == list(range(0, len(run.times), 3))
+    assert list(plan.sample_index) == list(range(0, len(run.time), 3))
     assert plan.n_frames == 51
     assert set(anim.tracks[CHASSIS_PATH][".position"]) == set(range(plan.n_frames))
     # Frame k plays at k / fps: the sample's own time.
     for k in _frames(plan):
-        assert k / plan.fps == pytest.approx(run.times[plan.sample_index[k]], abs=1e-9)
+        assert k / plan.fps == pytest.approx(run.time[plan.sample_index[k]], abs=1e-9)
 
 
 def test_plan_frames_picks_the_nearest_whole_stride():

@@ -1,0 +1,117 @@
+"""Writing results: JSON, CSV and figures, each one way for the whole package.
+
+Numbers are written with 9 significant digits. In CSV a NaN (not measured) is
+an empty cell and an infinity is ``inf`` / ``-inf`` (a buckling safety factor
+of a link in tension is infinite, not missing); JSON has neither, so both are
+``null`` there.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+
+
+def jsonable(obj: Any) -> Any:
+    """``obj`` with numpy scalars and arrays as plain numbers and lists, paths as text,
+    and non-finite floats as None."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (float, np.floating)):
+        f = float(obj)
+        return f if math.isfinite(f) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, Path):
+        return str(obj)
+    return obj
+
+
+def write_json(path: Path, obj: Any) -> None:
+    """``obj`` as indented JSON (through :func:`jsonable`), written whole or not at all."""
+    _atomic_write_text(Path(path), json.dumps(jsonable(obj), indent=2) + "\n")
+
+
+def format_cell(v: Any) -> str:
+    """One CSV cell: 9 significant digits, booleans as true/false, NaN empty, infinities as inf."""
+    if v is None:
+        return ""
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (float, np.floating, int, np.integer)):
+        f = float(v)
+        if math.isnan(f):
+            return ""
+        if math.isinf(f):
+            return "inf" if f > 0 else "-inf"
+        return str(int(v)) if isinstance(v, (int, np.integer)) else f"{f:.9g}"
+    return str(v)
+
+
+def write_csv(path: Path, rows: Iterable[dict], columns: list[str] | None = None) -> None:
+    """Rows of mappings as CSV with a header row; ``columns`` default to the union of the rows' keys."""
+    rows = list(rows)
+    if columns is None:
+        columns = []
+        for r in rows:
+            columns += [k for k in r if k not in columns]
+    path = Path(path)
+    with path.open("w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(columns)
+        for r in rows:
+            w.writerow([format_cell(r.get(k)) for k in columns])
+
+
+def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
+    """Equal-length numeric columns as CSV (``timeseries.csv``): header row, 9 significant digits,
+    NaN as empty cells, infinities as inf."""
+    names = list(columns)
+    n = min((len(v) for v in columns.values()), default=0)
+    data = np.column_stack([np.asarray(columns[k], float)[:n] for k in names]) if names else np.zeros((0, 0))
+    with Path(path).open("w", newline="") as f:
+        f.write(",".join(names) + "\n")
+        if n:
+            text = np.char.mod("%.9g", data)  # gives inf / -inf for infinities
+            text[np.isnan(data)] = ""
+            f.write("\n".join(",".join(row) for row in text) + "\n")
+
+
+def read_columns(path: Path) -> tuple[list[str], np.ndarray]:
+    """A CSV written by :func:`write_columns`: its header and an (n, columns) array (empty cells NaN)."""
+    path = Path(path)
+    with path.open() as f:
+        header = f.readline().strip().split(",")
+        data = np.genfromtxt(f, delimiter=",", ndmin=2, dtype=float, missing_values="", filling_values=np.nan)
+    if data.size == 0:
+        data = np.zeros((0, len(header)))
+    return header, data
+
+
+def save_figure(fig, path: Path, dpi: int = 110) -> None:
+    """Lay out, save and close a matplotlib figure (grid on every axis)."""
+    import matplotlib.pyplot as plt
+
+    for ax in fig.axes:
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
