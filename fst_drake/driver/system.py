@@ -40,10 +40,14 @@ CHANNELS = (
     "driver_distance_m", "driver_path_s_m", "driver_cross_track_error_m",
     "driver_target_speed_mps", "driver_speed_mps",
 )
-# Discrete state: the channels, then the controller memory.
+# Discrete state: the channels, then the controller memory, then a subclass's
+# own state (from N_BASE_STATE on).
+I_PATH_S = CHANNELS.index("driver_path_s_m")
+I_CROSS_TRACK = CHANNELS.index("driver_cross_track_error_m")
 _I_SPEED_INT = len(CHANNELS)
 _I_CTE_INT = _I_SPEED_INT + 1
 _N_STATE = _I_CTE_INT + 1
+N_BASE_STATE = _N_STATE
 
 
 class _Schedule:
@@ -91,7 +95,8 @@ class DriverSystem(LeafSystem):
     """
 
     def __init__(self, layout: CarLayout, driver: DriverDef, wheelbase_m: float, steering_ratio: float,
-                 rear_axle_x_m: float | None = None, path: Path | None = None):
+                 rear_axle_x_m: float | None = None, path: Path | None = None,
+                 extra_state: np.ndarray | None = None):
         super().__init__()
         if wheelbase_m <= 0.0 or steering_ratio <= 0.0:
             raise ValueError("wheelbase and steering ratio must be positive")
@@ -115,7 +120,10 @@ class DriverSystem(LeafSystem):
             raise ValueError("closed-loop throttle or brake needs speed_control")
 
         self._x_port = self.DeclareVectorInputPort("plant_state", layout.nq + layout.nv)
-        self.DeclareDiscreteState(_N_STATE)
+        # A subclass's own memory (e.g. the skid pad's limit search) follows the
+        # base state, so it lives in the context too and resets with it.
+        extra = np.zeros(0) if extra_state is None else np.asarray(extra_state, float)
+        self.DeclareDiscreteState(np.concatenate([np.zeros(_N_STATE), extra]))
         for i, name in enumerate(("steering_wheel_rad", "throttle", "brake_pedal_N")):
             self.DeclareVectorOutputPort(name, 1, self._slice_calc(i, i + 1),
                                          prerequisites_of_calc={self.xd_ticket()})
@@ -159,11 +167,14 @@ class DriverSystem(LeafSystem):
         new = self.compute(self._x_port.Eval(context), context.get_time(), old, first)
         discrete_state.get_mutable_vector().SetFromVector(new)
 
-    def compute(self, x: np.ndarray, t: float, old: np.ndarray, first: bool = False) -> np.ndarray:
+    def compute(self, x: np.ndarray, t: float, old: np.ndarray, first: bool = False,
+                target_mps: float | None = None) -> np.ndarray:
         """One driver update (no Drake): the new discrete state from the old one.
 
         ``first`` marks initialisation: nothing is integrated, the path is
-        searched whole, and the steering is not rate limited.
+        searched whole, and the steering is not rate limited. ``target_mps``
+        replaces the speed target of the settings for this update (a subclass
+        that adapts it).
         """
         d = self._d
         dt = 0.0 if first else self._period
@@ -211,7 +222,9 @@ class DriverSystem(LeafSystem):
         brk_closed = d.brake.mode == "closed_loop"
         target = 0.0
         u = 0.0
-        if self._target is not None:
+        if target_mps is not None:
+            target = float(target_mps)
+        elif self._target is not None:
             target = self._target(t, distance)
         hold = False
         if thr_closed or brk_closed:

@@ -77,7 +77,7 @@ def make_stop_condition(scenario, cd):
     a = scenario.acceleration
     lay = cd.car.layout
 
-    def stop(t, x):
+    def stop(t, x, context):
         q = x[lay.chassis_q]
         yaw = math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] ** 2 + q[3] ** 2))
         px, py = q[4], q[5]

@@ -19,8 +19,10 @@ What an event provides, in the order the runner asks for it:
    or None for no driver (the static settle).
 4. :meth:`Event.initialize`: the initial state in the simulator's context
    (the settled car placed on the track and brought to speed).
-5. :meth:`Event.make_stop_condition`: a function ``(t, x) -> None | (status, reason)``
-   checked every ``CHECK_PERIOD_S`` of simulated time.
+5. :meth:`Event.make_stop_condition`: a function ``(t, x, context) -> None | (status, reason)``
+   of the time, the plant state [q, v] and the simulator's root context (to
+   read a system's named output ports, e.g. the skid pad driver's
+   ``path_progress_m``), checked every ``CHECK_PERIOD_S`` of simulated time.
 6. :meth:`Event.results`: the event's results from the run's channels, a
    mapping of plain numbers, lists and mappings (``summary.json``'s ``results``).
 7. :meth:`Event.plots`: figures into the run folder's ``plots/``.
@@ -44,8 +46,8 @@ if TYPE_CHECKING:  # for the annotations only: the events floor imports the asse
     from fst_drake.events.scenario import Scenario
     from fst_drake.vehicle.vehicle import Vehicle
 
-# A stop condition: the run ends when it returns (status, reason).
-StopCondition = Callable[[float, np.ndarray], Optional[tuple[str, str]]]
+# A stop condition (t, x, root context): the run ends when it returns (status, reason).
+StopCondition = Callable[[float, np.ndarray, Any], Optional[tuple[str, str]]]
 
 # Colours of things on the ground, by name (the viewer and the plots map them
 # to their own colour types).

@@ -61,7 +61,7 @@ def make_stop_condition(scenario, cd):
     b = scenario.braking
     lay = cd.car.layout
 
-    def stop(t, x):
+    def stop(t, x, context):
         v = float(np.hypot(*x[lay.chassis_v[3:5]]))
         if t > b.hold_s + b.pedal_ramp_s and v < 0.05:
             return ("ok", f"stopped at t = {t:.2f} s")

@@ -13,7 +13,7 @@ import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
-from fst_drake.loads.link_forces import LinkForces
+from fst_drake.plant.link_forces import LinkForces
 from fst_drake.plant.geometry import wheel_angles
 from fst_drake.plant.layout import CORNERS
 
@@ -112,10 +112,10 @@ def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_r
     v of row k. Rigid links (no constraint law) are taken from the uprights'
     equations of motion instead, with the tire wrench of step k-1 from
     ``tire_rows`` = (full-rate tire channel rows, their names): see
-    :mod:`fst_drake.loads.link_forces`.
+    :mod:`fst_drake.plant.link_forces`.
     """
     from fst_drake.forces.drive_reaction import reaction_moments
-    from fst_drake.loads.tire_wrench import tire_wrenches
+    from fst_drake.plant.tire_wrench import tire_wrenches
 
     lf = LinkForces(car)
     nq = car.layout.nq

@@ -54,7 +54,7 @@ def make_stop_condition(scenario, cd):
     cr = scenario.constant_radius
     lay = cd.car.layout
 
-    def stop(t, x):
+    def stop(t, x, context):
         px, py = x[lay.chassis_q[4]], x[lay.chassis_q[5]]
         off = abs(math.hypot(px, py - cr.radius_m) - cr.radius_m)
         if off > 3.0:

@@ -12,12 +12,9 @@ import numpy as np  # noqa: E402
 
 from fst_drake.events.timing import G  # noqa: E402
 from fst_drake.plant.layout import CORNERS  # noqa: E402
+from fst_drake.output import save_figure  # noqa: E402
 
 
-def _save(fig, path: Path) -> None:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def speed_and_acceleration(run, folder: Path) -> None:
@@ -33,7 +30,7 @@ def speed_and_acceleration(run, folder: Path) -> None:
     ax[1].legend()
     for a in ax:
         a.grid(True, alpha=0.3)
-    _save(fig, folder / "speed_acceleration.png")
+    save_figure(fig, folder / "speed_acceleration.png")
 
 
 def gg_diagram(run, folder: Path) -> None:
@@ -46,7 +43,7 @@ def gg_diagram(run, folder: Path) -> None:
     ax.axvline(0, color="k", lw=0.5)
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
-    _save(fig, folder / "gg_diagram.png")
+    save_figure(fig, folder / "gg_diagram.png")
 
 
 def tire_loads(run, folder: Path) -> None:
@@ -59,7 +56,7 @@ def tire_loads(run, folder: Path) -> None:
     ax.set_ylabel("vertical tire load [N]")
     ax.legend(ncol=4)
     ax.grid(True, alpha=0.3)
-    _save(fig, folder / "tire_loads.png")
+    save_figure(fig, folder / "tire_loads.png")
 
 
 # Plot colours of the layout's named colours (fst_drake.events.base).
@@ -88,7 +85,7 @@ def track(run, folder: Path, layout, title: str = "") -> None:
     ax.set_title(title)
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
-    _save(fig, folder / "track.png")
+    save_figure(fig, folder / "track.png")
 
 
 def standard(run, folder: Path) -> None:

@@ -140,7 +140,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
             _check_sane(t, x, cd)
             bar.update(t, float(np.linalg.norm(x[lay.chassis_v[3:5]])))
             if stop is not None:
-                verdict = stop(t, x)
+                verdict = stop(t, x, context)
                 if verdict:
                     status, reason = verdict if isinstance(verdict, tuple) else ("ok", str(verdict))
                     run.status, run.reason = status, reason

@@ -21,7 +21,7 @@ import dataclasses as dc
 
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
-from fst_drake.driver.system import DriverSystem
+from fst_drake.driver.system import I_CROSS_TRACK, I_PATH_S, N_BASE_STATE, DriverSystem
 from fst_drake.errors import InputError
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, Event, GroundLayout
@@ -90,6 +90,16 @@ def skidpad_path(sp) -> DriverPath:
     ], spacing_m=0.25)
 
 
+# The skid pad driver's search state, after the base driver's state in the
+# context (fst_drake.driver.system.N_BASE_STATE on): the speed target, the last
+# speed that held the line, per circle whether the limit was found and whether
+# the car has settled on the line, the time on the line, the phase last seen,
+# the time of the last update, and the limit found on each circle (NaN: none).
+_SEARCH = ("v_mps", "v_good_mps", "found_right", "found_left", "settled_right", "settled_left", "on_line_s",
+           "phase_seen", "last_t_s", "limit_right_mps", "limit_left_mps")
+_S = {name: i for i, name in enumerate(_SEARCH)}
+
+
 class SkidpadDriver(DriverSystem):
     """The path-following driver with a speed target that finds the limit.
 
@@ -104,29 +114,31 @@ class SkidpadDriver(DriverSystem):
     slower to set up the crossover. On any lap, running wide by three times the offset makes the
     driver lift until the car is back.
 
-    The adaptation lives in Python attributes updated at the driver's rate (it
-    is a function of the run's history, reset at t = 0).
+    The search is discrete state in the context (``_SEARCH``), updated with
+    the driver at its rate from the previous update's path position and
+    offset; the ``search`` output port shows it and ``path_progress_m`` is the
+    arc length reached along the figure of eight.
     """
 
     def __init__(self, *args, skidpad=None, start_speed_mps=None, **kwargs):
-        super().__init__(*args, **kwargs)
+        v0 = skidpad.initial_speed_mps if start_speed_mps is None else start_speed_mps
+        search = np.zeros(len(_SEARCH))
+        search[[_S["v_mps"], _S["v_good_mps"]]] = v0
+        search[_S["phase_seen"]] = -1.0
+        search[[_S["limit_right_mps"], _S["limit_left_mps"]]] = np.nan
+        super().__init__(*args, extra_state=search, **kwargs)
         self._sp = skidpad
-        self._v0 = skidpad.initial_speed_mps if start_speed_mps is None else start_speed_mps
         self._lap = 2.0 * math.pi * centre_radius(skidpad)
-        self._target = self._adaptive_target
-        self._reset()
+        n0 = N_BASE_STATE
+        self.DeclareVectorOutputPort("search", len(_SEARCH), self._slice_calc(n0, n0 + len(_SEARCH)),
+                                     prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort("path_progress_m", 1, self._slice_calc(I_PATH_S, I_PATH_S + 1),
+                                     prerequisites_of_calc={self.xd_ticket()})
 
-    def _reset(self) -> None:
-        self._v = self._v0
-        self._v_good = self._v
-        self._found = {0: False, 2: False}
-        self._settled = {0: False, 2: False}
-        self._on_line_s = 0.0
-        self._phase_seen = -1
-        self._last_t = 0.0
-        self._last_cte = 0.0
-        self._last_s = 0.0
-        self.limits_mps: dict[str, float] = {}
+    @staticmethod
+    def search_names() -> list[str]:
+        """Names of the ``search`` output's entries."""
+        return list(_SEARCH)
 
     def _phase(self, s: float) -> tuple[int, float]:
         """(phase, fraction of the lap): -1 entry, 0 warm-up right, 1 timed right,
@@ -136,60 +148,62 @@ class SkidpadDriver(DriverSystem):
         laps = (s - self._sp.entry_length_m) / self._lap
         return min(4, int(laps)), laps - int(laps)
 
-    def _adaptive_target(self, t: float, distance: float) -> float:
-        if t <= 0.0:
-            self._reset()
-        dt = max(0.0, t - self._last_t)
-        self._last_t = t
-        phase, frac = self._phase(self._last_s)
-        if phase != self._phase_seen:
-            self._phase_seen = phase
-            self._on_line_s = 0.0
+    def _search(self, t: float, off: float, s_path: float, st: np.ndarray) -> float:
+        """One step of the limit search: updates the search state ``st`` in place, returns the target speed."""
+        sp = self._sp
+        dt = max(0.0, t - st[_S["last_t_s"]])
+        st[_S["last_t_s"]] = t
+        phase, frac = self._phase(s_path)
+        side = "right" if phase in (0, 1) else "left"
+        if phase != st[_S["phase_seen"]]:
+            st[_S["phase_seen"]] = phase
+            st[_S["on_line_s"]] = 0.0
             if phase == 2:
                 # The left circle starts a little under the right one's limit
                 # (or where the right one's search ended).
-                start = self.limits_mps.get("right", self._v + self._sp.limit_margin_mps)
-                self._v = self._v_good = start - self._sp.limit_margin_mps
-        off = abs(self._last_cte)
-        limit = self._sp.max_offset_target_m
-        if phase in (0, 2) and not self._settled[phase]:
+                right = st[_S["limit_right_mps"]]
+                start = right if np.isfinite(right) else st[_S["v_mps"]] + sp.limit_margin_mps
+                st[_S["v_mps"]] = st[_S["v_good_mps"]] = start - sp.limit_margin_mps
+        limit = sp.max_offset_target_m
+        found, settled = _S[f"found_{side}"], _S[f"settled_{side}"]
+        if phase in (0, 2) and not st[settled]:
             # Back on the line after the entry or the crossover: 1 s within half the offset.
-            self._on_line_s = self._on_line_s + dt if off < 0.5 * limit else 0.0
-            self._settled[phase] = self._on_line_s > 1.0
-        if phase in (0, 2) and self._settled[phase] and not self._found[phase]:
+            st[_S["on_line_s"]] = st[_S["on_line_s"]] + dt if off < 0.5 * limit else 0.0
+            st[settled] = float(st[_S["on_line_s"]] > 1.0)
+        if phase in (0, 2) and st[settled] and not st[found]:
             if off < 0.5 * limit:
-                self._v_good = self._v
-                self._v += self._sp.speed_gain_mps_per_s * dt
+                st[_S["v_good_mps"]] = st[_S["v_mps"]]
+                st[_S["v_mps"]] += sp.speed_gain_mps_per_s * dt
             elif off > limit:
                 # Past the limit: back to a little under the last speed that held the line.
-                self._found[phase] = True
-                self._v = self._v_good - self._sp.limit_margin_mps
-                self.limits_mps["right" if phase == 0 else "left"] = self._v_good
+                st[found] = 1.0
+                st[_S["v_mps"]] = st[_S["v_good_mps"]] - sp.limit_margin_mps
+                st[_S[f"limit_{side}_mps"]] = st[_S["v_good_mps"]]
         if phase >= 0 and off > 3.0 * limit:
             # Running wide on any lap: lift, as a driver would, until the car is back.
-            self._v -= 2.0 * self._sp.speed_gain_mps_per_s * dt
+            st[_S["v_mps"]] -= 2.0 * sp.speed_gain_mps_per_s * dt
         elif phase in (1, 3) and off < 0.5 * limit:
             # Back on the line after a lift: return to the speed the search found.
-            side = "right" if phase == 1 else "left"
-            hold = self.limits_mps.get(side, self._v_good + self._sp.limit_margin_mps) - self._sp.limit_margin_mps
-            if self._v < hold:
-                self._v = min(hold, self._v + self._sp.speed_gain_mps_per_s * dt)
-        if (phase == 1 and frac > 1.0 - self._sp.crossover_fraction) or (phase == 2 and not self._settled[2]):
+            found_v = st[_S[f"limit_{side}_mps"]]
+            found_v = found_v if np.isfinite(found_v) else st[_S["v_good_mps"]] + sp.limit_margin_mps
+            hold = found_v - sp.limit_margin_mps
+            if st[_S["v_mps"]] < hold:
+                st[_S["v_mps"]] = min(hold, st[_S["v_mps"]] + sp.speed_gain_mps_per_s * dt)
+        v = st[_S["v_mps"]]
+        if (phase == 1 and frac > 1.0 - sp.crossover_fraction) or (phase == 2 and not st[_S["settled_left"]]):
             # Set up the crossover to the left circle: the yaw rate has to
             # reverse, which a car at its limit on the right circle cannot do
             # in the lane. Held until the car is settled on the left circle.
-            return self._v * (1.0 - self._sp.crossover_slowdown)
-        return self._v
+            return v * (1.0 - sp.crossover_slowdown)
+        return v
 
-    @property
-    def path_progress_m(self) -> float:
-        """Arc length along the figure of eight reached at the last update."""
-        return self._last_s
-
-    def compute(self, x, t, old, first=False):
-        self._last_cte = float(old[5])
-        self._last_s = float(old[4])
-        return super().compute(x, t, old, first)
+    def compute(self, x, t, old, first=False, target_mps=None):
+        # The search reads the previous update's offset and path position.
+        st = np.array(old[N_BASE_STATE:], float)
+        target = self._search(t, abs(float(old[I_CROSS_TRACK])), float(old[I_PATH_S]), st)
+        new = super().compute(x, t, old, first, target_mps=target)
+        new[N_BASE_STATE:] = st
+        return new
 
 
 def start_speed(scenario) -> float:
@@ -228,8 +242,10 @@ def make_stop_condition(scenario, cd):
     pad_end = sp.entry_length_m + 8.0 * math.pi * R  # the end of the timed left lap
     exit_end = pad_end + sp.exit_length_m
 
-    def stop(t, x):
-        progress = cd.systems["driver"].path_progress_m
+    driver = cd.systems["driver"]
+
+    def stop(t, x, context):
+        progress = float(driver.GetOutputPort("path_progress_m").Eval(driver.GetMyContextFromRoot(context))[0])
         if progress > exit_end:
             return ("ok", "exited the skid pad")
         px, py = x[lay.chassis_q[4]], x[lay.chassis_q[5]]

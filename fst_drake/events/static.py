@@ -10,6 +10,7 @@ import dataclasses as dc
 
 import numpy as np
 
+from fst_drake.assembly.settle import is_settled, non_spin_velocities
 from fst_drake.events.base import Event
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.yaml_io import positive
@@ -25,12 +26,10 @@ class StaticDef:
 def make_stop_condition(scenario, cd):
     tol = scenario.static.settle_speed_tol
     t_min = scenario.static.min_time
-    nq = cd.car.layout.nq
-    spin = set(cd.car.layout.wheel_spin_v.values())
-    others = [i for i in range(nq, nq + cd.car.layout.nv) if i not in spin]
+    others = non_spin_velocities(cd.car.layout)
 
-    def settled(t, x):
-        if t >= t_min and np.max(np.abs(x[others])) < tol:
+    def settled(t, x, context):
+        if t >= t_min and is_settled(x, others, tol):
             return ("ok", f"settled at t = {t:.2f} s")
         return None
 

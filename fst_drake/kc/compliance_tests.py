@@ -25,7 +25,7 @@ from __future__ import annotations
 import dataclasses as dc
 import math
 
-from fst_drake.kc.measures import camber_toe, steer_angle
+from fst_drake.plant.wheel_measures import camber_toe, steer_angle
 from fst_drake.kc.rows import AXLES, axle_columns, roll_moment, wheel_columns
 from fst_drake.kc.sim_rig import NotSettled, SimulatedRig
 from fst_drake.plant.layout import CORNERS

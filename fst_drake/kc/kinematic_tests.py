@@ -1,6 +1,6 @@
 """The kinematic tests: parallel bump, opposite (roll) travel, steering sweep, on the rigid car.
 
-Each rig point poses the rigid mechanism (:class:`~fst_drake.kc.kinematics.MechanismSolver`)
+Each rig point poses the rigid mechanism (:class:`~fst_drake.plant.mechanism.MechanismSolver`)
 and records, per corner, the wheel's position and alignment, the kingpin
 geometry, the rocker and coilover, the pad load by virtual work (with and
 without the anti-roll bars), and the instantaneous rates of the corner's free
@@ -19,8 +19,8 @@ from __future__ import annotations
 import dataclasses as dc
 import math
 
-from fst_drake.kc.kinematics import AssemblyError, MechanismSolver
-from fst_drake.kc.measures import (
+from fst_drake.plant.mechanism import AssemblyError, MechanismSolver
+from fst_drake.plant.wheel_measures import (
     ackermann_percent,
     angle_rates,
     front_view_instant_centre,
@@ -122,7 +122,7 @@ class KinematicRig:
     @property
     def wheelbase(self) -> float:
         v = self.car.vehicle
-        return float(v.front.hardpoints.wheel_center[0] - v.rear.hardpoints.wheel_center[0])
+        return v.wheelbase_m
 
     # -- the tests ------------------------------------------------------------
     def _sweep(self, values, make_point) -> list[dict]:

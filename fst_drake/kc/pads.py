@@ -32,7 +32,7 @@ from pydrake.multibody.math import SpatialForce, SpatialVelocity
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.systems.framework import LeafSystem
 
-from fst_drake.kc.measures import contact_point, loaded_radius
+from fst_drake.plant.wheel_measures import contact_point, loaded_radius
 from fst_drake.plant.layout import CORNERS
 
 # Command per corner, in this order (corner-major in the input vector).

@@ -12,16 +12,11 @@ import numpy as np  # noqa: E402
 
 from fst_drake.kc.rows import AXLES, columns_of  # noqa: E402
 from fst_drake.plant.layout import CORNERS  # noqa: E402
+from fst_drake.output import save_figure  # noqa: E402
 
 _STYLE = {"fl": ("C0", "-"), "fr": ("C0", "--"), "rl": ("C3", "-"), "rr": ("C3", "--")}
 
 
-def _save(fig, path: Path) -> None:
-    for ax in fig.axes:
-        ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
 
 
 def _corners(ax, x, cols, key, scale=1.0, corners=CORNERS) -> None:
@@ -43,7 +38,7 @@ def _bump(b: dict, folder: Path) -> None:
         _corners(ax, x, b, key, scale)
         ax.set_xlabel("parallel wheel travel (+ bump) [mm]")
         ax.set_ylabel(label)
-        _save(fig, folder / f"{name}.png")
+        save_figure(fig, folder / f"{name}.png", dpi=90)
 
     fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
     _corners(ax[0], x, b, "motion_ratio")
@@ -55,7 +50,7 @@ def _bump(b: dict, folder: Path) -> None:
     ax[1].legend()
     for a in ax:
         a.set_xlabel("parallel wheel travel [mm]")
-    _save(fig, folder / "bump_motion_ratio_track.png")
+    save_figure(fig, folder / "bump_motion_ratio_track.png", dpi=90)
 
     _kingpin_panels(x, b, ("kpi_deg", "kingpin inclination [deg]"), ("fl", "rl"), "parallel wheel travel [mm]",
                     folder / "bump_kingpin.png")
@@ -66,7 +61,7 @@ def _bump(b: dict, folder: Path) -> None:
     ax.set_xlabel("parallel wheel travel [mm]")
     ax.set_ylabel("roll centre height [mm]")
     ax.legend()
-    _save(fig, folder / "bump_roll_centre.png")
+    save_figure(fig, folder / "bump_roll_centre.png", dpi=90)
 
 
 def _kingpin_panels(x, cols: dict, second: tuple[str, str], corners, x_label: str, path: Path) -> None:
@@ -80,7 +75,7 @@ def _kingpin_panels(x, cols: dict, second: tuple[str, str], corners, x_label: st
         a.set_ylabel(label)
     for a in ax[1]:
         a.set_xlabel(x_label)
-    _save(fig, path)
+    save_figure(fig, path, dpi=90)
 
 
 def _roll(r: dict, folder: Path) -> None:
@@ -93,7 +88,7 @@ def _roll(r: dict, folder: Path) -> None:
     ax.set_xlabel("roll angle (opposite wheel travel) [deg]")
     ax.set_ylabel("roll moment of the pad forces [N m]")
     ax.legend()
-    _save(fig, folder / "roll_moment.png")
+    save_figure(fig, folder / "roll_moment.png", dpi=90)
 
     fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
     for axle in AXLES:
@@ -104,13 +99,13 @@ def _roll(r: dict, folder: Path) -> None:
     for a in ax:
         a.set_xlabel("roll angle [deg]")
         a.legend()
-    _save(fig, folder / "roll_centre.png")
+    save_figure(fig, folder / "roll_centre.png", dpi=90)
 
     fig, ax = plt.subplots(figsize=(7, 4.2))
     _corners(ax, r["roll_input_deg"], r, "camber_deg")
     ax.set_xlabel("roll angle (left wheels up) [deg]")
     ax.set_ylabel("camber to the chassis [deg]")
-    _save(fig, folder / "roll_camber.png")
+    save_figure(fig, folder / "roll_camber.png", dpi=90)
 
 
 def _steer(s: dict, folder: Path) -> None:
@@ -122,7 +117,7 @@ def _steer(s: dict, folder: Path) -> None:
     ax[1].set_ylabel("Ackermann [%]")
     for a in ax:
         a.set_xlabel("steering-wheel angle [deg]")
-    _save(fig, folder / "steer.png")
+    save_figure(fig, folder / "steer.png", dpi=90)
 
     _kingpin_panels(sw, s, ("camber_deg", "camber [deg]"), ("fl", "fr"), "steering-wheel angle [deg]",
                     folder / "steer_geometry.png")
@@ -142,7 +137,7 @@ def _compliance(cols: dict, test: str, x_key: str, x_label: str, folder: Path, x
     ax[2].set_ylabel(("lateral" if test == "lateral" else "longitudinal") + " patch displacement [mm]")
     for a in ax:
         a.set_xlabel(x_label)
-    _save(fig, folder / f"compliance_{test}.png")
+    save_figure(fig, folder / f"compliance_{test}.png", dpi=90)
 
 
 def write_plots(rows: list[dict], folder: Path) -> list[Path]:

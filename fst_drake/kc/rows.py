@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from fst_drake.kc.measures import WheelPose, camber_toe, kingpin_geometry, steer_angle
+from fst_drake.plant.wheel_measures import WheelPose, camber_toe, kingpin_geometry, steer_angle
 
 AXLES = {"front": ("fl", "fr"), "rear": ("rl", "rr")}
 

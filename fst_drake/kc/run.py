@@ -3,7 +3,7 @@
 Two plants of the same car, as ``build_car`` makes them with the chassis held:
 
 - rigid links for the kinematic tests (bump, roll, steer), posed exactly by
-  :mod:`fst_drake.kc.kinematics` (a K&C figure is a small difference of
+  :mod:`fst_drake.plant.mechanism` (a K&C figure is a small difference of
   positions; link compliance under the static load would blur it);
 - compliant links for the compliance tests, simulated to rest
   (:mod:`fst_drake.kc.compliance_tests`).
@@ -21,10 +21,11 @@ from pathlib import Path
 
 from pydrake.systems.framework import DiagramBuilder
 
+from fst_drake import output
 from fst_drake.errors import InputError
 from fst_drake.kc.compliance_tests import ComplianceProgramme, ComplianceRig
 from fst_drake.kc.kinematic_tests import KinematicProgramme, run_kinematics
-from fst_drake.kc.kinematics import AssemblyError
+from fst_drake.plant.mechanism import AssemblyError, rigid_car
 from fst_drake.kc.summary import CONVENTIONS, compliance_summary, kinematic_summary
 from fst_drake.plant.builder import build_car
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
@@ -45,11 +46,6 @@ class KcResult:
     summary: dict
     assumptions: dict
     timings_s: dict
-
-
-def rigid_car(vehicle: Vehicle):
-    """The car with rigid links and the chassis held at its design pose."""
-    return build_car(DiagramBuilder(), vehicle, compliant=False, visuals=False, fixed_chassis=True)
 
 
 def run_rig(vehicle: Vehicle, kinematics: KinematicProgramme | None = None,
@@ -85,36 +81,12 @@ def run_rig(vehicle: Vehicle, kinematics: KinematicProgramme | None = None,
     return KcResult(vehicle=vehicle, rows=rows, summary=summary, assumptions=assumptions, timings_s=timings)
 
 
-def _fmt(v) -> str:
-    if isinstance(v, str):
-        return v
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    if isinstance(v, int):
-        return str(v)
-    return f"{float(v):.9g}"
-
-
 def write_csv(path: Path, rows: list[dict]) -> None:
     """One row per rig point; columns are the union over all tests (empty where not measured)."""
     names = [k for k in _LEADING if any(k in r for r in rows)]
     for r in rows:
-        for k in r:
-            if k not in names:
-                names.append(k)
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(names)
-        for r in rows:
-            w.writerow([_fmt(r.get(k)) for k in names])
-
-
-def _jsonable(v):
-    if isinstance(v, dict):
-        return {k: _jsonable(x) for k, x in v.items()}
-    if isinstance(v, float):
-        return v if math.isfinite(v) else None
-    return v
+        names += [k for k in r if k not in names]
+    output.write_csv(path, rows, names)
 
 
 def write_folder(result: KcResult, out: Path, plots: bool = True) -> Path:
@@ -132,7 +104,7 @@ def write_folder(result: KcResult, out: Path, plots: bool = True) -> Path:
     doc["assumptions"] = result.assumptions
     doc["conventions"] = CONVENTIONS
     doc["run_time_s"] = dict(result.timings_s)
-    (partial / "kc.json").write_text(json.dumps(_jsonable(doc), indent=2) + "\n")
+    output.write_json(partial / "kc.json", doc)
     if plots:
         from fst_drake.kc.plots import write_plots
 

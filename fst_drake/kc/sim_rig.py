@@ -17,7 +17,7 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from fst_drake.forces.suspension import SuspensionForces
-from fst_drake.kc.measures import WheelPose, read_wheel
+from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 from fst_drake.kc.pads import WheelPads, pad_gains
 from fst_drake.plant.builder import build_car
 from fst_drake.plant.layout import CORNERS
@@ -47,7 +47,7 @@ class SimulatedRig:
         b.Connect(plant.get_state_output_port(), susp.GetInputPort("plant_state"))
         b.Connect(susp.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
         axles = (vehicle.front, vehicle.rear)
-        mass = min(a.unsprung.upright_mass + a.unsprung.wheel_mass for a in axles)
+        mass = min(a.unsprung.mass for a in axles)
         inertia = min(min(a.unsprung.upright_inertia) for a in axles)
         self.pads = b.AddSystem(WheelPads(self.car, pad_gains(mass, inertia, time_step)))
         b.Connect(plant.get_body_poses_output_port(), self.pads.GetInputPort("body_poses"))

@@ -20,7 +20,7 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.forces.suspension import SuspensionForces
-from fst_drake.kc.kinematics import CornerMotion
+from fst_drake.plant.mechanism import CornerMotion
 
 
 class StaticForces:

@@ -1,7 +1,7 @@
 """The K&C summary figures, computed from the rig's rows (the numbers in ``kc.csv``).
 
 Every figure is an axle value: the mean of the left and right wheels, each in
-its own mirror-symmetric sign convention (see :mod:`fst_drake.kc.measures`),
+its own mirror-symmetric sign convention (see :mod:`fst_drake.plant.wheel_measures`),
 so a symmetric car gives the same number on both sides. Gradients at design
 are either the exact instantaneous rates the kinematic solve gives (camber
 gain, bump steer, motion ratio, roll centre, anti-geometry) or least-squares
@@ -108,7 +108,7 @@ def car_cg(vehicle) -> tuple[float, np.ndarray]:
         hp = axle.hardpoints
         for side in (1.0, -1.0):
             wc = np.array(hp.wheel_center) * [1.0, side, 1.0]
-            parts.append((axle.unsprung.upright_mass + axle.unsprung.wheel_mass, wc))
+            parts.append((axle.unsprung.mass, wc))
             parts.append((axle.rocker.mass, np.array(hp.rocker_pivot) * [1.0, side, 1.0]))
     rack = np.array(vehicle.front.hardpoints.steer_inboard) * [1.0, 0.0, 1.0]
     parts.append((vehicle.steering.rack_mass, rack))

@@ -148,25 +148,3 @@ def wheel_rows(vehicle, case: CaseLoads) -> list[dict]:
                      "column_twist_deg": math.degrees(st.column_twist_rad) if c[0] == "f" else math.nan,
                      "rack_travel_mm": st.rack_m * 1e3 if c[0] == "f" else math.nan})
     return rows
-
-
-def write_csv(path: Path, rows: list[dict], columns: list[str] | None = None) -> None:
-    """Rows of dicts to CSV; floats with 9 significant digits (as timeseries.csv), NaN empty."""
-    columns = columns or (list(rows[0]) if rows else [])
-    with Path(path).open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(columns)
-        for r in rows:
-            w.writerow([_fmt(r.get(k, "")) for k in columns])
-
-
-def _fmt(v) -> str:
-    if isinstance(v, (bool, np.bool_)):
-        return "true" if v else "false"
-    if isinstance(v, (float, np.floating)):
-        if math.isnan(v):
-            return ""
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return f"{float(v):.9g}"
-    return str(v)

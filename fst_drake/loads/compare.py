@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.case_tables import write_csv
+from fst_drake.output import write_csv
 from fst_drake.loads.compliance_series import compliance_angles
 from fst_drake.loads.envelopes import LINK_COLUMNS
 from fst_drake.loads.plots import compare_plot

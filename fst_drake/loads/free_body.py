@@ -1,12 +1,12 @@
 """Free-body closure of the uprights over a simulated event: are the link forces the applied ones?
 
 A run records each link's force by the compliant-constraint law
-(:meth:`~fst_drake.loads.link_forces.LinkForces.from_constraints`). Each upright
+(:meth:`~fst_drake.plant.link_forces.LinkForces.from_constraints`). Each upright
 with its wheel is a free body under exactly three kinds of load: its six links,
 its tire, and gravity, against its own inertia (the brake and motor torques act
 between wheel and upright, inside the free body). Solving the upright's
 discrete equations of motion for the six tensions
-(:meth:`~fst_drake.loads.link_forces.LinkForces.from_upright_balance`) with the
+(:meth:`~fst_drake.plant.link_forces.LinkForces.from_upright_balance`) with the
 tire wrench that acted during the step gives the same forces independently;
 the difference is the free body's residual, in newtons. With chassis-mounted
 motors the driveshafts' reaction moment on the upright is a fourth load
@@ -23,8 +23,8 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.forces.drive_reaction import reaction_moments
-from fst_drake.loads.link_forces import LinkForces
-from fst_drake.loads.tire_wrench import tire_wrenches
+from fst_drake.plant.link_forces import LinkForces
+from fst_drake.plant.tire_wrench import tire_wrenches
 
 
 @dc.dataclass(frozen=True)

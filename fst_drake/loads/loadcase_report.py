@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.case_tables import CaseLoads, CornerCase, deformation_rows, hardpoint_rows, wheel_rows, write_csv
+from fst_drake.loads.case_tables import CaseLoads, CornerCase, deformation_rows, hardpoint_rows, wheel_rows
+from fst_drake.output import write_csv
 from fst_drake.loads.compliance_matrix import compliance_rows
 from fst_drake.loads.load_case_file import LoadCaseDef
 from fst_drake.loads.plots import case_bars

@@ -12,12 +12,9 @@ import numpy as np  # noqa: E402
 
 from fst_drake.plant.geometry import LINK_NAMES, link_label  # noqa: E402
 from fst_drake.plant.layout import CORNERS  # noqa: E402
+from fst_drake.output import save_figure  # noqa: E402
 
 
-def _save(fig, path: Path) -> None:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def envelope_plot(path: Path, corner: str, per_run: list[tuple[str, np.ndarray, np.ndarray]],
@@ -48,7 +45,7 @@ def envelope_plot(path: Path, corner: str, per_run: list[tuple[str, np.ndarray, 
     ax.set_title(f"{corner}: link load envelopes")
     ax.legend(fontsize=7, loc="lower right")
     ax.grid(axis="x", alpha=0.3)
-    _save(fig, path)
+    save_figure(fig, path)
 
 
 def case_bars(path: Path, names: list[str], tensions: dict[str, dict[str, np.ndarray]], title: str) -> None:
@@ -96,4 +93,4 @@ def compare_plot(path: Path, x: np.ndarray, xlabel: str, panels: list[tuple[str,
     axes[0, 0].legend(fontsize=7)
     for ax in axes[-1]:
         ax.set_xlabel(xlabel)
-    _save(fig, path)
+    save_figure(fig, path)

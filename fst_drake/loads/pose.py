@@ -6,7 +6,7 @@ per corner and in chassis (vehicle) coordinates:
 
 - both ends of the six links and their directions (inboard -> outboard);
 - the tire's force and moment at the contact point (its ISO-W channels turned
-  into chassis axes by the lead's :func:`fst_drake.loads.tire_wrench.tire_wrenches`);
+  into chassis axes by the lead's :func:`fst_drake.plant.tire_wrench.tire_wrenches`);
 - the rocker: pivot, axis, the coilover's two ends and the anti-roll bar's drop
   link ends, with the coilover force (spring + damper + bump stop channels) and
   the drop link's axial force rebuilt from the bar's twist in the state.
@@ -84,7 +84,7 @@ class PoseReader:
 
     def corners(self, x: np.ndarray, row: dict[str, float]) -> dict[str, CornerPose]:
         """Every corner at state ``x`` with the sample's channels ``row``."""
-        from fst_drake.loads.tire_wrench import tire_wrenches
+        from fst_drake.plant.tire_wrench import tire_wrenches
 
         car, plant, lay = self.car, self.plant, self.car.layout
         ch = self.chassis(x)

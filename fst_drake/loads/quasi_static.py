@@ -88,8 +88,7 @@ class QuasiStaticCar:
         self.drive_reaction = drive_reaction
 
     def unsprung_mass(self, corner: str) -> float:
-        u = self.vehicle.axle(corner).unsprung
-        return u.upright_mass + u.wheel_mass
+        return self.vehicle.unsprung_mass(corner)
 
     def corner_loads(self, corner: str, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
                      accel: np.ndarray, az_g: float = 1.0, drive_torque: float = 0.0,
@@ -293,8 +292,7 @@ class SteadyTurnModel:
 
     def __init__(self, vehicle, transfer: WeightTransfer):
         from fst_drake.forces.suspension import SuspensionForces
-        from fst_drake.kc.kinematics import MechanismSolver
-        from fst_drake.kc.run import rigid_car
+        from fst_drake.plant.mechanism import MechanismSolver, rigid_car
         from fst_drake.tires.magic_formula import TireModel
         from fst_drake.tires.tire_system import corner_side
 
@@ -313,7 +311,7 @@ class SteadyTurnModel:
             self.tires[c] = t.variant(mount_side=corner_side(c, t.mount_side))
         self.mass = transfer.mass
         u = {c: vehicle.axle(c).unsprung for c in CORNERS}
-        self.m_u = {c: u[c].upright_mass + u[c].wheel_mass for c in CORNERS}
+        self.m_u = {c: u[c].mass for c in CORNERS}
         self.i_spin = {c: u[c].wheel_inertia[1] for c in CORNERS}
         self._pose_key = None
         self._at_pose = {}
@@ -387,7 +385,7 @@ class SteadyTurnModel:
         tw = self.twists[c]
         if not np.any(tw):
             return wp
-        from fst_drake.kc.measures import contact_point
+        from fst_drake.plant.wheel_measures import contact_point
         from fst_drake.loads.deformation import rotation_of
 
         R = rotation_of(tw[3:]) @ wp.R_hub
@@ -424,7 +422,7 @@ class SteadyTurnModel:
                ) -> dict[str, TurnTire]:
         """The four tires at the current pose and road plane. ``Fz`` None: each tire's vertical
         load from its deflection on the road plane (the vertical model the simulation uses)."""
-        from fst_drake.kc.measures import steer_angle
+        from fst_drake.plant.wheel_measures import steer_angle
         from fst_drake.tires.axes import contact_frame
         from fst_drake.tires.road import FlatRoad
 
@@ -497,7 +495,7 @@ class SteadyTurnModel:
         """Each corner's virtual work per metre of its free motion, chassis held at the pose (N):
         springs, bars, gravity, the tire's force and moment at its contact point, the upright and
         wheel's inertia and gyroscopic moment, and the driveshaft's torque on a rear wheel."""
-        from fst_drake.kc.measures import point_velocity
+        from fst_drake.plant.wheel_measures import point_velocity
 
         RT = self.R_rc.T
         cg = self.mass.cg
@@ -585,7 +583,7 @@ class SteadyTurnModel:
         Fz0 = {c: float(contacts.tires[c].force[2]) for c in CORNERS}
         a_cg = np.array([ax, ay, 0.0])
         pads = dict(self.z0)
-        L = float(self.vehicle.front.hardpoints.wheel_center[0] - self.vehicle.rear.hardpoints.wheel_center[0])
+        L = self.vehicle.wheelbase_m
         # The on-centre steering ratio from the rig, for the first guess.
         self.solver.reset()
         self.set_plane(np.zeros(3))

@@ -22,7 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.case_tables import deformation_rows, hardpoint_rows, wheel_rows, write_csv
+from fst_drake.loads.case_tables import deformation_rows, hardpoint_rows, wheel_rows
+from fst_drake.output import write_csv
 from fst_drake.loads.deformation import corner_stiffnesses
 from fst_drake.loads.envelopes import (
     LINK_COLUMNS,

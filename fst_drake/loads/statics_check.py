@@ -153,7 +153,7 @@ class StaticsCheck:
             u = run.vehicle.axle(c).unsprung
             H = u.wheel_inertia[1] * row[f"{c}_wheel_speed_radps"] * p.spin_axis
             dH = np.cross(omega, H)
-            m_u = u.upright_mass + u.wheel_mass
+            m_u = u.mass
             # Chassis-mounted motors: the driveshaft's torque on the wheel is a load on the free body.
             T = row.get(f"{c}_drive_torque_Nm", 0.0) if self.mount == "chassis" else 0.0
             W = corner_wrench(p.lines, p.tire_force, p.contact_point, p.tire_moment, m_u, ch.gravity_C, a_u,

@@ -233,7 +233,7 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
             ks = link_stiffness(ldef, vehicle.materials[ldef.material], length)
             if compliant:
                 k = ks.total
-                m_eff = u.upright_mass + u.wheel_mass
+                m_eff = u.mass
                 damping = LINK_DAMPING_RATIO * 2.0 * math.sqrt(k * m_eff)
             else:
                 k, damping = math.inf, 0.0

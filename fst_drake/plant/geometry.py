@@ -167,7 +167,7 @@ def wheel_angles(R_CW: np.ndarray, left: bool) -> tuple[float, float]:
 
 
 def wheelbase(vehicle) -> float:
-    return float(vehicle.front.hardpoints.wheel_center[0] - vehicle.rear.hardpoints.wheel_center[0])
+    return vehicle.wheelbase_m
 
 
 def steering_ratio_estimate(vehicle) -> float:

@@ -161,6 +161,11 @@ class UnsprungDef:
     wheel_mass: float = positive(unit="kg")
     wheel_inertia: list[float] = vector(3, "kg m^2", "[Ixx, Iyy (spin), Izz]")
 
+    @property
+    def mass(self) -> float:
+        """Everything that moves with the wheel: the upright and the wheel, kg."""
+        return self.upright_mass + self.wheel_mass
+
 
 @dc.dataclass
 class AxleDef:

@@ -83,12 +83,22 @@ class Vehicle:
 
     @property
     def total_mass(self) -> float:
+        """The whole car with the driver, kg."""
         m = self.chassis.sprung.mass + self.chassis.driver.mass
         for a in (self.front, self.rear):
-            m += 2 * (a.unsprung.upright_mass + a.unsprung.wheel_mass)
+            m += 2 * a.unsprung.mass
             m += 2 * a.rocker.mass
         m += self.steering.rack_mass
         return m
+
+    @property
+    def wheelbase_m(self) -> float:
+        """Front to rear wheel centre along x, m."""
+        return float(self.front.hardpoints.wheel_center[0] - self.rear.hardpoints.wheel_center[0])
+
+    def unsprung_mass(self, corner: str) -> float:
+        """What moves with ``corner``'s wheel, kg."""
+        return self.axle(corner).unsprung.mass
 
 
 def _display(path: Path) -> str:

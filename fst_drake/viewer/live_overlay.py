@@ -5,7 +5,7 @@ as the simulation steps; this system does the same for what is not a body
 (:class:`~fst_drake.viewer.car_overlay.CarOverlay`), reading the plant's state
 and the tires' applied forces at a fixed publish period, and it grows the CG's
 trail. Links stay grey live: their axial forces are rebuilt only after the run
-(:mod:`fst_drake.loads.link_forces`), so colour belongs to the replay.
+(:mod:`fst_drake.plant.link_forces`), so colour belongs to the replay.
 
 It is added through ``build_car_diagram(..., extra=live_overlay_extra(meshcat))``.
 """

@@ -8,10 +8,13 @@ halved.
 from __future__ import annotations
 
 import json
+import math
 
+import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
+from fst_drake.constants import G
 from fst_drake.events.registry import get_event
 from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
@@ -41,11 +44,9 @@ def test_acceleration_is_plausible(acceleration):
     assert acceleration.status == "ok"
     assert 3.6 <= r["time_s"] <= 4.6
     # The peak acceleration is above the mean between the lines, (v_finish - v_start) / t.
-    import numpy as np
-
     ch = acceleration.channels
     v_start = float(np.interp(r["start_line_time_s"], ch["time_s"], ch["speed_mps"]))
-    mean_ax = (r["speed_at_finish_kmh"] / 3.6 - v_start) / r["time_s"] / 9.81
+    mean_ax = (r["speed_at_finish_kmh"] / 3.6 - v_start) / r["time_s"] / G
     assert r["peak_ax_g"] > mean_ax > 0.5
     assert r["time_0_100_kmh_s"] < r["time_s"]
     assert r["speed_at_finish_kmh"] > 100.0
@@ -57,10 +58,18 @@ def test_skidpad_is_plausible_and_in_the_lane(skidpad):
     assert skidpad.status == "ok", skidpad.reason
     assert 4.6 <= r["mean_lap_s"] <= 5.8
     assert r["in_lane"] and r["max_offset_m"] <= 1.5
-    # The rule-book lateral acceleration from the lap time, and the speed it implies.
-    assert r["lateral_g"] == pytest.approx(2.012 * 17.10 / r["mean_lap_s"] ** 2, rel=1e-9)
+    # The rule book's lateral acceleration is the centripetal acceleration of a circle of
+    # diameter D = 17.10 m lapped in the mean time: (2 pi / t)^2 (D / 2) / g (its 2.012 is 2 pi^2 / g).
+    t = r["mean_lap_s"]
+    assert r["lateral_g"] == pytest.approx((2 * math.pi / t) ** 2 * (17.10 / 2) / G, rel=2e-3)
     # The lap is a circle of 9.125 m: the mean speed over the timed laps gives the lap time.
-    assert r["mean_lap_s"] == pytest.approx(2 * 3.14159265 * 9.125 / r["timed_speed_mps"], rel=0.05)
+    assert t == pytest.approx(2 * math.pi * 9.125 / r["timed_speed_mps"], rel=0.05)
+    # And the car's own accelerometer agrees with that speed on that circle, v^2 / R.
+    ch = skidpad.channels
+    crossings = r["line_crossings_s"]
+    timed = (ch["time_s"] >= crossings[1]) & (ch["time_s"] <= crossings[4])
+    ay = float(np.mean(np.abs(ch["ay_mps2"][timed])))
+    assert ay == pytest.approx(r["timed_speed_mps"] ** 2 / 9.125, rel=0.08)
 
 
 def test_braking_from_100_without_a_locked_wheel():
@@ -70,7 +79,7 @@ def test_braking_from_100_without_a_locked_wheel():
     assert r["wheel_lock"] is None
     v0 = r["speed_at_brake_on_kmh"] / 3.6
     # Stopping distance and time agree with the mean deceleration: s = v0^2 / (2 a), t = v0 / a.
-    a = r["mean_decel_g"] * 9.81
+    a = r["mean_decel_g"] * G
     assert r["stopping_distance_m"] == pytest.approx(v0**2 / (2 * a), rel=0.08)
     assert 1.0 < r["mean_decel_g"] < 1.8
 

@@ -40,8 +40,19 @@ def test_an_interrupted_run_is_kept_and_marked(tmp_path, monkeypatch, capsys):
     out = tmp_path / "int"
     status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(out), "--quiet"])
     assert status == 130
-    summary = json.loads((out / "summary.json").read_text())
+    # Kept under a name that says so, never under the name of a whole run.
+    assert not out.exists() and not (tmp_path / "int.partial").exists()
+    kept = tmp_path / "int.interrupted"
+    summary = json.loads((kept / "summary.json").read_text())
     assert summary["status"] == "interrupted"
     assert 0.3 < summary["sim_time_s"] < 0.5
-    data = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    data = np.genfromtxt(kept / "timeseries.csv", delimiter=",", names=True)
     assert data["time_s"][-1] > 0.25
+    assert not (kept / "plots").exists()  # no time spent on figures after Ctrl-C
+    capsys.readouterr()
+    # The analyses refuse it unless asked.
+    assert main(["loads", str(kept), "--out", str(tmp_path / "loads"), "--no-plots"]) == 2
+    assert "interrupted" in capsys.readouterr().err
+    assert main(["loads", str(kept), "--out", str(tmp_path / "loads"), "--no-plots", "--allow-incomplete"]) == 0
+    # A new run to the same --out is refused while the interrupted one is there.
+    assert main(["run", str(SCENARIOS / "static.yaml"), "--out", str(out), "--quiet"]) == 2

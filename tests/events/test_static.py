@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.loads.link_forces import LinkForces
-from fst_drake.loads.tire_wrench import tire_wrenches
+from fst_drake.plant.link_forces import LinkForces
+from fst_drake.plant.tire_wrench import tire_wrenches
 from fst_drake.plant.geometry import LINK_NAMES
 from tests.conftest import SCENARIOS
 
@@ -101,7 +101,7 @@ def test_rigid_car_static_link_forces_match_the_compliant_car(static_run):
     the lateral force each tire holds from the settle (the two cars' track
     changes differ by the links' stretch), which differs by some newtons."""
     from fst_drake.events.registry import get_event
-from fst_drake.events.runner import simulate
+    from fst_drake.events.runner import simulate
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
 

@@ -19,7 +19,7 @@ import pytest
 
 from fst_drake.kc.compliance_tests import ComplianceProgramme
 from fst_drake.kc.kinematic_tests import KinematicProgramme
-from fst_drake.kc.measures import ackermann_percent, contact_point, ideal_ackermann_inner
+from fst_drake.plant.wheel_measures import ackermann_percent, contact_point, ideal_ackermann_inner
 from fst_drake.kc.rows import columns_of
 from fst_drake.kc.run import run_rig
 from fst_drake.plant.geometry import wheel_rotation

@@ -31,13 +31,22 @@ import dataclasses as dc
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from fst_drake.kc.measures import WheelPose, read_wheel
+from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 from fst_drake.plant.builder import CarModel
 from fst_drake.plant.geometry import LINK_NAMES
 from fst_drake.plant.layout import CORNERS
 
 _TOL_M = 1e-12
 _MAX_ITER = 30
+
+
+def rigid_car(vehicle) -> CarModel:
+    """The car with rigid links and the chassis held at its design pose (for posing the mechanism)."""
+    from pydrake.systems.framework import DiagramBuilder
+
+    from fst_drake.plant.builder import build_car
+
+    return build_car(DiagramBuilder(), vehicle, compliant=False, visuals=False, fixed_chassis=True)
 
 
 class AssemblyError(RuntimeError):
