@@ -586,10 +586,14 @@ class SteadyTurnModel:
         a_cg = np.array([ax, ay, 0.0])
         pads = dict(self.z0)
         L = float(self.vehicle.front.hardpoints.wheel_center[0] - self.vehicle.rear.hardpoints.wheel_center[0])
-        # The on-centre steering ratio from the rig, for the first guess.
+        # Every solve starts from the same state (design pose, flat road plane, no compliance
+        # twist), so a case's answer does not depend on the cases solved before it: the first
+        # guess's steering ratio below is read with the tires where the twists put them.
         self.solver.reset()
         self.set_plane(np.zeros(3))
         self._pose_key = None
+        self.twists = {c: np.zeros(6) for c in CORNERS}
+        # The on-centre steering ratio from the rig, for the first guess.
         self.pose(0.05, pads)
         ratio = 0.05 / np.mean([self._tires(Fz0, np.zeros(4), 0.0, v, r)[c].steer_rad for c in ("fl", "fr")])
         x = np.array([np.sign(ay) * (L / R + 0.05) * ratio, 0.0, m * ax + D, 0.0, 0.0, 0.0, 0.0])
@@ -598,7 +602,6 @@ class SteadyTurnModel:
         elif steering_wheel_deg is not None:
             x[0] = np.radians(steering_wheel_deg)
         braking = (m * ax + D) < 0.0
-        self.twists = {c: np.zeros(6) for c in CORNERS}
 
         def balance(xx, Fz=None):
             """Residuals: the car's x, y forces and yaw moment, the four slip conditions; with

@@ -185,3 +185,22 @@ def test_loadcase_command(tmp_path, capsys):
     assert (tmp_path / "one" / "case_stop.csv").is_file()
     assert main(["loadcase", "--ax", "-1.5", "--out", str(tmp_path / "one")]) == 2
     assert main(["loadcase", "--az", "0", "--out", str(tmp_path / "two")]) == 2
+
+
+@pytest.mark.slow
+def test_a_case_gives_the_same_loads_alone_or_after_another_and_mirrored_cases_mirror(vehicle):
+    """Issue 13 item 1: no state survives from one steady-turn case to the next (the shipped
+    file solves cornering_left before cornering_right), and a symmetric car's left and right
+    corners at +-ay carry each other's loads."""
+    left = LoadCaseDef(ay_g=1.5, speed_mps=15.0)
+    right = LoadCaseDef(ay_g=-1.5, speed_mps=15.0)
+    alone = QuasiStaticCar(vehicle).solve("cornering_right", right)
+    both = QuasiStaticCar(vehicle)
+    after_l = both.solve("cornering_left", left)
+    after_r = both.solve("cornering_right", right)
+    for c in CORNERS:
+        np.testing.assert_allclose(after_r.corners[c].tensions, alone.corners[c].tensions, atol=1.0)
+    mirror = {"fl": "fr", "fr": "fl", "rl": "rr", "rr": "rl"}
+    for c in CORNERS:
+        np.testing.assert_allclose(after_l.corners[c].tensions, alone.corners[mirror[c]].tensions, atol=1.0)
+    assert after_l.turn.steering_wheel_rad == pytest.approx(-alone.turn.steering_wheel_rad, abs=1e-4)
