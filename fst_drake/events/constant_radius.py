@@ -2,9 +2,11 @@
 
 The path follower holds the car on a left-hand circle of ``radius_m`` while
 the speed target rises linearly from ``speed_start_mps`` to ``speed_end_mps``
-over ``ramp_s`` (quasi-steady). The understeer gradient is the slope of the
-mean front road-wheel steer against lateral acceleration (delta = L/R + K a_y,
-ISO 4138 / SAE J266), fitted up to ``fit_max_g``.
+over ``ramp_s`` (quasi-steady). The understeer gradient (ISO 4138) is the slope
+of the steering-wheel angle over the overall steering ratio, less the Ackermann
+angle L/R, against lateral acceleration, fitted up to ``fit_max_g``; the slope
+of the mean front road-wheel angle (which leaves out the compliance steer and
+the column's twist) is reported beside it as the road-wheel figure.
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ import numpy as np
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import plots as event_plots
-from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, wheelbase
+from fst_drake.events.common import (ch_at, channel, closed_loop, driver_def, make_driver_system,
+                                     steering_ratio_estimate, wheelbase)
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import G, understeer_gradient
 
@@ -53,17 +56,42 @@ def make_stop_condition(scenario, cd):
 
 
 def results(run) -> dict:
+    """The understeer gradient by ISO 4138 (the steering-wheel angle over the overall steering
+    ratio, less the Ackermann angle, against a_y) as ``understeer_gradient_deg_per_g``; the
+    same fit of the mean front road-wheel angle (no compliance steer, no column twist) as
+    ``road_wheel_understeer_gradient_deg_per_g``."""
+    cr = run.scenario.constant_radius
+    fit = _fits(run)
+    iso, road = fit["iso"], fit["road"]
+    out = dict(iso)
+    out["steering_wheel_gradient_deg_per_g"] = (None if iso["understeer_gradient_deg_per_g"] is None
+                                                else iso["understeer_gradient_deg_per_g"] * fit["ratio"])
+    out["overall_steering_ratio"] = fit["ratio"]
+    out["road_wheel_understeer_gradient_deg_per_g"] = road["understeer_gradient_deg_per_g"]
+    out["road_wheel_fit_intercept_deg"] = road.get("fit_intercept_deg")
+    out["fit_max_g"] = cr.fit_max_g
+    out["max_lateral_g"] = float(np.max(np.abs(ch_at(run, "ay_mps2")))) / G
+    return out
+
+
+def _fits(run) -> dict:
+    """The samples and both fits: ``iso`` of steering wheel / ratio, ``road`` of the road wheels."""
     cr = run.scenario.constant_radius
     t = ch_at(run, "time_s")
     steer = 0.5 * (ch_at(run, "fl_steer_rad") + ch_at(run, "fr_steer_rad"))
+    # The overall steering ratio (steering wheel per mean front road wheel, on centre, from the
+    # geometry: within 0.3 % of the K&C rig's, tests/events/test_results_constructed.py).
+    ratio = steering_ratio_estimate(run.vehicle)
+    wheel = ch_at(run, "steering_wheel_rad") / ratio
     # Lateral acceleration of the path: v^2 / R, steadier than the chassis
     # accelerometer and what ISO 4138 uses for a constant-radius test.
     v = ch_at(run, "speed_mps")
     ay = v * v / cr.radius_m
     ramp = t >= 2.5
-    out = understeer_gradient(ay[ramp], steer[ramp], wheelbase(run.vehicle), cr.radius_m, cr.fit_max_g)
-    out["max_lateral_g"] = float(np.max(np.abs(ch_at(run, "ay_mps2")))) / G
-    return out
+    L = wheelbase(run.vehicle)
+    return {"ratio": ratio, "ay_mps2": ay[ramp], "wheel_rad": wheel[ramp], "road_rad": steer[ramp],
+            "iso": understeer_gradient(ay[ramp], wheel[ramp], L, cr.radius_m, cr.fit_max_g),
+            "road": understeer_gradient(ay[ramp], steer[ramp], L, cr.radius_m, cr.fit_max_g)}
 
 
 def plots(run, folder) -> None:
@@ -71,14 +99,28 @@ def plots(run, folder) -> None:
 
     event_plots.standard(run, folder)
     cr = run.scenario.constant_radius
-    v = ch_at(run, "speed_mps")
-    steer = 0.5 * (ch_at(run, "fl_steer_rad") + ch_at(run, "fr_steer_rad"))
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(v * v / cr.radius_m / G, np.degrees(steer), ".", ms=2)
+    fit = _fits(run)
+    ay_g = fit["ay_mps2"] / G
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(ay_g, np.degrees(fit["wheel_rad"]), ".", ms=2, color="C0",
+            label=f"steering wheel / overall ratio {fit['ratio']:.2f}")
+    ax.plot(ay_g, np.degrees(fit["road_rad"]), ".", ms=2, color="C1", label="mean front road wheel")
+    for key, color, name in (("iso", "C0", "ISO 4138"), ("road", "C1", "road wheel")):
+        f = fit[key]
+        if f["understeer_gradient_deg_per_g"] is None:
+            continue
+        lo, hi = f["fit_range_g"]
+        xs = np.array([lo, hi])
+        ax.plot(xs, f["fit_intercept_deg"] + f["understeer_gradient_deg_per_g"] * xs, "-", color=color, lw=1.5,
+                label=f"{name} fit: K = {f['understeer_gradient_deg_per_g']:.3f} deg/g")
+    iso = fit["iso"]
+    if iso["understeer_gradient_deg_per_g"] is not None:
+        ax.axvspan(*iso["fit_range_g"], color="0.85", alpha=0.5, zorder=0, label="fit range")
     ax.axhline(math.degrees(wheelbase(run.vehicle) / cr.radius_m), color="k", lw=0.8, label="Ackermann L/R")
+    ax.set_title(f"constant radius {cr.radius_m:g} m: understeer gradient")
     ax.set_xlabel("lateral acceleration v^2/R [g]")
-    ax.set_ylabel("mean front road-wheel steer [deg]")
-    ax.legend()
+    ax.set_ylabel("steer angle [deg]")
+    ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(folder / "steer_vs_lateral_acceleration.png", dpi=110)

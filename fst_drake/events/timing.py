@@ -71,19 +71,25 @@ def step_response(t: np.ndarray, y: np.ndarray, t_step: float, settle_window_s: 
     return {"rise_time_s": rise, "overshoot_pct": overshoot, "steady_value": y_ss}
 
 
-def understeer_gradient(ay_mps2: np.ndarray, road_steer_rad: np.ndarray, wheelbase_m: float, radius_m: float,
+def understeer_gradient(ay_mps2: np.ndarray, steer_rad: np.ndarray, wheelbase_m: float, radius_m: float,
                         ay_max_g: float = 0.5) -> dict:
     """Understeer gradient (deg/g) from a constant-radius test.
 
-    delta = L / R + K a_y (SAE J266 / ISO 4138 constant radius): the slope of the
-    mean front road-wheel steer against lateral acceleration, fitted in the
-    linear range |a_y| <= ay_max_g.
+    delta = L / R + K a_y (SAE J266 / ISO 4138 constant radius): the slope of a
+    steer angle against lateral acceleration, fitted in the linear range
+    |a_y| <= ay_max_g. By ISO 4138 ``steer_rad`` is the steering-wheel angle over
+    the overall steering ratio (it includes the compliance steer and the column's
+    twist); the mean front road-wheel angle gives the road-wheel figure, which
+    leaves them out. On a constant radius the Ackermann angle L / R is a
+    constant, so subtracting it moves only the intercept: ``fit_intercept_deg``
+    is the steer at a_y = 0 (L / R for a linear car), ``fit_range_g`` the a_y
+    range actually fitted.
     """
     ay_g = np.asarray(ay_mps2, float) / G
-    delta = np.asarray(road_steer_rad, float)
+    delta = np.asarray(steer_rad, float)
     m = np.abs(ay_g) <= ay_max_g
     if np.count_nonzero(m) < 5:
         return {"understeer_gradient_deg_per_g": None}
     K, c = np.polyfit(ay_g[m], np.degrees(delta[m]), 1)
     return {"understeer_gradient_deg_per_g": float(K), "ackermann_steer_deg": float(math.degrees(wheelbase_m / radius_m)),
-            "fit_intercept_deg": float(c)}
+            "fit_intercept_deg": float(c), "fit_range_g": [float(np.min(ay_g[m])), float(np.max(ay_g[m]))]}

@@ -81,3 +81,45 @@ def test_skidpad_results_for_two_circles_at_constant_speed():
     assert res["lateral_g"] == pytest.approx(2.012 * 17.10 / (0.5 * (lap_r + lap_l)) ** 2, rel=1e-3)
     assert res["max_offset_m"] == pytest.approx(0.3, abs=0.01)
     assert res["in_lane"]
+
+
+def test_constant_radius_reports_the_iso_4138_gradient_from_the_steering_wheel():
+    """Issue 13 item 2: ISO 4138 takes the steering-wheel angle over the overall steering ratio
+    (which carries the compliance steer and the column's twist), less L/R; the road wheels'
+    own slope is a different, named figure."""
+    from fst_drake.events import constant_radius
+    from fst_drake.events.scenario import ConstantRadiusDef
+    from fst_drake.plant.geometry import steering_ratio_estimate, wheelbase
+    from fst_drake.vehicle.vehicle import load_vehicle
+
+    vehicle = load_vehicle()
+    cr = ConstantRadiusDef()
+    L, R, ratio = wheelbase(vehicle), cr.radius_m, steering_ratio_estimate(vehicle)
+    K_iso, K_road = 0.31, 0.14  # deg/g
+    t = np.arange(0.0, 45.0, 0.02)
+    v = np.interp(t, [0.0, 2.0, 42.0], [6.0, 6.0, 18.0])
+    ay_g = v * v / R / 9.80665
+    road = L / R + np.radians(K_road) * ay_g
+    ch = {"time_s": t, "speed_mps": v, "ay_mps2": ay_g * 9.80665, "fl_steer_rad": road + 0.003,
+          "fr_steer_rad": road - 0.003, "steering_wheel_rad": ratio * (L / R + np.radians(K_iso) * ay_g)}
+    run = SimpleNamespace(channels=ch, scenario=SimpleNamespace(constant_radius=cr), vehicle=vehicle)
+    res = constant_radius.results(run)
+    assert res["understeer_gradient_deg_per_g"] == pytest.approx(K_iso, abs=1e-6)
+    assert res["road_wheel_understeer_gradient_deg_per_g"] == pytest.approx(K_road, abs=1e-6)
+    assert res["steering_wheel_gradient_deg_per_g"] == pytest.approx(K_iso * ratio, abs=1e-5)
+    assert res["fit_intercept_deg"] == pytest.approx(math.degrees(L / R), abs=1e-6)
+    lo, hi = res["fit_range_g"]
+    assert lo == pytest.approx(ay_g[t >= 2.5].min(), rel=1e-9) and hi <= cr.fit_max_g
+
+
+def test_the_geometric_steering_ratio_is_the_kc_rigs_on_centre_ratio():
+    """The overall steering ratio the ISO gradient divides by: the geometry's estimate against the
+    K&C rig's rigid mechanism (steering wheel per mean front road-wheel angle, on centre)."""
+    from fst_drake.kc.kinematic_tests import KinematicRig
+    from fst_drake.kc.run import rigid_car
+    from fst_drake.plant.geometry import steering_ratio_estimate
+    from fst_drake.vehicle.vehicle import load_vehicle
+
+    vehicle = load_vehicle()
+    rig = KinematicRig(rigid_car(vehicle))
+    assert steering_ratio_estimate(vehicle) == pytest.approx(rig.steering_ratio(0.5), rel=0.005)
