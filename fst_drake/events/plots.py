@@ -20,26 +20,37 @@ def _save(fig, path: Path) -> None:
     plt.close(fig)
 
 
-def speed_and_acceleration(run, folder: Path) -> None:
+def _mark_windows(ax, windows) -> None:
+    """Shade the timed windows ``(t0, t1, label)`` on a time axis."""
+    for i, (t0, t1, label) in enumerate(windows):
+        ax.axvspan(t0, t1, color=f"C{2 + i}", alpha=0.12, label=label)
+
+
+def speed_and_acceleration(run, folder: Path, windows=(), title: str = "") -> None:
+    """Speed and accelerations against time, the event's timed windows shaded."""
     ch = run.channels
     t = ch["time_s"]
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    ax[0].plot(t, ch["speed_mps"] * 3.6)
+    ax[0].plot(t, ch["speed_mps"] * 3.6, label="speed")
     ax[0].set_ylabel("speed [km/h]")
+    ax[0].set_title(f"{title}: speed and acceleration" if title else "speed and acceleration")
     ax[1].plot(t, ch["ax_mps2"] / G, label="longitudinal")
     ax[1].plot(t, ch["ay_mps2"] / G, label="lateral")
     ax[1].set_ylabel("acceleration [g]")
     ax[1].set_xlabel("time [s]")
-    ax[1].legend()
     for a in ax:
+        _mark_windows(a, windows)
         a.grid(True, alpha=0.3)
+    ax[0].legend(fontsize=8)
+    ax[1].legend(fontsize=8)
     _save(fig, folder / "speed_acceleration.png")
 
 
-def gg_diagram(run, folder: Path) -> None:
+def gg_diagram(run, folder: Path, title: str = "") -> None:
     ch = run.channels
     fig, ax = plt.subplots(figsize=(5.5, 5.5))
     ax.plot(ch["ay_mps2"] / G, ch["ax_mps2"] / G, ".", ms=2)
+    ax.set_title(f"{title}: g-g diagram" if title else "g-g diagram")
     ax.set_xlabel("lateral acceleration [g]")
     ax.set_ylabel("longitudinal acceleration [g]")
     ax.axhline(0, color="k", lw=0.5)
@@ -49,22 +60,26 @@ def gg_diagram(run, folder: Path) -> None:
     _save(fig, folder / "gg_diagram.png")
 
 
-def tire_loads(run, folder: Path) -> None:
+def tire_loads(run, folder: Path, windows=(), title: str = "") -> None:
     ch = run.channels
     t = ch["time_s"]
     fig, ax = plt.subplots(figsize=(8, 4))
     for c in CORNERS:
         ax.plot(t, ch[f"{c}_Fz_N"], label=c)
+    _mark_windows(ax, windows)
+    ax.set_title(f"{title}: vertical tire loads" if title else "vertical tire loads")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("vertical tire load [N]")
-    ax.legend(ncol=4)
+    ax.legend(ncol=4, fontsize=8)
     ax.grid(True, alpha=0.3)
     _save(fig, folder / "tire_loads.png")
 
 
-def track(run, folder: Path, lines=(), cones=None, title: str = "") -> None:
-    """The CG's path over the event's layout: ``lines`` are (xs, ys) polylines,
-    ``cones`` an (n, 2) array."""
+def track(run, folder: Path, lines=(), cones=None, title: str = "", timed=None, hit_cones=None,
+          patches=None) -> None:
+    """The vehicle origin's path over the event's layout: ``lines`` are (xs, ys) polylines,
+    ``cones`` an (n, 2) array; ``timed`` (a sample mask) draws the timed part of the path
+    heavier, ``hit_cones`` (m, 2) are circled, ``patches`` (corner -> (n, 2)) the tires' tracks."""
     ch = run.channels
     fig, ax = plt.subplots(figsize=(8, 6))
     for xs, ys in lines:
@@ -72,17 +87,27 @@ def track(run, folder: Path, lines=(), cones=None, title: str = "") -> None:
     if cones is not None and len(cones):
         cones = np.asarray(cones)
         ax.plot(cones[:, 0], cones[:, 1], "^", color="orange", ms=4, label="cones")
-    ax.plot(ch["x_m"], ch["y_m"], color="C3", lw=1.5, label="CG path")
+    if patches:
+        for i, (c, p) in enumerate(patches.items()):
+            ax.plot(p[:, 0], p[:, 1], color="0.3", lw=0.5, alpha=0.6, label="contact patches" if i == 0 else None)
+    x, y = np.asarray(ch["x_m"]), np.asarray(ch["y_m"])
+    ax.plot(x, y, color="C3", lw=1.0, label="vehicle origin path")
+    if timed is not None and np.any(timed):
+        ax.plot(np.where(timed, x, np.nan), np.where(timed, y, np.nan), color="C2", lw=2.0, label="timed laps")
+    if hit_cones is not None and len(hit_cones):
+        hc = np.asarray(hit_cones)
+        ax.plot(hc[:, 0], hc[:, 1], "o", mfc="none", mec="red", ms=10, mew=1.5, label=f"cones hit ({len(hc)})")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title)
-    ax.legend()
+    ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
     _save(fig, folder / "track.png")
 
 
-def standard(run, folder: Path) -> None:
-    speed_and_acceleration(run, folder)
-    gg_diagram(run, folder)
-    tire_loads(run, folder)
+def standard(run, folder: Path, windows=(), title: str = "") -> None:
+    """The plots every dynamic event writes; ``windows`` (t0, t1, label) are the timed parts."""
+    speed_and_acceleration(run, folder, windows, title)
+    gg_diagram(run, folder, title)
+    tire_loads(run, folder, windows, title)

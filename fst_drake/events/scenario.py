@@ -11,7 +11,7 @@ from typing import Optional
 from fst_drake.driver.config import DriverDef
 from fst_drake.driver.config import validate as validate_driver
 from fst_drake.errors import InputError
-from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, number, optional, positive, read_yaml
+from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, nonnegative, number, optional, positive, read_yaml
 
 EVENTS = ("static", "acceleration", "braking", "skidpad", "constant_radius", "step_steer")
 
@@ -86,6 +86,15 @@ class SkidpadDef:
     # fraction of the lap, to make the crossover to the left circle in the lane.
     crossover_slowdown: float = positive(0.08, optional=True)
     crossover_fraction: float = positive(0.2, optional=True)
+    # The cones (FSAE D.6: 16 around each inner circle, 13 around each outer one), standing
+    # just off the lane as the viewer draws them (fst_drake/viewer/layout.py); their bases
+    # about 0.23 m across (the usual small traffic cone, an estimate). Each cone down or out
+    # adds cone_penalty_s to the time (the FSAE skid pad penalty, 0.125 s).
+    inner_cones: int = optional(16)
+    outer_cones: int = optional(13)
+    cone_offset_m: float = nonnegative(0.25, unit="m", optional=True)
+    cone_base_radius_m: float = positive(0.115, unit="m", optional=True)
+    cone_penalty_s: float = nonnegative(0.125, unit="s", optional=True)
 
 
 @dc.dataclass

@@ -23,8 +23,9 @@ from fst_drake.driver.path import Path as DriverPath
 from fst_drake.driver.system import DriverSystem
 from fst_drake.events import plots as event_plots
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
+from fst_drake.events.footprint import cones_hit, contact_patches, outline
 from fst_drake.events.initial import start_settled
-from fst_drake.events.timing import segment_crossings, skidpad_lateral_g
+from fst_drake.events.timing import G, segment_crossings, skidpad_lateral_g
 
 
 def centre_radius(sp) -> float:
@@ -204,53 +205,103 @@ def _offset(x, y, R) -> np.ndarray:
     return np.minimum(d_right, d_left)
 
 
+def timed_mask(t: np.ndarray, crossings: list[float]) -> np.ndarray:
+    """The samples of the two timed laps: crossings 1-2 (right) and 3-4 (left)."""
+    return ((t >= crossings[1]) & (t <= crossings[2])) | ((t >= crossings[3]) & (t <= crossings[4]))
+
+
 def results(run) -> dict:
+    """Lap times, the rule book's and the measured lateral acceleration, the lane judged from
+    the tires' contact patches, cones hit by the car's outline and the penalised time.
+
+    - ``timed_speed_mps``: the mean speed on the two timed laps only;
+    - ``rule_book_lateral_g``: k D / t^2 of the mean lap (FS rules' formula);
+    - ``measured_lateral_g``: the mean of the chassis's lateral acceleration on the timed laps;
+    - ``max_offset_m``: the vehicle origin's (front axle on the ground) furthest distance from
+      the lane's centre line on the pad; ``max_patch_offset_m`` the furthest contact patch's;
+    - ``in_lane``: every contact patch inside the lane's edges all the way round the pad;
+    - ``cones_hit``: cones whose base the car's outline touched (each once, whole run);
+      ``penalised_mean_lap_s`` adds ``cone_penalty_s`` per cone to the mean lap.
+    """
     sp = run.scenario.skidpad
     R = centre_radius(sp)
     t = ch_at(run, "time_s")
     x = ch_at(run, "x_m")
     y = ch_at(run, "y_m")
+    yaw = ch_at(run, "yaw_rad")
     w = lane_half_width(sp)
     crossings = segment_crossings(t, x, y, (0.0, -w), (0.0, w))
     out: dict = {"line_crossings_s": crossings}
+    _, cones = layout(sp)
+    hit = cones_hit(outline(run.vehicle), x, y, yaw, cones, sp.cone_base_radius_m)
+    out["cones_hit"] = int(len(hit))
+    out["cones_hit_xy_m"] = [[float(c[0]), float(c[1])] for c in cones[hit]]
     if len(crossings) >= 5:
         right = crossings[2] - crossings[1]
         left = crossings[4] - crossings[3]
         mean = 0.5 * (right + left)
         on_pad = (t >= crossings[0]) & (t <= crossings[4])
+        timed = timed_mask(t, crossings)
         offset = float(np.max(_offset(x[on_pad], y[on_pad], R)))
+        patches = contact_patches(run.vehicle, x[on_pad], y[on_pad], yaw[on_pad])
+        patch_offset = float(max(np.max(_offset(p[:, 0], p[:, 1], R)) for p in patches.values()))
         out.update({
             "right_lap_s": right,
             "left_lap_s": left,
             "mean_lap_s": mean,
-            "lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
+            "penalised_mean_lap_s": mean + sp.cone_penalty_s * len(hit),
+            "rule_book_lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
+            "measured_lateral_g": float(np.mean(np.abs(ch_at(run, "ay_mps2")[timed]))) / G,
             "max_offset_m": offset,
-            "in_lane": offset <= w,
-            "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[(t >= crossings[1]) & (t <= crossings[4])])),
+            "max_patch_offset_m": patch_offset,
+            "in_lane": patch_offset <= w,
+            "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[timed])),
         })
     else:
-        out.update({"right_lap_s": None, "left_lap_s": None, "mean_lap_s": None, "lateral_g": None,
-                    "max_offset_m": None, "in_lane": False})
+        out.update({"right_lap_s": None, "left_lap_s": None, "mean_lap_s": None, "penalised_mean_lap_s": None,
+                    "rule_book_lateral_g": None, "measured_lateral_g": None, "max_offset_m": None,
+                    "max_patch_offset_m": None, "in_lane": False})
     return out
 
 
 def layout(sp):
-    """Circles (as polylines) and cones of the figure of eight."""
+    """Circles (as polylines) and cones of the figure of eight.
+
+    The cones as the viewer places them (``fst_drake/viewer/layout.py``): half a step off the
+    axes, ``cone_offset_m`` inside the inner circles and outside the outer ones, no outer cone in
+    the entry/exit lane or inside the other pair of circles (where the figure of eight crosses).
+    """
     R = centre_radius(sp)
+    w = lane_half_width(sp)
+    r_in, r_out = sp.inner_diameter_m / 2, sp.outer_diameter_m / 2
     th = np.linspace(0, 2 * np.pi, 181)
     lines = []
     cones = []
     for cy in (R, -R):
-        for dia in (sp.inner_diameter_m, sp.outer_diameter_m):
-            r = dia / 2
+        for r in (r_in, r_out):
             lines.append((r * np.cos(th), cy + r * np.sin(th)))
-        for r, n in ((sp.inner_diameter_m / 2, 16), (sp.outer_diameter_m / 2, 13)):
-            a = np.linspace(0, 2 * np.pi, n, endpoint=False)
-            cones.append(np.column_stack([r * np.cos(a), cy + r * np.sin(a)]))
+        for r, n, outer in ((r_in - sp.cone_offset_m, sp.inner_cones, False),
+                            (r_out + sp.cone_offset_m, sp.outer_cones, True)):
+            a = (np.arange(n) + 0.5) * (2.0 * np.pi / n)
+            ring = np.column_stack([r * np.cos(a), cy + r * np.sin(a)])
+            if outer:
+                keep = (np.abs(ring[:, 1]) >= w + 0.5) & (np.hypot(ring[:, 0], ring[:, 1] + cy) >= r_out)
+                ring = ring[keep]
+            cones.append(ring)
     return lines, np.vstack(cones)
 
 
 def plots(run, folder) -> None:
-    event_plots.standard(run, folder)
     lines, cones = layout(run.scenario.skidpad)
-    event_plots.track(run, folder, lines, cones, title="skid pad")
+    res = run.results if getattr(run, "results", None) else results(run)
+    cr = res.get("line_crossings_s") or []
+    windows = [(cr[1], cr[2], "timed right lap"), (cr[3], cr[4], "timed left lap")] if len(cr) >= 5 else []
+    event_plots.standard(run, folder, windows=windows, title="skid pad")
+    hit = np.array(res.get("cones_hit_xy_m") or np.zeros((0, 2)), float).reshape(-1, 2)
+    t = ch_at(run, "time_s")
+    timed = timed_mask(t, cr) if len(cr) >= 5 else None
+    patches = contact_patches(run.vehicle, ch_at(run, "x_m"), ch_at(run, "y_m"), ch_at(run, "yaw_rad"))
+    note = (f"mean lap {res['mean_lap_s']:.3f} s, {res['cones_hit']} cones hit: {res['penalised_mean_lap_s']:.3f} s"
+            if res.get("mean_lap_s") is not None else "no complete timed laps")
+    event_plots.track(run, folder, lines, cones, title=f"skid pad: {note}", timed=timed, hit_cones=hit,
+                      patches=patches)

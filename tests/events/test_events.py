@@ -51,13 +51,20 @@ def test_acceleration_is_plausible(acceleration):
     assert r["max_lateral_offset_m"] < 0.5
 
 
-def test_skidpad_is_plausible_and_in_the_lane(skidpad):
+def test_skidpad_is_plausible_and_judged_by_its_tires(skidpad):
     r = skidpad.results
     assert skidpad.status == "ok", skidpad.reason
     assert 4.6 <= r["mean_lap_s"] <= 5.8
-    assert r["in_lane"] and r["max_offset_m"] <= 1.5
-    # The rule-book lateral acceleration from the lap time, and the speed it implies.
-    assert r["lateral_g"] == pytest.approx(2.012 * 17.10 / r["mean_lap_s"] ** 2, rel=1e-9)
+    assert r["max_offset_m"] <= 1.5
+    # The lane is judged from the contact patches, which run wider than the vehicle origin;
+    # each cone the outline touches costs 0.125 s.
+    assert r["max_patch_offset_m"] > r["max_offset_m"]
+    assert r["in_lane"] == (r["max_patch_offset_m"] <= 1.5)
+    assert r["penalised_mean_lap_s"] == pytest.approx(r["mean_lap_s"] + 0.125 * r["cones_hit"], abs=1e-12)
+    # The rule-book lateral acceleration from the lap time, and the speed it implies; the
+    # measured one near v^2 / R of the timed speed on the lane's centre line.
+    assert r["rule_book_lateral_g"] == pytest.approx(2.012 * 17.10 / r["mean_lap_s"] ** 2, rel=1e-9)
+    assert r["measured_lateral_g"] == pytest.approx(r["timed_speed_mps"] ** 2 / 9.125 / 9.80665, rel=0.1)
     # The lap is a circle of 9.125 m: the mean speed over the timed laps gives the lap time.
     assert r["mean_lap_s"] == pytest.approx(2 * 3.14159265 * 9.125 / r["timed_speed_mps"], rel=0.05)
 

@@ -53,34 +53,117 @@ def test_acceleration_results_for_a_constant_acceleration():
     assert res["peak_ax_g"] == pytest.approx(a / 9.80665, rel=1e-6)
 
 
-def test_skidpad_results_for_two_circles_at_constant_speed():
-    sp = SkidpadDef()
+def _figure_of_eight(sp, lap_r, lap_l, wide_r=0.3, wide_l=0.0, untimed_speed_scale=1.0, dt=0.002):
+    """A constructed skid pad: entry, two right laps (clockwise about (0, -R)), two left laps,
+    exit; the radius swells outwards by ``wide_*`` sin^2(theta / 2) on each circle; the heading is the path's
+    tangent; the lateral acceleration v^2 / r of a circle; the untimed laps' logged speed scaled."""
     R = skidpad.centre_radius(sp)
-    lap_r, lap_l = 5.0, 5.4
     t_entry = 1.0
-    t = np.arange(0.0, t_entry + 2 * lap_r + 2 * lap_l + 1.0, 0.002)
-    x = np.empty_like(t)
-    y = np.empty_like(t)
+    t = np.arange(0.0, t_entry + 2 * lap_r + 2 * lap_l + 1.0, dt)
+    x, y = np.empty_like(t), np.empty_like(t)
     for i, ti in enumerate(t):
         if ti < t_entry:  # entry straight, 10 m/s
             x[i], y[i] = -10.0 * (t_entry - ti), 0.0
-        elif ti < t_entry + 2 * lap_r:  # right circle, clockwise, centre (0, -R), slightly wide
+        elif ti < t_entry + 2 * lap_r:  # right circle, clockwise, centre (0, -R)
             th = 2 * math.pi * (ti - t_entry) / lap_r
-            rr = R + 0.3 * math.sin(th)
+            rr = R + wide_r * math.sin(th / 2) ** 2
             x[i], y[i] = rr * math.sin(th), -R + rr * math.cos(th)
         elif ti < t_entry + 2 * lap_r + 2 * lap_l:  # left circle, counter-clockwise, centre (0, R)
             th = 2 * math.pi * (ti - t_entry - 2 * lap_r) / lap_l
-            x[i], y[i] = R * math.sin(th), R - R * math.cos(th)
+            rr = R + wide_l * math.sin(th / 2) ** 2
+            x[i], y[i] = rr * math.sin(th), R - rr * math.cos(th)
         else:
             x[i], y[i] = 10.0 * (ti - t_entry - 2 * lap_r - 2 * lap_l), 0.0
-    ch = {"time_s": t, "x_m": x, "y_m": y, "speed_mps": np.full_like(t, 11.0)}
-    res = skidpad.results(_run(ch, skidpad=sp))
+    yaw = np.unwrap(np.arctan2(np.gradient(y, t), np.gradient(x, t)))
+    v_r, v_l = 2 * math.pi * R / lap_r, 2 * math.pi * R / lap_l
+    right = (t >= t_entry) & (t < t_entry + 2 * lap_r)
+    left = (t >= t_entry + 2 * lap_r) & (t < t_entry + 2 * lap_r + 2 * lap_l)
+    v = np.where(right, v_r, np.where(left, v_l, 10.0))
+    untimed = ((t >= t_entry) & (t < t_entry + lap_r)) | ((t >= t_entry + 2 * lap_r) & (t < t_entry + 2 * lap_r + lap_l))
+    speed = np.where(untimed, untimed_speed_scale * v, v)
+    ay = np.where(right, -v * v / R, np.where(left, v * v / R, 0.0))
+    return {"time_s": t, "x_m": x, "y_m": y, "yaw_rad": yaw, "speed_mps": speed, "ay_mps2": ay}
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    from fst_drake.vehicle.vehicle import load_vehicle
+
+    return load_vehicle()
+
+
+def test_skidpad_results_for_two_circles_at_constant_speed(vehicle):
+    """Laps, the rule book's and the measured lateral g, the timed laps' speed only (issue 13
+    item 3: the untimed laps here are logged 20 % faster and must not count)."""
+    sp = SkidpadDef()
+    R = skidpad.centre_radius(sp)
+    lap_r, lap_l = 5.0, 5.4
+    ch = _figure_of_eight(sp, lap_r, lap_l, wide_r=0.3, untimed_speed_scale=1.2)
+    res = skidpad.results(SimpleNamespace(channels=ch, scenario=SimpleNamespace(skidpad=sp), vehicle=vehicle))
+    mean = 0.5 * (lap_r + lap_l)
     assert res["right_lap_s"] == pytest.approx(lap_r, abs=0.01)
     assert res["left_lap_s"] == pytest.approx(lap_l, abs=0.01)
-    assert res["mean_lap_s"] == pytest.approx(0.5 * (lap_r + lap_l), abs=0.01)
-    assert res["lateral_g"] == pytest.approx(2.012 * 17.10 / (0.5 * (lap_r + lap_l)) ** 2, rel=1e-3)
+    assert res["mean_lap_s"] == pytest.approx(mean, abs=0.01)
+    assert res["rule_book_lateral_g"] == pytest.approx(2.012 * 17.10 / mean ** 2, rel=1e-3)
+    v_r, v_l = 2 * math.pi * R / lap_r, 2 * math.pi * R / lap_l
+    assert res["measured_lateral_g"] == pytest.approx(0.5 * (v_r**2 + v_l**2) / R / 9.80665, rel=0.01)
+    # Mean over the timed samples: the two laps weighted by their durations.
+    assert res["timed_speed_mps"] == pytest.approx((v_r * lap_r + v_l * lap_l) / (lap_r + lap_l), rel=0.002)
     assert res["max_offset_m"] == pytest.approx(0.3, abs=0.01)
+    # The outer rear tire: half a track outside the rear axle's centre, which runs a wheelbase
+    # behind the vehicle origin (on the front axle) along the tangent: still in the lane.
+    half_track = abs(vehicle.rear.hardpoints.wheel_center[1])
+    L = vehicle.front.hardpoints.wheel_center[0] - vehicle.rear.hardpoints.wheel_center[0]
+    assert res["max_patch_offset_m"] == pytest.approx(math.hypot(R + 0.3 + half_track, L) - R, abs=0.03)
     assert res["in_lane"]
+    assert res["cones_hit"] == 0
+    assert res["penalised_mean_lap_s"] == pytest.approx(res["mean_lap_s"], abs=1e-12)
+
+
+def test_skidpad_lane_is_judged_from_the_contact_patches_and_cones_cost_time(vehicle):
+    """Issue 13 item 3: the vehicle origin 1.0 m wide stays in the 1.5 m half lane, its outer
+    tires do not, and the car's outline knocks the outer cones it passes."""
+    sp = SkidpadDef()
+    ch = _figure_of_eight(sp, 5.0, 5.0, wide_r=1.0)
+    res = skidpad.results(SimpleNamespace(channels=ch, scenario=SimpleNamespace(skidpad=sp), vehicle=vehicle))
+    assert res["max_offset_m"] == pytest.approx(1.0, abs=0.01) and res["max_offset_m"] < 1.5
+    assert res["max_patch_offset_m"] > 1.5
+    assert not res["in_lane"]
+    assert res["cones_hit"] > 0
+    assert res["penalised_mean_lap_s"] == pytest.approx(res["mean_lap_s"] + 0.125 * res["cones_hit"], abs=1e-12)
+    # Every cone counted is an outer cone of the right circle within reach of the outline.
+    R = skidpad.centre_radius(sp)
+    for cx, cy in res["cones_hit_xy_m"]:
+        assert math.hypot(cx, cy + R) == pytest.approx(sp.outer_diameter_m / 2 + sp.cone_offset_m, abs=1e-9)
+
+
+def test_cones_hit_by_the_outline_against_cones_placed_by_hand(vehicle):
+    """A car driving along +x at y = 0 past cones just inside and just outside reach."""
+    from fst_drake.events.footprint import cones_hit, outline
+
+    box = outline(vehicle)
+    r = 0.115
+    t = np.linspace(0.0, 1.0, 501)
+    x, y, yaw = -5.0 + 10.0 * t, np.zeros_like(t), np.zeros_like(t)
+    reach = box.half_width + r
+    cones = np.array([[0.0, reach - 0.01], [0.0, -(reach - 0.01)], [0.0, reach + 0.01],
+                      [-5.0 + box.x_min - r - 0.01, 0.0], [5.0 + box.x_max + r - 0.01, 0.0]])
+    assert list(cones_hit(box, x, y, yaw, cones, r)) == [0, 1, 4]
+    # The outline spans the tires: wheelbase plus a tire diameter, track plus a tire width.
+    L = vehicle.front.hardpoints.wheel_center[0] - vehicle.rear.hardpoints.wheel_center[0]
+    assert box.x_max - box.x_min == pytest.approx(L + 2 * 0.260, abs=1e-9)
+    assert box.half_width == pytest.approx(abs(vehicle.rear.hardpoints.wheel_center[1]) + 0.178 / 2, abs=0.05)
+
+
+def test_skidpad_cones_are_the_ones_the_viewer_draws():
+    from fst_drake.viewer.layout import SkidpadGeometry, skidpad_layout
+
+    sp = SkidpadDef()
+    _, cones = skidpad.layout(sp)
+    drawn = np.array([[c.x, c.y] for c in skidpad_layout(SkidpadGeometry()).cones if not c.name.startswith("timing")])
+    assert len(cones) == len(drawn)
+    for c in cones:
+        assert np.min(np.hypot(*(drawn - c).T)) < 1e-9
 
 
 def test_constant_radius_reports_the_iso_4138_gradient_from_the_steering_wheel():
