@@ -105,13 +105,13 @@ def plots(run, folder) -> None:
     ax.plot(ay_g, np.degrees(fit["wheel_rad"]), ".", ms=2, color="C0",
             label=f"steering wheel / overall ratio {fit['ratio']:.2f}")
     ax.plot(ay_g, np.degrees(fit["road_rad"]), ".", ms=2, color="C1", label="mean front road wheel")
-    for key, color, name in (("iso", "C0", "ISO 4138"), ("road", "C1", "road wheel")):
+    for key, color, name in (("iso", "navy", "ISO 4138"), ("road", "darkred", "road wheel")):
         f = fit[key]
         if f["understeer_gradient_deg_per_g"] is None:
             continue
         lo, hi = f["fit_range_g"]
         xs = np.array([lo, hi])
-        ax.plot(xs, f["fit_intercept_deg"] + f["understeer_gradient_deg_per_g"] * xs, "-", color=color, lw=1.5,
+        ax.plot(xs, f["fit_intercept_deg"] + f["understeer_gradient_deg_per_g"] * xs, "--", color=color, lw=2.0, zorder=3,
                 label=f"{name} fit: K = {f['understeer_gradient_deg_per_g']:.3f} deg/g")
     iso = fit["iso"]
     if iso["understeer_gradient_deg_per_g"] is not None:
