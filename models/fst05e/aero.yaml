@@ -19,7 +19,7 @@ cla_m2: 2.1
 # Vehicle coordinates (x forward from the front axle, z up from the road).
 # Engineering estimate: x = -0.85 m puts 46 % of the downforce on the front axle
 # with this car's 1.575 m wheelbase (suspension_*.yaml wheel centres), close to
-# its ~44 % static front weight so the balance hardly shifts with speed. z = 0.35 m: centre of pressure between the floor and the rear wing.
+# its 47.0 % static front weight so the balance hardly shifts with speed. z = 0.35 m: centre of pressure between the floor and the rear wing.
 reference_point: [-0.85, 0.0, 0.35]
 
 # Ride-height and pitch sensitivities: none known, so zero (constant coefficients).

@@ -16,10 +16,10 @@
 pedal_ratio: 3.03
 # Front share of the balance-bar force. Engineering choice inside PoliTo's
 # 45-65 % range: with the bores and calipers below it puts 70.7 % of the brake
-# torque on the front axle, the ideal split at about 1.6 g for this car (~44 %
-# static front weight, CG height / wheelbase ~0.16 from chassis.yaml and the
-# suspension files: 0.44 + 0.16 x 1.6 = 0.70), so the rear does not lock first
-# below that. Re-tune with the car's measured mass data.
+# torque on the front axle, the ideal split at about 1.45 g for this car (47.0 %
+# static front weight, whole-car CG height / wheelbase 0.165, from chassis.yaml
+# and the suspension files' masses: 0.470 + 0.165 x 1.45 = 0.71), so the rear
+# does not lock first below that. Re-tune with the car's measured mass data.
 balance_front: 0.60
 
 front:

@@ -76,7 +76,7 @@ links:
 coilover:
   spring:
     # 61 N/mm (350 lb/in, a stock FS spring). The K&C rig measures an
-    # installation ratio of 0.74 and a wheel rate of 34.7 N/mm: with the tire
+    # installation ratio of 0.734 and a wheel rate of 34.7 N/mm: with the tire
     # (110 N/mm) in series a ride rate of 26.4 N/mm, a front ride frequency of
     # 3.3 Hz for the 61 kg sprung corner -- usual for a winged FS car (estimate).
     rate: 61000.0

@@ -69,7 +69,7 @@ links:
 coilover:
   spring:
     # 70 N/mm (400 lb/in) for the heavier 70 kg rear sprung corner. The K&C rig
-    # measures an installation ratio of 0.71 and a wheel rate of 37.0 N/mm: a
+    # measures an installation ratio of 0.709 and a wheel rate of 37.0 N/mm: a
     # ride rate of 27.7 N/mm with the tire, a rear ride frequency of 3.2 Hz,
     # close to the front's (engineering estimate).
     rate: 70000.0
