@@ -57,6 +57,17 @@ MF_COEFFICIENTS = (
 
 _SPECIAL_DEFAULTS = {"Q_RE0": 1.0, "PKY4": 2.0, "LMUV": 0.0}
 
+# What every Magic Formula fit (5.2, 6.1, 6.2) must give: the sections of the
+# forces and the aligning moment, and in the force sections the shape, peak and
+# stiffness factors, without which the formula has no force (D = 0: a tire with
+# no grip) or divides by zero (B = K / (C D)). A default of zero for them would
+# be a silent nonsense tire, so the file is refused instead.
+REQUIRED = {
+    "LONGITUDINAL_COEFFICIENTS": ("PCX1", "PDX1", "PKX1"),
+    "LATERAL_COEFFICIENTS": ("PCY1", "PDY1", "PKY1"),
+    "ALIGNING_COEFFICIENTS": (),
+}
+
 # Input ranges: absent means "no limit".
 _RANGES = ("FZMIN", "FZMAX", "KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX", "PRESMIN", "PRESMAX")
 
@@ -75,6 +86,7 @@ class MFCoefficients:
         if not (friction_scale > 0.0 and math.isfinite(friction_scale)):
             raise InputError(tir.path, "friction_scale", f"expected a positive number, got {friction_scale!r}")
         coeffs = tir.coefficients()
+        _check_required(tir)
         self.source = tir.path
         self.FITTYP = tir.fittyp
         self.is_mf52 = self.FITTYP in (6, 21)
@@ -183,3 +195,18 @@ class MFCoefficients:
             if lo is not None or hi is not None:
                 out[label] = (lo if lo is not None else -math.inf, hi if hi is not None else math.inf)
         return out
+
+
+def _check_required(tir: TirFile) -> None:
+    """Refuse a file without a section or a core coefficient the formula needs (:data:`REQUIRED`)."""
+    fit = f"FITTYP {tir.fittyp}"
+    for section, keys in REQUIRED.items():
+        if section not in tir.sections:
+            raise InputError(tir.path, f"[{section}]", f"expected the section ({fit} needs it), got none")
+        for key in keys:
+            value = tir.number(section, key)
+            if value is None:
+                raise InputError(tir.path, f"[{section}] {key}", f"expected a non-zero coefficient ({fit} needs it), "
+                                                                 "got none")
+            if value == 0.0 or not math.isfinite(value):
+                raise InputError(tir.path, tir._where(section, key), f"{key}: expected a non-zero coefficient, got {value}")

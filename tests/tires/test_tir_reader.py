@@ -28,6 +28,14 @@ FNOMIN = 750
 MASS = 9.3
 [LATERAL_COEFFICIENTS]
 PCY1 = 1.3
+PDY1 = 1.4
+PKY1 = -40
+[LONGITUDINAL_COEFFICIENTS]
+PCX1 = 1.6
+PDX1 = 1.5
+PKX1 = 30
+[ALIGNING_COEFFICIENTS]
+QBZ1 = 9
 """
 
 
@@ -47,10 +55,10 @@ def test_keys_are_per_section_mass_unit_and_number(tmp_path):
 
 def test_comments_trailing_dollar_and_bang_lines(tmp_path):
     text = MINIMAL.replace("PCY1 = 1.3", "$ a comment line\n! another one\nPCY1 = 1.3   $ shape factor, with = and ' inside\n"
-                                          "PDY1 = 2.5 ! trailing bang comment")
+                                          "PEY1 = 2.5 ! trailing bang comment")
     tir = read_tir(write(tmp_path, text))
     assert tir.number("LATERAL_COEFFICIENTS", "PCY1") == 1.3
-    assert tir.number("LATERAL_COEFFICIENTS", "PDY1") == 2.5
+    assert tir.number("LATERAL_COEFFICIENTS", "PEY1") == 2.5
 
 
 def test_dollar_inside_quotes_is_not_a_comment(tmp_path):
@@ -81,18 +89,18 @@ def test_crlf_line_endings(tmp_path):
 
 
 def test_empty_values_count_as_absent_and_take_defaults(tmp_path):
-    text = MINIMAL.replace("PCY1 = 1.3", "PCY1 = 1.3\nPDY1 =\nPEY1 = $ nothing here\nLMUY =")
+    text = MINIMAL.replace("PCY1 = 1.3", "PCY1 = 1.3\nPDY2 =\nPEY1 = $ nothing here\nLMUY =")
     tir = read_tir(write(tmp_path, text))
-    assert not tir.has("LATERAL_COEFFICIENTS", "PDY1")
+    assert not tir.has("LATERAL_COEFFICIENTS", "PDY2")
     c = MFCoefficients(tir)
-    assert c.PDY1 == 0.0 and c.PEY1 == 0.0  # model coefficients default to zero
+    assert c.PDY2 == 0.0 and c.PEY1 == 0.0  # model coefficients default to zero
     assert c.LMUY == 1.0  # scaling factors default to one
     assert c.LMUV == 0.0  # except the slip-speed friction decay
 
 
 def test_missing_coefficients_take_the_standard_defaults(tmp_path):
     c = MFCoefficients(read_tir(write(tmp_path, MINIMAL)))
-    assert c.PKX1 == 0.0 and c.QSX1 == 0.0 and c.RBY1 == 0.0
+    assert c.PKX2 == 0.0 and c.QSX1 == 0.0 and c.RBY1 == 0.0
     assert all(getattr(c, name) == 1.0 for name in ("LFZO", "LCX", "LMUX", "LKY", "LTR", "LMX", "LMY", "LKYC"))
     assert c.Q_RE0 == 1.0 and c.PKY4 == 2.0
     assert c.VXLOW == 1.0
@@ -162,3 +170,23 @@ def test_unreadable_file(tmp_path):
 def test_parse_from_text_names_the_source():
     with pytest.raises(InputError, match=r"^inline: line 2: "):
         parse_tir("[MODEL]\nFITTYP = x y\n", "inline")
+
+
+@pytest.mark.parametrize("cut, named", [
+    ("[LATERAL_COEFFICIENTS]\nPCY1 = 1.3\nPDY1 = 1.4\nPKY1 = -40\n", "[LATERAL_COEFFICIENTS]"),
+    ("[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.5\nPKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS]"),
+    ("[ALIGNING_COEFFICIENTS]\nQBZ1 = 9\n", "[ALIGNING_COEFFICIENTS]"),
+    ("PDY1 = 1.4\n", "[LATERAL_COEFFICIENTS] PDY1"),
+    ("PKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS] PKX1"),
+])
+def test_a_file_without_a_section_or_core_coefficient_is_refused_naming_it(tmp_path, cut, named):
+    """Issue 13 item 6: no silent mu_y = 0 tire, no ZeroDivisionError later."""
+    path = write(tmp_path, MINIMAL.replace(cut, ""))
+    with pytest.raises(InputError) as e:
+        MFCoefficients(read_tir(path))
+    assert str(path) in e.value.line() and named in e.value.line()
+
+
+def test_a_zero_peak_factor_is_refused(tmp_path):
+    with pytest.raises(InputError, match="PDY1: expected a non-zero coefficient, got 0"):
+        MFCoefficients(read_tir(write(tmp_path, MINIMAL.replace("PDY1 = 1.4", "PDY1 = 0"))))

@@ -123,3 +123,30 @@ def test_plot_writes_the_pngs(tmp_path, capsys):
                            ("fy_alpha", "fx_kappa", "mz_alpha", "fy_fx_combined", "cornering_stiffness"))
     assert all((out / n).stat().st_size > 10_000 for n in names)
     assert capsys.readouterr().out.count(".png") == 5
+
+
+def _without_section(text: str, section: str) -> str:
+    """The .tir text with ``[section]`` and its lines removed."""
+    out, skip = [], False
+    for line in text.splitlines(keepends=True):
+        if line.strip().startswith("["):
+            skip = line.strip().upper() == f"[{section}]"
+        if not skip:
+            out.append(line)
+    return "".join(out)
+
+
+@pytest.mark.parametrize("action", ["info", "eval"])
+def test_a_file_without_lateral_coefficients_is_one_line_exit_2(tmp_path, capsys, action):
+    """Issue 13 item 6: not mu_y = 0 and exit 0, but the file and the section named."""
+    bad = tmp_path / "no_lateral.tir"
+    bad.write_text(_without_section(FST_TIRE.read_text(), "LATERAL_COEFFICIENTS"))
+    points = tmp_path / "points.csv"
+    points.write_text(POINTS)
+    argv = ["tire", action, str(bad)] + (["--input", str(points), "--output", str(tmp_path / "o.csv")]
+                                         if action == "eval" else [])
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert str(bad) in err and "[LATERAL_COEFFICIENTS]" in err
+    assert not (tmp_path / "o.csv").exists()
