@@ -26,9 +26,11 @@ from fst_drake.errors import InputError
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
+from fst_drake.events.footprint import cones_hit, contact_patches, outline
 from fst_drake.events.initial import start_settled
+from fst_drake.constants import G
 from fst_drake.events.timing import segment_crossings, skidpad_lateral_g
-from fst_drake.vehicle.yaml_io import positive
+from fst_drake.vehicle.yaml_io import nonnegative, optional, positive
 
 
 @dc.dataclass
@@ -55,9 +57,15 @@ class SkidpadDef:
     # fraction of the lap, to make the crossover to the left circle in the lane.
     crossover_slowdown: float = positive(0.08, optional=True)
     crossover_fraction: float = positive(0.2, optional=True)
-    # Cones drawn per circle (FSAE D.6): inside each inner circle, outside each outer one.
-    inner_cones: int = dc.field(default=16, metadata={"optional": True})
-    outer_cones: int = dc.field(default=13, metadata={"optional": True})
+    # The cones (FSAE D.6: 16 around each inner circle, 13 around each outer one), standing
+    # cone_offset_m off the lane; their bases about 0.23 m across (the usual small traffic
+    # cone, an estimate). Each cone down or out adds cone_penalty_s to the time (the FSAE
+    # skid pad penalty, 0.125 s).
+    inner_cones: int = optional(16)
+    outer_cones: int = optional(13)
+    cone_offset_m: float = nonnegative(0.25, unit="m", optional=True)
+    cone_base_radius_m: float = positive(0.115, unit="m", optional=True)
+    cone_penalty_s: float = nonnegative(0.125, unit="s", optional=True)
 
 
 def check_settings(sp: SkidpadDef, file: str) -> None:
@@ -265,33 +273,62 @@ def _offset(x, y, R) -> np.ndarray:
     return np.minimum(d_right, d_left)
 
 
+def timed_mask(t: np.ndarray, crossings: list[float]) -> np.ndarray:
+    """The samples of the two timed laps: crossings 1-2 (right) and 3-4 (left)."""
+    return ((t >= crossings[1]) & (t <= crossings[2])) | ((t >= crossings[3]) & (t <= crossings[4]))
+
+
 def results(run) -> dict:
+    """Lap times, the rule book's and the measured lateral acceleration, the lane judged from
+    the tires' contact patches, cones hit by the car's outline and the penalised time.
+
+    - ``timed_speed_mps``: the mean speed on the two timed laps only;
+    - ``rule_book_lateral_g``: k D / t^2 of the mean lap (FS rules' formula);
+    - ``measured_lateral_g``: the mean of the chassis's lateral acceleration on the timed laps;
+    - ``max_offset_m``: the vehicle origin's (front axle on the ground) furthest distance from
+      the lane's centre line on the pad; ``max_patch_offset_m`` the furthest contact patch's;
+    - ``in_lane``: every contact patch inside the lane's edges all the way round the pad;
+    - ``cones_hit``: cones whose base the car's outline touched (each once, whole run);
+      ``penalised_mean_lap_s`` adds ``cone_penalty_s`` per cone to the mean lap.
+    """
     sp = run.scenario.skidpad
     R = centre_radius(sp)
     t = ch_at(run, "time_s")
     x = ch_at(run, "x_m")
     y = ch_at(run, "y_m")
+    yaw = ch_at(run, "yaw_rad")
     w = lane_half_width(sp)
     crossings = segment_crossings(t, x, y, (0.0, -w), (0.0, w))
     out: dict = {"line_crossings_s": crossings}
+    cones = layout(sp).cone_xy()
+    hit = cones_hit(outline(run.vehicle), x, y, yaw, cones, sp.cone_base_radius_m)
+    out["cones_hit"] = int(len(hit))
+    out["cones_hit_xy_m"] = [[float(c[0]), float(c[1])] for c in cones[hit]]
     if len(crossings) >= 5:
         right = crossings[2] - crossings[1]
         left = crossings[4] - crossings[3]
         mean = 0.5 * (right + left)
         on_pad = (t >= crossings[0]) & (t <= crossings[4])
+        timed = timed_mask(t, crossings)
         offset = float(np.max(_offset(x[on_pad], y[on_pad], R)))
+        patches = contact_patches(run.vehicle, x[on_pad], y[on_pad], yaw[on_pad])
+        patch_offset = float(max(np.max(_offset(p[:, 0], p[:, 1], R)) for p in patches.values()))
         out.update({
             "right_lap_s": right,
             "left_lap_s": left,
             "mean_lap_s": mean,
-            "lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
+            "penalised_mean_lap_s": mean + sp.cone_penalty_s * len(hit),
+            "rule_book_lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
+            "measured_lateral_g": float(np.mean(np.abs(ch_at(run, "ay_mps2")[timed]))) / G,
             "max_offset_m": offset,
-            "in_lane": offset <= w,
-            "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[(t >= crossings[1]) & (t <= crossings[4])])),
+            "max_patch_offset_m": patch_offset,
+            "in_lane": patch_offset <= w,
+            "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[timed])),
         })
     else:
-        out.update({"right_lap_s": None, "left_lap_s": None, "mean_lap_s": None, "lateral_g": None,
-                    "max_offset_m": None, "in_lane": False})
+        out.update({"right_lap_s": None, "left_lap_s": None, "mean_lap_s": None, "penalised_mean_lap_s": None,
+                    "rule_book_lateral_g": None, "measured_lateral_g": None, "max_offset_m": None,
+                    "max_patch_offset_m": None, "in_lane": False})
     return out
 
 
@@ -305,10 +342,10 @@ def layout(sp: SkidpadDef) -> GroundLayout:
         lay.bands.append(Band(f"{side}_inner_circle", _circle(0.0, cy, r_in), closed=True))
         lay.bands.append(Band(f"{side}_outer_circle", _circle(0.0, cy, r_out), closed=True))
         # Cones stand just off the lane: inside the inner circle, outside the outer.
-        lay.cones += _ring_cones(f"{side}_inner", 0.0, cy, r_in - 0.25, sp.inner_cones, CONE_BLUE)
+        lay.cones += _ring_cones(f"{side}_inner", 0.0, cy, r_in - sp.cone_offset_m, sp.inner_cones, CONE_BLUE)
         # Outer cones only where the pad is not open: not in the entry/exit lane
         # and not inside the other pair of circles, where the figure of eight crosses.
-        for cone in _ring_cones(f"{side}_outer", 0.0, cy, r_out + 0.25, sp.outer_cones, CONE_YELLOW):
+        for cone in _ring_cones(f"{side}_outer", 0.0, cy, r_out + sp.cone_offset_m, sp.outer_cones, CONE_YELLOW):
             in_lane = abs(cone.y) < w2 + 0.5
             in_other = math.hypot(cone.x, cone.y + cy) < r_out
             if not (in_lane or in_other):
@@ -342,8 +379,18 @@ def _ring_cones(prefix: str, cx: float, cy: float, r: float, n: int, colour: str
 
 
 def plots(run, folder) -> None:
-    event_plots.standard(run, folder)
-    event_plots.track(run, folder, layout(run.scenario.skidpad), title="skid pad")
+    res = run.results if getattr(run, "results", None) else results(run)
+    cr = res.get("line_crossings_s") or []
+    windows = [(cr[1], cr[2], "timed right lap"), (cr[3], cr[4], "timed left lap")] if len(cr) >= 5 else []
+    event_plots.standard(run, folder, windows=windows, title="skid pad")
+    hit = np.array(res.get("cones_hit_xy_m") or np.zeros((0, 2)), float).reshape(-1, 2)
+    t = ch_at(run, "time_s")
+    timed = timed_mask(t, cr) if len(cr) >= 5 else None
+    patches = contact_patches(run.vehicle, ch_at(run, "x_m"), ch_at(run, "y_m"), ch_at(run, "yaw_rad"))
+    note = (f"mean lap {res['mean_lap_s']:.3f} s, {res['cones_hit']} cones hit: {res['penalised_mean_lap_s']:.3f} s"
+            if res.get("mean_lap_s") is not None else "no complete timed laps")
+    event_plots.track(run, folder, layout(run.scenario.skidpad), title=f"skid pad: {note}", timed=timed,
+                      hit_cones=hit, patches=patches)
 
 
 class Skidpad(Event):
