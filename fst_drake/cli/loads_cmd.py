@@ -1,10 +1,10 @@
 """``fst-drake loads``, ``loadcase`` and ``compare``: suspension load cases and link deformation.
 
 - ``loads RUN [RUN ...]``: link load envelopes of run folders, the governing
-  instants and their hardpoint forces (:mod:`fst_drake.loads.run_loads`);
+  instants and their hardpoint forces (:mod:`fst_drake.loads.runs.run_loads`);
 - ``loadcase``: quasi-static cases from accelerations, one on the command line
-  or a file of named cases (:mod:`fst_drake.loads.loadcase_report`);
-- ``compare RUN_A RUN_B``: two runs side by side (:mod:`fst_drake.loads.compare`).
+  or a file of named cases (:mod:`fst_drake.loads.reports.loadcase_report`);
+- ``compare RUN_A RUN_B``: two runs side by side (:mod:`fst_drake.loads.runs.compare`).
 
 Output folders are never overwritten (as run folders).
 """
@@ -90,7 +90,7 @@ def _loads(args) -> int:
 
     from fst_drake.errors import InputError
     from fst_drake.events.run_folder import RunFolder
-    from fst_drake.loads.run_loads import analyse_runs, summary_lines
+    from fst_drake.loads.runs.run_loads import analyse_runs, summary_lines
 
     if not 0.0 < args.cover <= 1.0:
         raise InputError("--cover", None, f"expected a fraction in (0, 1], got {args.cover}")
@@ -114,8 +114,8 @@ def _loads(args) -> int:
 
 def _loadcase(args) -> int:
     from fst_drake.errors import InputError
-    from fst_drake.loads.load_case_file import LoadCaseDef, load_cases
-    from fst_drake.loads.loadcase_report import run_cases, summary_lines
+    from fst_drake.loads.cases.load_case_file import LoadCaseDef, load_cases
+    from fst_drake.loads.reports.loadcase_report import run_cases, summary_lines
     from fst_drake.vehicle.vehicle import load_vehicle
 
     if args.cases is not None:
@@ -148,7 +148,7 @@ def _loadcase(args) -> int:
 
 def _compare(args) -> int:
     from fst_drake.events.run_folder import RunFolder
-    from fst_drake.loads.compare import compare_runs, summary_lines, write_comparison
+    from fst_drake.loads.runs.compare import compare_runs, summary_lines, write_comparison
 
     a, b = RunFolder(args.run_a), RunFolder(args.run_b)
     for run in (a, b):

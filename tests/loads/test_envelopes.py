@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.loads.envelopes import LINK_COLUMNS, governing_cases, link_extremes
+from fst_drake.loads.runs.envelopes import LINK_COLUMNS, governing_cases, link_extremes
 
 
 class FakeRun:

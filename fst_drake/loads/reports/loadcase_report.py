@@ -23,12 +23,12 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.case_tables import CaseLoads, CornerCase, deformation_rows, hardpoint_rows, wheel_rows
+from fst_drake.loads.reports.case_tables import CaseLoads, CornerCase, deformation_rows, hardpoint_rows, wheel_rows
 from fst_drake.output import write_csv
-from fst_drake.loads.compliance_matrix import compliance_rows
-from fst_drake.loads.load_case_file import LoadCaseDef
-from fst_drake.loads.plots import case_bars
-from fst_drake.loads.quasi_static import QuasiStaticCar, QuasiStaticCase
+from fst_drake.loads.mechanics.compliance_matrix import compliance_rows
+from fst_drake.loads.cases.load_case_file import LoadCaseDef
+from fst_drake.loads.reports.plots import case_bars
+from fst_drake.loads.cases.quasi_static import QuasiStaticCar, QuasiStaticCase
 from fst_drake.plant.geometry import LINK_NAMES, link_label
 from fst_drake.plant.layout import CORNERS
 

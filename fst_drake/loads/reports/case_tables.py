@@ -8,27 +8,25 @@ and the tire's force, in chassis (vehicle) coordinates. From it:
   bar drop link and rocker pivot), ready for a finite element model of an
   upright, a wishbone or a chassis pickup;
 - :func:`deformation_rows`: each link's stretch, stress, strain and safety
-  factors (:mod:`fst_drake.loads.deformation`);
+  factors (:mod:`fst_drake.loads.mechanics.deformation`);
 - :func:`wheel_rows`: the camber and toe change per corner from those
   stretches, without and with the steering column's twist.
 """
 
 from __future__ import annotations
 
-import csv
 import dataclasses as dc
 import math
-from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.deformation import (
+from fst_drake.loads.mechanics.deformation import (
     corner_deflection,
     corner_stiffnesses,
     link_deformation,
     steering_twist,
 )
-from fst_drake.loads.upright_statics import LinkLines
+from fst_drake.loads.mechanics.upright_statics import LinkLines
 from fst_drake.plant.geometry import LINK_NAMES, all_corners, link_label
 from fst_drake.plant.layout import CORNERS
 

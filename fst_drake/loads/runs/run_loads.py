@@ -6,9 +6,9 @@ Writes to the output folder:
   with the run, the time, the car's speed and accelerations then, and the four
   tires' forces then (ISO-W tire axes, as the run records them);
 - ``governing_cases.csv``: the few instants that envelope every link
-  (:func:`~fst_drake.loads.envelopes.governing_cases`), with the extremes each covers;
+  (:func:`~fst_drake.loads.runs.envelopes.governing_cases`), with the extremes each covers;
 - ``case_<name>.csv`` per governing case: the force at every hardpoint in
-  vehicle coordinates (:func:`~fst_drake.loads.case_tables.hardpoint_rows`);
+  vehicle coordinates (:func:`~fst_drake.loads.reports.case_tables.hardpoint_rows`);
 - ``deformation.csv`` and ``wheel_deflection.csv``: each governing case's link
   stretches, stresses and safety factors, and the camber/toe change they make;
 - ``plots/envelope_<corner>.png``.
@@ -22,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.loads.case_tables import deformation_rows, hardpoint_rows, wheel_rows
+from fst_drake.loads.reports.case_tables import deformation_rows, hardpoint_rows, wheel_rows
 from fst_drake.output import write_csv
-from fst_drake.loads.deformation import corner_stiffnesses
-from fst_drake.loads.envelopes import (
+from fst_drake.loads.mechanics.deformation import corner_stiffnesses
+from fst_drake.loads.runs.envelopes import (
     LINK_COLUMNS,
     STATE_COLUMNS,
     TIRE_COLUMNS,
@@ -34,8 +34,8 @@ from fst_drake.loads.envelopes import (
     instant_case,
     link_extremes,
 )
-from fst_drake.loads.plots import envelope_plot
-from fst_drake.loads.pose import PoseReader
+from fst_drake.loads.reports.plots import envelope_plot
+from fst_drake.loads.mechanics.pose import PoseReader
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.geometry import LINK_NAMES, all_corners

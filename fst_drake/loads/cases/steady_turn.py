@@ -1,19 +1,5 @@
-"""Quasi-static link loads: each upright in equilibrium under its tire force and its own inertia.
-
-The free body is the upright with its wheel (the masses the plant gives the
-upright and wheel bodies). It carries
-
-- the tire's force (and moment, if known) at the contact patch;
-- its weight and d'Alembert inertia, ``m_u (g - a)``, at the wheel centre;
-- for a driven wheel whose motor is on the chassis (the FST 05e's inboard
-  motors) the driveshaft's torque about the spin axis, which makes the
-  tractive force act on the upright as if at the hub. ``drive_reaction="upright"``
-  leaves it out, which is what the plant does today (its motor torque acts
-  between wheel and upright, like a hub motor);
-- the six link forces, from ``J^T T = W`` (:mod:`fst_drake.loads.upright_statics`)
-  with the link lines at design.
-
-The brake torque of an outboard caliper is internal to this free body.
+"""The steady turn: the car posed on the K&C rig's plant with its steer, its tires' forces and moments
+in the wheels' own axes, and the whole car in balance (the ``steady_turn`` method of ``fst-drake loadcase``).
 """
 
 from __future__ import annotations
@@ -22,159 +8,11 @@ import dataclasses as dc
 
 import numpy as np
 
-from fst_drake.loads.load_case_file import LoadCaseDef
-from fst_drake.loads.upright_statics import LinkLines, design_lines, link_tensions, wrench_about
-from fst_drake.loads.weight_transfer import G, ContactLoads, WeightTransfer
+from fst_drake.loads.cases.numerics import newton
+from fst_drake.loads.mechanics.upright_statics import LinkLines, corner_wrench, link_tensions
+from fst_drake.loads.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
-
-DRIVE_REACTIONS = ("chassis", "upright")
-
-
-def corner_wrench(lines: LinkLines, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
-                  unsprung_mass: float, gravity: np.ndarray, acceleration: np.ndarray,
-                  spin_axis: np.ndarray | None = None, drive_torque: float = 0.0,
-                  angular_momentum_rate: np.ndarray | None = None) -> np.ndarray:
-    """The wrench ``[F; M]`` the links must balance on the upright + wheel, about ``lines.reference``.
-
-    ``gravity`` and ``acceleration`` (m/s^2) in the same axes as the lines; the
-    unsprung body's load ``m (g - a)`` acts at the reference (the wheel centre).
-    ``angular_momentum_rate``: dH/dt of the free body about its centre (the
-    spinning wheel carried round a corner: ``Omega x I_spin omega_spin``), which
-    the external moments must supply, so it is taken off them (d'Alembert).
-    """
-    W = wrench_about(lines.reference, force, point, moment)
-    W[:3] += unsprung_mass * (np.asarray(gravity, float) - np.asarray(acceleration, float))
-    if spin_axis is not None and drive_torque != 0.0:
-        W[3:] += drive_torque * np.asarray(spin_axis, float)
-    if angular_momentum_rate is not None:
-        W[3:] -= np.asarray(angular_momentum_rate, float)
-    return W
-
-
-@dc.dataclass(frozen=True)
-class CornerLoads:
-    corner: str
-    lines: LinkLines
-    wrench: np.ndarray  # external, about the wheel centre
-    tensions: np.ndarray  # N, LINK_NAMES order
-
-
-@dc.dataclass(frozen=True)
-class QuasiStaticCase:
-    name: str
-    case: LoadCaseDef
-    contacts: ContactLoads
-    corners: dict[str, CornerLoads]
-    turn: "SteadyTurn | None" = None  # the steady-turn solve (steer, pose, tires), when used
-    note: str = ""  # why the method used is not the one asked for, if so
-
-
-class QuasiStaticCar:
-    """Quasi-static load cases on one vehicle."""
-
-    def __init__(self, vehicle, front_roll_share: float | None = None, brake_share: float | None = None,
-                 drive_reaction: str = "chassis", method: str = "steady_turn"):
-        if method not in ("steady_turn", "design"):
-            raise ValueError(f"method must be 'steady_turn' or 'design', got {method!r}")
-        self.method = method
-        self._turn_model = None
-        if drive_reaction not in DRIVE_REACTIONS:
-            raise ValueError(f"drive_reaction must be one of {DRIVE_REACTIONS}, got {drive_reaction!r}")
-        self.vehicle = vehicle
-        self.transfer = WeightTransfer(vehicle, front_roll_share=front_roll_share, brake_share=brake_share)
-        self.geometry = all_corners(vehicle)
-        self.lines = {c: design_lines(self.geometry[c]) for c in CORNERS}
-        self.drive_reaction = drive_reaction
-
-    def unsprung_mass(self, corner: str) -> float:
-        return self.vehicle.unsprung_mass(corner)
-
-    def corner_loads(self, corner: str, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
-                     accel: np.ndarray, az_g: float = 1.0, drive_torque: float = 0.0,
-                     yaw_rate: float = 0.0, speed: float = 0.0) -> CornerLoads:
-        """Link tensions of one corner; ``yaw_rate`` and ``speed`` give the spinning wheel's
-        gyroscopic moment in a steady turn (``Omega z x I_spin (v / R) spin_axis``)."""
-        lines = self.lines[corner]
-        g = self.geometry[corner]
-        spin = g.R_wheel[:, 1]
-        torque = drive_torque if self.drive_reaction == "chassis" else 0.0
-        i_spin = self.vehicle.axle(corner).unsprung.wheel_inertia[1]
-        H = i_spin * (speed / g.wheel_center[2]) * spin
-        dH = np.cross(np.array([0.0, 0.0, yaw_rate]), H)
-        W = corner_wrench(lines, force, point, moment, self.unsprung_mass(corner),
-                          np.array([0.0, 0.0, -G * az_g]), accel, spin, torque, dH)
-        return CornerLoads(corner=corner, lines=lines, wrench=W, tensions=link_tensions(lines, W))
-
-    @property
-    def turn_model(self) -> "SteadyTurnModel":
-        if self._turn_model is None:
-            self._turn_model = SteadyTurnModel(self.vehicle, self.transfer)
-        return self._turn_model
-
-    def solve(self, name: str, case: LoadCaseDef) -> QuasiStaticCase:
-        contacts = self.transfer.solve(case.ax_g, case.ay_g, case.az_g, case.speed_mps, case.tire_limit)
-        radius = getattr(case, "radius_m", 0.0) or None
-        steer = getattr(case, "steer_deg", None)
-        wheel = getattr(case, "steering_wheel_deg", None)
-        if (self.method == "steady_turn" and case.speed_mps > 0.5 and case.ay_g != 0.0 and not contacts.limited
-                and not contacts.wheel_lift):
-            result = self.solve_turn(name, case, contacts, radius, steer, wheel)
-            # A steady turn the full model cannot balance (beyond the tires' grip
-            # at the solved loads) is no answer: use the classic method, and say so.
-            limit = STEADY_TURN_RESIDUAL_FRACTION * self.transfer.mass.mass * G
-            if result.turn is None or result.turn.residual_N <= limit:
-                return result
-            design = self._solve_design(name, case, contacts)
-            return dc.replace(design, note=f"the steady turn did not balance (residual {result.turn.residual_N:.0f} N "
-                                           f"> {limit:.0f} N, beyond the tires' grip?): lines at design used")
-        return self._solve_design(name, case, contacts)
-
-    def solve_turn(self, name: str, case: LoadCaseDef, contacts: ContactLoads, radius_m: float | None = None,
-                   steer_deg: float | None = None, steering_wheel_deg: float | None = None) -> QuasiStaticCase:
-        """The steady turn (:class:`SteadyTurnModel`): steered, posed corners, tire forces and moments in
-        each wheel's axes, rear drive reacted by the chassis-mounted motors. ``steering_wheel_deg``
-        (measured, optional) picks the root of the same equations (:meth:`SteadyTurnModel.solve`)."""
-        tm = self.turn_model
-        turn = tm.solve(contacts, radius_m=radius_m, steer_deg=steer_deg, brake_share=self.transfer.brake_share,
-                        steering_wheel_deg=steering_wheel_deg)
-        RT = turn.R_road.T
-        w = RT @ np.array([0.0, 0.0, turn.yaw_rate_radps])
-        a_cg = np.array([contacts.ax_mps2, contacts.ay_mps2, 0.0])
-        cg = self.transfer.mass.cg
-        corners, tires = {}, {}
-        for c in CORNERS:
-            t = turn.tires[c]
-            a_u = RT @ a_cg + np.cross(w, np.cross(w, t.wheel_centre - cg))
-            dH = np.cross(w, tm.i_spin[c] * t.spin_rate_radps * t.spin_axis)
-            torque = t.drive_torque_Nm if (self.drive_reaction == "chassis" and c[0] == "r") else 0.0
-            lines = turn.lines[c]
-            W = corner_wrench(lines, t.force, t.point, t.moment, self.unsprung_mass(c), RT @ np.array([0, 0, -G * case.az_g]),
-                              a_u, t.spin_axis, torque, dH)
-            corners[c] = CornerLoads(corner=c, lines=lines, wrench=W, tensions=link_tensions(lines, W))
-            old = contacts.tires[c]
-            tires[c] = dc.replace(old, point=t.point, force=t.force, drive_torque_Nm=t.drive_torque_Nm)
-        contacts = dc.replace(contacts, tires=tires)
-        return QuasiStaticCase(name=name, case=case, contacts=contacts, corners=corners, turn=turn)
-
-    def _solve_design(self, name: str, case: LoadCaseDef, contacts: ContactLoads) -> QuasiStaticCase:
-        accel = np.array([contacts.ax_mps2, contacts.ay_mps2, 0.0])
-        # A steady turn at this speed: yaw rate a_y / v.
-        yaw_rate = contacts.ay_mps2 / case.speed_mps if case.speed_mps > 0.5 else 0.0
-        corners = {}
-        for c in CORNERS:
-            t = contacts.tires[c]
-            corners[c] = self.corner_loads(c, t.force, t.point, None, accel, case.az_g, t.drive_torque_Nm,
-                                           yaw_rate, case.speed_mps)
-        return QuasiStaticCase(name=name, case=case, contacts=contacts, corners=corners)
-
-
-# -- the steady turn: steer, pose and tire forces in the wheels' own axes ----------------------------
-
-METHODS = ("steady_turn", "design")
-# A steady-turn solve counts as converged when the whole car's worst force or
-# moment imbalance is under this fraction of its weight (about 3 N here).
-STEADY_TURN_RESIDUAL_FRACTION = 1e-3
 
 
 @dc.dataclass(frozen=True)
@@ -211,51 +49,6 @@ class SteadyTurn:
     @property
     def front_steer_deg(self) -> float:
         return float(np.degrees(0.5 * (self.tires["fl"].steer_rad + self.tires["fr"].steer_rad)))
-
-
-def _newton(f, x0: np.ndarray, steps: np.ndarray, tol: float, max_iter: int = 30,
-            max_step: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Newton's method with a forward-difference Jacobian (columns by ``steps``) and a step cap."""
-    x = np.array(x0, float)
-    r = f(x)
-    for _ in range(max_iter):
-        if np.max(np.abs(r)) < tol:
-            break
-        J = np.empty((len(r), len(x)))
-        for j in range(len(x)):
-            xj = x.copy()
-            xj[j] += steps[j]
-            J[:, j] = (f(xj) - r) / steps[j]
-        dx = np.linalg.lstsq(J, -r, rcond=None)[0]
-        if max_step is not None:
-            scale = np.max(np.abs(dx) / max_step)
-            if scale > 1.0:
-                dx /= scale
-        # Backtrack on the residual norm.
-        lam = 1.0
-        for _ in range(8):
-            x_new = x + lam * dx
-            r_new = f(x_new)
-            if np.linalg.norm(r_new) < np.linalg.norm(r) or lam < 0.05:
-                break
-            lam *= 0.5
-        if np.linalg.norm(r_new) >= np.linalg.norm(r):
-            # Near a fold (a tire at its peak) the Newton step fails: damped steps in the
-            # unknowns' own scales (Levenberg-Marquardt) instead.
-            Js = J * steps
-            A, g = Js.T @ Js, Js.T @ r
-            mu = 1e-6 * np.max(np.diag(A))
-            for _ in range(12):
-                d = -steps * np.linalg.solve(A + mu * np.diag(np.diag(A) + 1e-30), g)
-                if max_step is not None:
-                    d /= max(1.0, float(np.max(np.abs(d) / max_step)))
-                x_new = x + d
-                r_new = f(x_new)
-                if np.linalg.norm(r_new) < np.linalg.norm(r):
-                    break
-                mu *= 10.0
-        x, r = x_new, r_new
-    return x, r
 
 
 class SteadyTurnModel:
@@ -324,7 +117,7 @@ class SteadyTurnModel:
         self.o_road = np.zeros(3)  # a point of the road plane, chassis coordinates
         # The links' compliance (the plant's compliant links and steering column): each upright's
         # small motion under the solved link loads, applied to the rigidly posed wheel.
-        from fst_drake.loads.deformation import corner_stiffnesses
+        from fst_drake.loads.mechanics.deformation import corner_stiffnesses
 
         geo = all_corners(vehicle)
         self.link_k = {c: np.array([corner_stiffnesses(vehicle, geo[c])[n].total for n in LINK_NAMES])
@@ -386,7 +179,7 @@ class SteadyTurnModel:
         if not np.any(tw):
             return wp
         from fst_drake.plant.wheel_measures import contact_point
-        from fst_drake.loads.deformation import rotation_of
+        from fst_drake.loads.mechanics.deformation import rotation_of
 
         R = rotation_of(tw[3:]) @ wp.R_hub
         centre = wp.center + tw[:3]
@@ -471,7 +264,7 @@ class SteadyTurnModel:
         """The whole car's (force, moment about its CG) imbalance, road axes: tires, aero (drag
         along -x and downforce along -z of the chassis, as the plant applies it), gravity, the
         d'Alembert force ``-m a`` and the spinning wheels' ``dH/dt = Omega x H``."""
-        from fst_drake.loads.weight_transfer import aero_forces
+        from fst_drake.loads.mechanics.weight_transfer import aero_forces
 
         Rr, o = self.R_rc, self.o_road
         m = self.mass.mass
@@ -524,8 +317,8 @@ class SteadyTurnModel:
         ``tt``: the links stretched by ``T / k`` (the plant's link stiffnesses), and at the front
         the rack moved by the tie rods' pull through the c-factor against the steering column's
         stiffness (steering wheel held). The same loads as :meth:`QuasiStaticCar.solve_turn`."""
-        from fst_drake.loads.deformation import steering_twist
-        from fst_drake.loads.upright_statics import point_motion, upright_twist
+        from fst_drake.loads.mechanics.deformation import steering_twist
+        from fst_drake.loads.mechanics.upright_statics import point_motion, upright_twist
 
         RT = self.R_rc.T
         cg = self.mass.cg
@@ -555,7 +348,7 @@ class SteadyTurnModel:
 
     def _deflected_lines(self, c: str) -> LinkLines:
         """The link lines at the pose with the outboard ends moved by the upright's compliance."""
-        from fst_drake.loads.upright_statics import point_motion
+        from fst_drake.loads.mechanics.upright_statics import point_motion
 
         L = self._lines(c)
         tw, centre = self.twists[c], self._wheel(c).center
@@ -636,16 +429,16 @@ class SteadyTurnModel:
             # yaw balance left out), then released below with every equation in: Newton stays on
             # the root next to it (past the front tires' peak, if the measured angle is).
             held = lambda y: balance(np.concatenate([[x[0]], y]), Fz0)[0][[0, 1, 3, 4, 5, 6]]
-            y, _ = _newton(held, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
+            y, _ = newton(held, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
             x = np.concatenate([[x[0]], y])
         # 1. A first guess: the weight transfer's vertical loads, pads where each corner is in
         #    equilibrium under them, the road plane through the loaded tires.
         for _ in range(3):
             if steer_deg is None:
-                x, res = _newton(lambda xx: balance(xx, Fz0)[0], x, steps, tol=1e-3, max_step=cap)
+                x, res = newton(lambda xx: balance(xx, Fz0)[0], x, steps, tol=1e-3, max_step=cap)
             else:
                 sub = lambda y: balance(np.concatenate([[x[0]], y]), Fz0)[0][[0, 1, 3, 4, 5, 6]]
-                y, _ = _newton(sub, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
+                y, _ = newton(sub, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
                 x = np.concatenate([[x[0]], y])
             res, tt = balance(x, Fz0)
             self.road_plane(Fz0, v / 0.2)
@@ -665,11 +458,11 @@ class SteadyTurnModel:
 
         def whole(X):
             if steer_deg is None:
-                X, _ = _newton(lambda xx: balance(xx)[0], X, steps_f, tol=1e-3, max_step=cap_f, max_iter=40)
+                X, _ = newton(lambda xx: balance(xx)[0], X, steps_f, tol=1e-3, max_step=cap_f, max_iter=40)
                 return X
             keep = [i for i in range(14) if i != 2]
             sub = lambda y: balance(np.concatenate([[X[0]], y]))[0][keep]
-            y, _ = _newton(sub, X[1:], steps_f[1:], tol=1e-3, max_step=cap_f[1:], max_iter=40)
+            y, _ = newton(sub, X[1:], steps_f[1:], tol=1e-3, max_step=cap_f[1:], max_iter=40)
             return np.concatenate([[X[0]], y])
 
         X = whole(X)
@@ -703,5 +496,5 @@ class SteadyTurnModel:
             return self._corner_work(tt, a_cg, r, az)
 
         z0 = np.array([pads[c] for c in CORNERS])
-        z, _ = _newton(work, z0, np.full(4, 1e-5), tol=1e-2, max_step=np.full(4, 0.01))
+        z, _ = newton(work, z0, np.full(4, 1e-5), tol=1e-2, max_step=np.full(4, 0.01))
         return {c: float(z[i]) for i, c in enumerate(CORNERS)}

@@ -13,7 +13,7 @@ different speeds are compared at the same place). Outputs:
 - ``plots/compare_*.png``.
 
 Besides the recorded channels, each run gets the camber and toe its link
-compliance accounts for (:mod:`fst_drake.loads.compliance_series`), so the
+compliance accounts for (:mod:`fst_drake.loads.runs.compliance_series`), so the
 compliance's own share can be told from the driver's steering and the
 kinematics.
 """
@@ -27,9 +27,9 @@ from pathlib import Path
 import numpy as np
 
 from fst_drake.output import write_csv
-from fst_drake.loads.compliance_series import compliance_angles
-from fst_drake.loads.envelopes import LINK_COLUMNS
-from fst_drake.loads.plots import compare_plot
+from fst_drake.loads.runs.compliance_series import compliance_angles
+from fst_drake.loads.runs.envelopes import LINK_COLUMNS
+from fst_drake.loads.reports.plots import compare_plot
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.layout import CORNERS

@@ -9,7 +9,7 @@ Each case is the car's steady acceleration in g and its speed (for the aero):
 - ``speed_mps``: for drag and downforce;
 - ``radius_m`` (optional): the steady turn's path radius (default ``v^2 / |ay|``);
 - ``steer_deg`` (optional): the mean front road-wheel steer, if known; by default it is
-  solved from the tires' balance (:class:`~fst_drake.loads.quasi_static.SteadyTurnModel`);
+  solved from the tires' balance (:class:`~fst_drake.loads.cases.quasi_static.SteadyTurnModel`);
 - ``steering_wheel_deg`` (optional): the steering-wheel angle, if known (measured), + left. It does
   not change the steady turn's equations: it is the solve's starting point and so picks which of
   the turn's solutions is meant when a front axle can be before or past its peak lateral force at

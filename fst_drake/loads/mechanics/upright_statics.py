@@ -111,3 +111,24 @@ def upright_twist(lines: LinkLines, stretches: np.ndarray) -> np.ndarray:
 def point_motion(twist: np.ndarray, reference: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Displacement of an upright point under the small ``twist`` about ``reference``."""
     return twist[:3] + np.cross(twist[3:], np.asarray(point, float) - reference)
+
+
+def corner_wrench(lines: LinkLines, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
+                  unsprung_mass: float, gravity: np.ndarray, acceleration: np.ndarray,
+                  spin_axis: np.ndarray | None = None, drive_torque: float = 0.0,
+                  angular_momentum_rate: np.ndarray | None = None) -> np.ndarray:
+    """The wrench ``[F; M]`` the links must balance on the upright + wheel, about ``lines.reference``.
+
+    ``gravity`` and ``acceleration`` (m/s^2) in the same axes as the lines; the
+    unsprung body's load ``m (g - a)`` acts at the reference (the wheel centre).
+    ``angular_momentum_rate``: dH/dt of the free body about its centre (the
+    spinning wheel carried round a corner: ``Omega x I_spin omega_spin``), which
+    the external moments must supply, so it is taken off them (d'Alembert).
+    """
+    W = wrench_about(lines.reference, force, point, moment)
+    W[:3] += unsprung_mass * (np.asarray(gravity, float) - np.asarray(acceleration, float))
+    if spin_axis is not None and drive_torque != 0.0:
+        W[3:] += drive_torque * np.asarray(spin_axis, float)
+    if angular_momentum_rate is not None:
+        W[3:] -= np.asarray(angular_momentum_rate, float)
+    return W

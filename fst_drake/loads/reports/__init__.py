@@ -1,0 +1,1 @@
+"""What the loads commands write: case tables (hardpoint forces, deformation, wheels), the loadcase report, plots."""
