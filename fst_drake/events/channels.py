@@ -7,14 +7,11 @@ axial force in every link, all at the sample instants.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
-from pydrake.math import RollPitchYaw, RotationMatrix
+from pydrake.math import RotationMatrix
 
 from fst_drake.loads.link_forces import LinkForces
-from fst_drake.plant.geometry import wheel_angles
 from fst_drake.plant.layout import CORNERS
 
 CHASSIS_CHANNELS = [
@@ -29,79 +26,98 @@ def chassis_rotation(x: np.ndarray, layout) -> RotationMatrix:
     return RotationMatrix(Quaternion(q / np.linalg.norm(q)))
 
 
+def quaternion_matrices(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) of quaternions ``[w, x, y, z]`` (n, 4), normalised first
+    (as the plant does for a floating joint's pose)."""
+    q = np.asarray(q, float)
+    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    R = np.empty(q.shape[:-1] + (3, 3))
+    R[..., 0, 0] = 1.0 - 2.0 * (y * y + z * z)
+    R[..., 0, 1] = 2.0 * (x * y - w * z)
+    R[..., 0, 2] = 2.0 * (x * z + w * y)
+    R[..., 1, 0] = 2.0 * (x * y + w * z)
+    R[..., 1, 1] = 1.0 - 2.0 * (x * x + z * z)
+    R[..., 1, 2] = 2.0 * (y * z - w * x)
+    R[..., 2, 0] = 2.0 * (x * z - w * y)
+    R[..., 2, 1] = 2.0 * (y * z + w * x)
+    R[..., 2, 2] = 1.0 - 2.0 * (x * x + y * y)
+    return R
+
+
+def _floating_pose(states: np.ndarray, q0: int) -> tuple[np.ndarray, np.ndarray]:
+    """(R_WB, p_WB) of a body on a quaternion floating joint whose 7 positions start at ``q0``."""
+    return quaternion_matrices(states[:, q0:q0 + 4]), states[:, q0 + 4:q0 + 7]
+
+
 def chassis_channels(states: np.ndarray, times: np.ndarray, layout, full_states: np.ndarray,
                      full_times: np.ndarray) -> dict[str, np.ndarray]:
     """Chassis channels at the sample instants ``times`` (rows of ``states``).
 
     Accelerations come from the full-rate state log by a central difference of
-    the world-frame velocity, then rotated into vehicle axes.
+    the world-frame velocity, then rotated into vehicle axes. Every sample at once.
     """
-    n = len(times)
-    out = {k: np.empty(n) for k in CHASSIS_CHANNELS}
     vq = layout.chassis_v
     # Acceleration in world at full rate, then sampled.
     v_full = full_states[:, vq[3:6]]
     a_full = np.gradient(v_full, full_times, axis=0) if len(full_times) > 2 else np.zeros_like(v_full)
     idx = np.clip(np.searchsorted(full_times, times - 1e-9), 0, len(full_times) - 1)
-    for i in range(n):
-        x = states[i]
-        R = chassis_rotation(x, layout)
-        rpy = RollPitchYaw(R)
-        p = x[layout.chassis_q[4:7]]
-        w_W = x[vq[0:3]]
-        v_W = x[vq[3:6]]
-        Rt = R.inverse()
-        v_C = Rt.multiply(v_W)
-        w_C = Rt.multiply(w_W)
-        a_C = Rt.multiply(a_full[idx[i]])
-        vals = [p[0], p[1], p[2], rpy.roll_angle(), rpy.pitch_angle(), rpy.yaw_angle(),
-                v_C[0], v_C[1], v_C[2], w_C[0], w_C[1], w_C[2], a_C[0], a_C[1], a_C[2],
-                float(np.linalg.norm(v_W[:2]))]
-        for k, val in zip(CHASSIS_CHANNELS, vals):
-            out[k][i] = val
+    R, p = _floating_pose(states, layout.chassis_q[0])
+    w_W = states[:, vq[0:3]]
+    v_W = states[:, vq[3:6]]
+    # Vehicle axes: R^T times the world vector.
+    v_C = np.einsum("nji,nj->ni", R, v_W)
+    w_C = np.einsum("nji,nj->ni", R, w_W)
+    a_C = np.einsum("nji,nj->ni", R, a_full[idx])
+    # Roll-pitch-yaw (ISO 8855 z-y-x): R = Rz(yaw) Ry(pitch) Rx(roll).
+    roll = np.arctan2(R[:, 2, 1], R[:, 2, 2])
+    pitch = np.arctan2(-R[:, 2, 0], np.hypot(R[:, 0, 0], R[:, 1, 0]))
+    yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
+    cols = [p[:, 0], p[:, 1], p[:, 2], roll, pitch, yaw,
+            v_C[:, 0], v_C[:, 1], v_C[:, 2], w_C[:, 0], w_C[:, 1], w_C[:, 2], a_C[:, 0], a_C[:, 1], a_C[:, 2],
+            np.hypot(v_W[:, 0], v_W[:, 1])]
+    out = {k: np.array(c, float) for k, c in zip(CHASSIS_CHANNELS, cols)}
     # Yaw unwrapped so a skid pad's laps read as a continuous angle.
     out["yaw_rad"] = np.unwrap(out["yaw_rad"])
     return out
 
 
-class WheelKinematics:
-    """Camber, toe and spin rate of each wheel relative to the chassis."""
-
-    def __init__(self, car):
-        self.car = car
-        self.plant = car.plant
-        self.context = self.plant.CreateDefaultContext()
-
-    def at(self, x: np.ndarray) -> dict[str, float]:
-        plant, ctx, lay = self.plant, self.context, self.car.layout
-        plant.SetPositions(ctx, x[: lay.nq])
-        X_WC = plant.EvalBodyPoseInWorld(ctx, self.car.chassis)
-        R_CW = X_WC.rotation().inverse()
-        out = {}
-        for c in CORNERS:
-            ci = self.car.corners[c]
-            # The hub frame does not spin: camber and toe from the upright's hub.
-            X_WH = ci.wheel_joint.frame_on_parent().CalcPoseInWorld(ctx)
-            R = (R_CW @ X_WH.rotation()).matrix()
-            camber, toe = wheel_angles(R, ci.geometry.left)
-            # Steer: the wheel's heading relative to the chassis, positive to the left.
-            heading = math.atan2(R[1, 0], R[0, 0])
-            out[f"{c}_camber_rad"] = camber
-            out[f"{c}_toe_rad"] = toe
-            out[f"{c}_steer_rad"] = heading
-            out[f"{c}_wheel_speed_radps"] = float(x[lay.wheel_spin_v[c]])
-            p_C = X_WC.inverse().multiply(X_WH.translation())
-            out[f"{c}_wheel_center_z_m"] = float(X_WH.translation()[2])
-            out[f"{c}_wheel_travel_m"] = float(p_C[2] - ci.geometry.wheel_center[2])
-        out["rack_m"] = float(x[lay.rack_q])
-        out["pinion_rad"] = float(x[lay.pinion_q])
-        return out
-
-
 def wheel_channels(car, states: np.ndarray) -> dict[str, np.ndarray]:
-    wk = WheelKinematics(car)
-    rows = [wk.at(x) for x in states]
-    return {k: np.array([r[k] for r in rows]) for k in rows[0]} if rows else {}
+    """Camber, toe, steer, spin rate, centre height and travel of each wheel relative
+    to the chassis, and the rack and pinion positions, at every row of ``states``.
+
+    The chassis and the uprights are on floating joints, so their poses are read
+    from the state; the hub frame (on the upright, not spinning) is fixed in it.
+    """
+    lay = car.layout
+    states = np.atleast_2d(states)
+    if len(states) == 0:
+        return {}
+    R_WC, p_WC = _floating_pose(states, lay.chassis_q[0])
+    out: dict[str, np.ndarray] = {}
+    for c in CORNERS:
+        ci = car.corners[c]
+        hub = ci.wheel_joint.frame_on_parent()
+        assert hub.body().index() == ci.upright.index(), "the wheel's joint must sit on its upright"
+        X_UH = hub.GetFixedPoseInBodyFrame()
+        R_WU, p_WU = _floating_pose(states, lay.upright_q[c])
+        R_WH = R_WU @ X_UH.rotation().matrix()
+        p_WH = p_WU + R_WU @ X_UH.translation()
+        R = np.einsum("nji,njk->nik", R_WC, R_WH)  # hub in chassis axes
+        a = R[:, :, 1]  # spin axis, pointing left
+        # The left-equivalent outward axis (geometry.wheel_angles, on whole arrays).
+        out_ax = a if ci.geometry.left else a * np.array([-1.0, 1.0, -1.0])
+        p_C = np.einsum("nji,nj->ni", R_WC, p_WH - p_WC)
+        out[f"{c}_camber_rad"] = -np.arcsin(np.clip(out_ax[:, 2], -1.0, 1.0))
+        out[f"{c}_toe_rad"] = np.arctan2(out_ax[:, 0], out_ax[:, 1])
+        # Steer: the wheel's heading relative to the chassis, positive to the left.
+        out[f"{c}_steer_rad"] = np.arctan2(R[:, 1, 0], R[:, 0, 0])
+        out[f"{c}_wheel_speed_radps"] = states[:, lay.wheel_spin_v[c]].astype(float)
+        out[f"{c}_wheel_center_z_m"] = p_WH[:, 2].copy()
+        out[f"{c}_wheel_travel_m"] = p_C[:, 2] - ci.geometry.wheel_center[2]
+    out["rack_m"] = states[:, lay.rack_q].astype(float)
+    out["pinion_rad"] = states[:, lay.pinion_q].astype(float)
+    return out
 
 
 def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_rows=None,
@@ -120,10 +136,13 @@ def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_r
     lf = LinkForces(car)
     nq = car.layout.nq
     rigid = not car.compliant
-    out = np.empty((len(sample_index), len(lf.names)))
-    for i, k in enumerate(sample_index):
-        k = min(max(int(k), 1), len(full_states) - 1)
-        if rigid and tire_rows is not None and k - 1 < len(tire_rows[0]):
+    ks = np.clip(np.asarray(sample_index, int), 1, len(full_states) - 1)
+    if not rigid or tire_rows is None:
+        out = lf.from_constraints_many(full_states[ks - 1, :nq], full_states[ks, nq:])
+        return {name: out[:, j] for j, name in enumerate(lf.names)}
+    out = np.empty((len(ks), len(lf.names)))
+    for i, k in enumerate(ks):
+        if k - 1 < len(tire_rows[0]):
             row = dict(zip(tire_rows[1], tire_rows[0][k - 1]))
             w = tire_wrenches(car, full_states[k - 1], row)
             m = None

@@ -58,10 +58,9 @@ def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_r
     lf = LinkForces(car)
     nq = car.layout.nq
     steps = np.asarray([int(k) for k in steps if 1 <= int(k) < len(full_states)], dtype=int)
-    a = np.empty((len(steps), len(lf.names)))
+    a = lf.from_constraints_many(full_states[steps - 1, :nq], full_states[steps, nq:])
     b = np.empty_like(a)
     for i, k in enumerate(steps):
-        a[i] = lf.from_constraints(full_states[k - 1, :nq], full_states[k, nq:])
         w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])))
         m = None if drive_torques is None else reaction_moments(car, full_states[k - 1], drive_torques[k - 1])
         b[i] = lf.from_upright_balance(full_states[k - 1], full_states[k], w, m)

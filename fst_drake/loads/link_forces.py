@@ -40,53 +40,95 @@ class LinkForces:
         self.links = car.links()  # corner-major, LINK_NAMES order
         self.names = [l.channel for l in self.links]
         self._world = self.plant.world_frame()
+        # Every body a link ends on, once (chassis, rack, rockers, uprights), and
+        # each link's two ends as indices into that list: the plant is asked for
+        # each body's pose and velocity once per sample, the rest is array work.
+        self._bodies = []
+        for link in self.links:
+            for b in (link.body_in, link.body_out):
+                if all(b.index() != o.index() for o in self._bodies):
+                    self._bodies.append(b)
+        where = {int(b.index()): i for i, b in enumerate(self._bodies)}
+        self._i_in = np.array([where[int(l.body_in.index())] for l in self.links])
+        self._i_out = np.array([where[int(l.body_out.index())] for l in self.links])
+        self._p_in = np.array([np.asarray(l.p_in, float) for l in self.links])
+        self._p_out = np.array([np.asarray(l.p_out, float) for l in self.links])
+        self._k = np.array([l.k for l in self.links], float)
+        self._c = np.array([l.c for l in self.links], float)
+        self._length = np.array([l.length for l in self.links], float)
 
     # -- geometry at a state ---------------------------------------------------
     def _set(self, q: np.ndarray, v: np.ndarray) -> None:
         self.plant.SetPositions(self.context, q)
         self.plant.SetVelocities(self.context, v)
 
-    def _ends(self, link):
-        """World positions and velocities of a link's two ends at the set state."""
-        X_in = self.plant.EvalBodyPoseInWorld(self.context, link.body_in)
-        X_out = self.plant.EvalBodyPoseInWorld(self.context, link.body_out)
-        V_in = self.plant.EvalBodySpatialVelocityInWorld(self.context, link.body_in)
-        V_out = self.plant.EvalBodySpatialVelocityInWorld(self.context, link.body_out)
-        r_in = X_in.rotation().multiply(link.p_in)
-        r_out = X_out.rotation().multiply(link.p_out)
-        p_in = X_in.translation() + r_in
-        p_out = X_out.translation() + r_out
-        v_in = V_in.translational() + np.cross(V_in.rotational(), r_in)
-        v_out = V_out.translational() + np.cross(V_out.rotational(), r_out)
+    def body_motion(self, q: np.ndarray, v: np.ndarray | None = None):
+        """World poses (and velocities) of the links' end bodies at each row of ``q`` (and ``v``).
+
+        Returns ``R`` (n, nb, 3, 3), ``p`` (n, nb, 3) and, with ``v``, the angular
+        ``w`` and origin velocity ``vo`` (n, nb, 3), in the order of ``self._bodies``.
+        The plant's own kinematics, one evaluation per row.
+        """
+        plant, ctx, bodies = self.plant, self.context, self._bodies
+        q = np.atleast_2d(q)
+        n, nb = len(q), len(bodies)
+        X = np.empty((n, nb, 3, 4))
+        V = np.empty((n, nb, 6)) if v is not None else None
+        for i in range(n):
+            plant.SetPositions(ctx, q[i])
+            if v is not None:
+                plant.SetVelocities(ctx, v[i])
+            for j, b in enumerate(bodies):
+                X[i, j] = plant.EvalBodyPoseInWorld(ctx, b).GetAsMatrix34()
+                if V is not None:
+                    V[i, j] = plant.EvalBodySpatialVelocityInWorld(ctx, b).get_coeffs()
+        if V is None:
+            return X[..., :3], X[..., 3]
+        return X[..., :3], X[..., 3], V[..., :3], V[..., 3:]
+
+    def _ends(self, R, p, w=None, vo=None):
+        """Both ends of every link in world at every row: positions (n, n_links, 3),
+        and with ``w``, ``vo`` their velocities."""
+        r_in = np.einsum("nlij,lj->nli", R[:, self._i_in], self._p_in)
+        r_out = np.einsum("nlij,lj->nli", R[:, self._i_out], self._p_out)
+        p_in = p[:, self._i_in] + r_in
+        p_out = p[:, self._i_out] + r_out
+        if w is None:
+            return p_in, p_out
+        v_in = vo[:, self._i_in] + np.cross(w[:, self._i_in], r_in)
+        v_out = vo[:, self._i_out] + np.cross(w[:, self._i_out], r_out)
         return p_in, p_out, v_in, v_out
 
     def directions(self, q: np.ndarray) -> np.ndarray:
         """Unit vectors (inboard -> outboard) of every link at positions q, (n_links, 3)."""
-        self.plant.SetPositions(self.context, q)
-        out = np.empty((len(self.links), 3))
-        for i, link in enumerate(self.links):
-            X_in = self.plant.EvalBodyPoseInWorld(self.context, link.body_in)
-            X_out = self.plant.EvalBodyPoseInWorld(self.context, link.body_out)
-            d = X_out.multiply(link.p_out) - X_in.multiply(link.p_in)
-            out[i] = d / np.linalg.norm(d)
-        return out
+        return self.directions_many(np.asarray(q)[None])[0]
+
+    def directions_many(self, q: np.ndarray) -> np.ndarray:
+        """Link unit vectors at every row of ``q``: (n, n_links, 3)."""
+        p_in, p_out = self._ends(*self.body_motion(q))
+        d = p_out - p_in
+        return d / np.linalg.norm(d, axis=-1, keepdims=True)
 
     # -- method 1 ---------------------------------------------------------------
     def from_constraints(self, q_prev: np.ndarray, v_next: np.ndarray) -> np.ndarray:
         """Tensions (N) from the compliant-constraint law; NaN for rigid links."""
-        self._set(q_prev, v_next)
+        return self.from_constraints_many(np.asarray(q_prev)[None], np.asarray(v_next)[None])[0]
+
+    def from_constraints_many(self, q_prev: np.ndarray, v_next: np.ndarray) -> np.ndarray:
+        """:meth:`from_constraints` for every row of ``q_prev`` (n, nq) and ``v_next`` (n, nv): (n, n_links)."""
+        q_prev = np.atleast_2d(q_prev)
+        v_next = np.atleast_2d(v_next)
+        if len(q_prev) == 0:
+            return np.empty((0, len(self.links)))
+        p_in, p_out, v_in, v_out = self._ends(*self.body_motion(q_prev, v_next))
+        d = p_out - p_in
+        dist = np.linalg.norm(d, axis=-1)
+        u = d / dist[..., None]
+        gdot = np.einsum("nli,nli->nl", u, v_out - v_in)
         dt = self.car.time_step
-        out = np.empty(len(self.links))
-        for i, link in enumerate(self.links):
-            if not np.isfinite(link.k):
-                out[i] = np.nan
-                continue
-            p_in, p_out, v_in, v_out = self._ends(link)
-            d = p_out - p_in
-            dist = np.linalg.norm(d)
-            u = d / dist
-            gdot = float(np.dot(u, v_out - v_in))
-            out[i] = link.k * (dist - link.length + dt * gdot) + link.c * gdot
+        with np.errstate(invalid="ignore"):  # inf * 0 on rigid links: NaN, as documented
+            out = self._k * (dist - self._length + dt * gdot) + self._c * gdot
+        out[:, ~np.isfinite(self._k)] = np.nan
         return out
 
     # -- method 2 ---------------------------------------------------------------
