@@ -8,9 +8,16 @@ line on stderr and exit status 2.
 
 from __future__ import annotations
 
-import argparse
-import importlib
-import sys
+import time
+
+# The command's own clock starts here, unless the process can say when it started
+# (process_started_at): the interpreter's start-up and the package import count too.
+_IMPORTED_AT = time.perf_counter()
+
+import argparse  # noqa: E402
+import importlib  # noqa: E402
+import os  # noqa: E402
+import sys  # noqa: E402
 
 # Sub-command modules, in the order ``--help`` lists them (imported when the
 # parser is built; each imports Drake only when its command runs).
@@ -22,6 +29,22 @@ _COMMANDS = [
     "fst_drake.cli.kc_cmd",
     "fst_drake.cli.sweep_cmd",
 ]
+
+
+def process_started_at() -> float:
+    """The ``time.perf_counter()`` reading at which this process started (Linux: from
+    /proc, to the clock tick), or at which this module was imported elsewhere."""
+    try:
+        with open("/proc/self/stat") as f:
+            ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22: start time since boot
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        age = uptime - ticks / os.sysconf("SC_CLK_TCK")
+        if 0.0 <= age < time.perf_counter() - _IMPORTED_AT + 60.0:  # a sane reading only
+            return time.perf_counter() - age
+    except (OSError, ValueError, IndexError):
+        pass
+    return _IMPORTED_AT
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -23,7 +23,24 @@ def register(sub) -> None:
     p.set_defaults(func=_run)
 
 
+def _print_times(run) -> None:
+    """Where the command's time went (summary.json: command_time_s, time_split_s)."""
+    s = run.settle
+    if s is not None:
+        where = {"disk": f"from the settle cache ({s.path})", "memory": "from this process's settle",
+                 "computed": f"computed in {s.seconds:.1f} s" + (f", cached in {s.path}" if s.path else "")}
+        print(f"settled car: {where.get(s.source, s.source)}")
+    t = run.timings
+    split = ", ".join(f"{k.replace('_', ' ')} {t.get(k, 0.0):.1f}" for k in
+                      ("startup", "settle", "channels_and_link_forces", "plots", "writing"))
+    total = f"{run.command_time:.1f} s" if run.command_time is not None else "?"
+    print(f"command {total}, simulation {run.wall_time:.1f} s (others, s: {split})")
+
+
 def _run(args) -> int:
+    from fst_drake.cli.main import process_started_at
+
+    started_at = process_started_at()
     from fst_drake.events.runner import run_scenario
 
     meshcat = None
@@ -32,7 +49,7 @@ def _run(args) -> int:
 
         meshcat = open_live_view(args.scenario, args.overrides, args.host, args.port)
     folder, run = run_scenario(args.scenario, args.vehicle, args.out, args.overrides, progress=not args.quiet,
-                               meshcat=meshcat)
+                               meshcat=meshcat, started_at=started_at)
     summary = json.loads((folder / "summary.json").read_text())
     print(f"{summary['event']}: {summary['status']}" + (f" ({summary['reason']})" if summary["reason"] else ""))
     print(f"run folder: {folder}")
@@ -42,6 +59,7 @@ def _run(args) -> int:
     for k, v in results.items():
         if not isinstance(v, (dict, list)):
             print(f"  {k}: {v}")
+    _print_times(run)
     if meshcat is not None:  # the page turns into the run's replay, served until Ctrl-C
         from fst_drake.viewer.live import show_finished_run
 

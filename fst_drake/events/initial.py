@@ -2,12 +2,16 @@
 
 Every dynamic event starts from the car as it sits on its tires (the static
 settle), so the first second of a run is not the car dropping onto the road.
-The settle is computed once per (vehicle, link setting, time step) and kept.
+The settle is computed once per (vehicle, link setting, time step) and kept, in
+memory and on disk (``settle_cache``).
 """
 
 from __future__ import annotations
 
 import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
@@ -16,26 +20,72 @@ from pydrake.math import RotationMatrix
 from fst_drake.errors import SimulationDiverged
 from fst_drake.plant.layout import CORNERS
 
-_CACHE: dict[tuple, np.ndarray] = {}
+# The settle: at most SETTLE_DURATION_S, done when every velocity is under
+# SETTLE_SPEED_TOL (m/s or rad/s) after SETTLE_MIN_TIME_S.
+SETTLE_DURATION_S = 4.0
+SETTLE_SPEED_TOL = 2e-3
+SETTLE_MIN_TIME_S = 1.0
+SETTLE_SAMPLE_RATE_HZ = 10.0
+
+_CACHE: dict[str, np.ndarray] = {}
 
 
-def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0) -> np.ndarray:
-    """The plant state [q, v] of the car settled at rest on flat ground."""
+@dataclass
+class SettleInfo:
+    """Where the last settled state came from: ``memory`` (this process), ``disk``
+    (the settle cache), or ``computed`` (simulated now); its cost in seconds."""
+
+    source: str
+    seconds: float
+    path: Path | None = None
+
+
+_last_settle: SettleInfo | None = None
+
+
+def take_settle_info() -> SettleInfo | None:
+    """The last settle's :class:`SettleInfo` since the previous call (then forgotten)."""
+    global _last_settle
+    info, _last_settle = _last_settle, None
+    return info
+
+
+def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0,
+                  state_size: int | None = None) -> np.ndarray:
+    """The plant state [q, v] of the car settled at rest on flat ground.
+
+    Kept in memory and on disk (:mod:`fst_drake.events.settle_cache`), keyed by the
+    car's content, the settings and the code: a sweep that changes a spring settles again.
+    ``state_size`` (nq + nv, when the caller has the plant) is checked on a stored state.
+    """
+    global _last_settle
+    from fst_drake.events import settle_cache
+
+    t0 = time.perf_counter()
+    settings = {"compliant": bool(compliant), "time_step": float(time_step), "friction_scale": float(friction_scale),
+                "duration": SETTLE_DURATION_S, "speed_tol": SETTLE_SPEED_TOL, "min_time": SETTLE_MIN_TIME_S}
+    key = settle_cache.settle_key(vehicle, settings)
+    if key in _CACHE:
+        _last_settle = SettleInfo("memory", time.perf_counter() - t0)
+        return _CACHE[key].copy()
+    x = settle_cache.load(key, state_size)
+    if x is not None:
+        _CACHE[key] = x
+        _last_settle = SettleInfo("disk", time.perf_counter() - t0, settle_cache.entry_path(key))
+        return x.copy()
     from fst_drake.events.runner import simulate
     from fst_drake.events.scenario import Scenario, StaticDef
 
-    # Keyed by the car's content, so a sweep that changes a spring settles again.
-    key = (repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.steering, vehicle.materials,
-                 vehicle.aero, vehicle.brakes)), compliant, time_step, friction_scale)
-    if key not in _CACHE:
-        sc = Scenario(event="static", time_step=time_step, duration=4.0, compliant_links=compliant,
-                      static=StaticDef(settle_speed_tol=2e-3, min_time=1.0))
-        sc.road.friction_scale = friction_scale
-        sc.output.sample_rate_hz = 10.0
-        run = simulate(sc, vehicle, collect=False)
-        if run.status != "ok":
-            raise SimulationDiverged(run.end_time, f"the car could not be settled before the event: {run.reason}")
-        _CACHE[key] = run.final_state.copy()
+    sc = Scenario(event="static", time_step=time_step, duration=SETTLE_DURATION_S, compliant_links=compliant,
+                  static=StaticDef(settle_speed_tol=SETTLE_SPEED_TOL, min_time=SETTLE_MIN_TIME_S))
+    sc.road.friction_scale = friction_scale
+    sc.output.sample_rate_hz = SETTLE_SAMPLE_RATE_HZ
+    run = simulate(sc, vehicle, collect=False)
+    if run.status != "ok":
+        raise SimulationDiverged(run.end_time, f"the car could not be settled before the event: {run.reason}")
+    _CACHE[key] = run.final_state.copy()
+    path = settle_cache.store(key, _CACHE[key])
+    _last_settle = SettleInfo("computed", time.perf_counter() - t0, path)
     return _CACHE[key].copy()
 
 
@@ -83,6 +133,7 @@ def start_settled(scenario, cd, context, position_xy=(0.0, 0.0), yaw: float = 0.
     vehicle origin) and ``yaw``, rolling forward at ``speed``: every dynamic
     event's start."""
     car = cd.car
-    x = settled_state(car.vehicle, scenario.compliant_links, scenario.time_step, scenario.road.friction_scale)
+    x = settled_state(car.vehicle, scenario.compliant_links, scenario.time_step, scenario.road.friction_scale,
+                      state_size=car.layout.nq + car.layout.nv)
     x = place(x, car, position_xy=position_xy, yaw=yaw, speed=speed)
     car.plant.SetPositionsAndVelocities(car.plant.GetMyContextFromRoot(context), x)

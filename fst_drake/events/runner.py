@@ -32,6 +32,9 @@ from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
 # How often the run loop looks at the car (progress, stop conditions, divergence).
 CHECK_PERIOD_S = 0.02
 
+# The parts of a command's time, in summary.json's time_split_s.
+TIME_SPLIT = ("startup", "settle", "simulation", "channels_and_link_forces", "plots", "writing")
+
 
 @dataclass
 class RunData:
@@ -55,6 +58,12 @@ class RunData:
     full_tire_rows: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     tire_channel_names: list[str] = field(default_factory=list)
     full_drive_torques: Any = None
+    # Where the time went (s), filled by simulate() and run_scenario(): the keys of
+    # summary.json's time_split_s (TIME_SPLIT), plus "setup" (simulate's part of the
+    # start-up). ``settle``: where the settled start came from (events.initial.SettleInfo).
+    timings: dict[str, float] = field(default_factory=dict)
+    settle: Any = None
+    command_time: float | None = None
 
 
 def event_module(name: str):
@@ -90,6 +99,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     ``collect=False`` skips building the channels (used for a settle whose only
     product is its final state).
     """
+    t_enter = time.perf_counter()
     ev = event_module(scenario.event)
     if hasattr(ev, "adjust_vehicle"):
         vehicle = ev.adjust_vehicle(scenario, vehicle)
@@ -110,10 +120,14 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     context = simulator.get_mutable_context()
     settle_failed = None
     if hasattr(ev, "initialize"):
+        from fst_drake.events.initial import take_settle_info
+
+        take_settle_info()
         try:
             ev.initialize(scenario, cd, context)
         except SimulationDiverged as exc:
             settle_failed = exc
+        run.settle = take_settle_info()
     simulator.Initialize()
     plant = cd.plant
     plant_ctx = plant.GetMyContextFromRoot(context)
@@ -150,8 +164,12 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     run.wall_time = time.perf_counter() - wall0
     run.end_time = context.get_time()
     run.final_state = plant.GetPositionsAndVelocities(plant_ctx).copy()
+    settle_s = run.settle.seconds if run.settle is not None else 0.0
+    run.timings.update(setup=wall0 - t_enter - settle_s, settle=settle_s, simulation=run.wall_time)
     if collect:
+        t_collect = time.perf_counter()
         _collect(run, context)
+        run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
     return run
 
 
@@ -261,8 +279,14 @@ def run_folder_name(scenario_path: Path) -> Path:
 
 
 def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path | None = None,
-                 overrides: list[str] | None = None, progress: bool = True, meshcat=None) -> tuple[Path, RunData]:
-    """Load, simulate, and write the run folder. Returns (folder, run)."""
+                 overrides: list[str] | None = None, progress: bool = True, meshcat=None,
+                 started_at: float | None = None) -> tuple[Path, RunData]:
+    """Load, simulate, and write the run folder. Returns (folder, run).
+
+    ``started_at``: the ``time.perf_counter()`` at which the command started, for
+    its time split (default: now).
+    """
+    started_at = time.perf_counter() if started_at is None else started_at
     scenario_path = Path(scenario_path)
     if not scenario_path.is_file():
         raise InputError(scenario_path, None, "scenario file not found")
@@ -277,7 +301,10 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
         shutil.rmtree(partial)
     partial.mkdir(parents=True)
 
+    t_sim = time.perf_counter()
     run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat)
+    run.timings["startup"] = t_sim - started_at + run.timings.pop("setup", 0.0)
+    t_results = time.perf_counter()
     ev = event_module(scenario.event)
     try:
         run.results = ev.results(run) if hasattr(ev, "results") else {}
@@ -285,17 +312,23 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
         if run.status == "ok":
             raise
         run.results = {"error": f"results incomplete: {exc}"}
-    write_run_folder(partial, run, scenario_path, overrides or [])
+    t_plots = time.perf_counter()
+    run.timings["channels_and_link_forces"] = run.timings.get("channels_and_link_forces", 0.0) + t_plots - t_results
     if hasattr(ev, "plots"):
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
         ev.plots(run, plots)
+    run.timings["plots"] = time.perf_counter() - t_plots
+    write_run_folder(partial, run, scenario_path, overrides or [], started_at=started_at)
     partial.rename(out)
     return out, run
 
 
-def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides: list[str]) -> None:
+def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides: list[str],
+                     started_at: float | None = None) -> None:
     from pydrake.common.yaml import yaml_dump_typed
+
+    t_write = time.perf_counter()
 
     sc, v = run.scenario, run.vehicle
     write_timeseries(folder / "timeseries.csv", run.channels)
@@ -328,4 +361,18 @@ def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides:
         "versions": _versions(),
         "input_hashes_sha256": inputs,
     }
+    summary.update(_time_summary(run, t_write, started_at))
     (folder / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2) + "\n")
+
+
+def _time_summary(run: RunData, t_write: float, started_at: float | None) -> dict[str, Any]:
+    """summary.json's command time and its split (issue 18), with the writing so far."""
+    now = time.perf_counter()
+    run.timings["writing"] = now - t_write
+    out: dict[str, Any] = {}
+    if started_at is not None:
+        run.command_time = now - started_at
+        out["command_time_s"] = run.command_time
+    out["time_split_s"] = {k: run.timings.get(k, 0.0) for k in TIME_SPLIT}
+    out["settle_source"] = run.settle.source if run.settle is not None else None
+    return out
