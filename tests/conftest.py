@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import atexit
+import os
 import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -11,6 +14,12 @@ REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"
 CAR = REPO / "models" / "fst05e"
 SCENARIOS = REPO / "scenarios"
+
+# The tests never read or write the user's settle cache (fst_drake.events.settle_cache):
+# a scratch one for the session, inherited by any process a test starts.
+_CACHE = tempfile.mkdtemp(prefix="fst-drake-test-cache-")
+os.environ["FST_DRAKE_CACHE_DIR"] = _CACHE
+atexit.register(shutil.rmtree, _CACHE, ignore_errors=True)
 
 
 @pytest.fixture

@@ -49,7 +49,7 @@ def _run(args) -> int:
 
         meshcat = open_live_view(args.scenario, args.overrides, args.host, args.port)
     folder, run = run_scenario(args.scenario, args.vehicle, args.out, args.overrides, progress=not args.quiet,
-                               meshcat=meshcat, started_at=started_at)
+                               meshcat=meshcat, started_at=started_at, plot_helper=True)
     summary = json.loads((folder / "summary.json").read_text())
     print(f"{summary['event']}: {summary['status']}" + (f" ({summary['reason']})" if summary["reason"] else ""))
     print(f"run folder: {folder}")

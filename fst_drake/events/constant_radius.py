@@ -67,19 +67,15 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    import matplotlib.pyplot as plt
-
     event_plots.standard(run, folder)
     cr = run.scenario.constant_radius
     v = ch_at(run, "speed_mps")
     steer = 0.5 * (ch_at(run, "fl_steer_rad") + ch_at(run, "fr_steer_rad"))
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = event_plots.figure(6, 4)
     ax.plot(v * v / cr.radius_m / G, np.degrees(steer), ".", ms=2)
     ax.axhline(math.degrees(wheelbase(run.vehicle) / cr.radius_m), color="k", lw=0.8, label="Ackermann L/R")
     ax.set_xlabel("lateral acceleration v^2/R [g]")
     ax.set_ylabel("mean front road-wheel steer [deg]")
     ax.legend()
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(folder / "steer_vs_lateral_acceleration.png", dpi=110)
-    plt.close(fig)
+    event_plots.save(fig, folder / "steer_vs_lateral_acceleration.png")

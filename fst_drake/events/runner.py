@@ -280,13 +280,29 @@ def run_folder_name(scenario_path: Path) -> Path:
 
 def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path | None = None,
                  overrides: list[str] | None = None, progress: bool = True, meshcat=None,
-                 started_at: float | None = None) -> tuple[Path, RunData]:
+                 started_at: float | None = None, plot_helper: bool = False) -> tuple[Path, RunData]:
     """Load, simulate, and write the run folder. Returns (folder, run).
 
     ``started_at``: the ``time.perf_counter()`` at which the command started, for
-    its time split (default: now).
+    its time split (default: now). ``plot_helper``: draw the plots in a forked
+    helper process (:mod:`fst_drake.events.plot_worker`; the command line's
+    choice, not for a process with threads running, such as a live view's).
     """
     started_at = time.perf_counter() if started_at is None else started_at
+    worker = None
+    if plot_helper and meshcat is None:
+        from fst_drake.events.plot_worker import PlotWorker
+
+        worker = PlotWorker.start()
+    try:
+        return _run_scenario(scenario_path, vehicle_dir, out, overrides, progress, meshcat, started_at, worker)
+    finally:
+        if worker is not None and worker.pid is not None:
+            worker.cancel()
+
+
+def _run_scenario(scenario_path, vehicle_dir, out, overrides, progress, meshcat, started_at,
+                  worker) -> tuple[Path, RunData]:
     scenario_path = Path(scenario_path)
     if not scenario_path.is_file():
         raise InputError(scenario_path, None, "scenario file not found")
@@ -314,18 +330,25 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
         run.results = {"error": f"results incomplete: {exc}"}
     t_plots = time.perf_counter()
     run.timings["channels_and_link_forces"] = run.timings.get("channels_and_link_forces", 0.0) + t_plots - t_results
+    wait_plots = None
     if hasattr(ev, "plots"):
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
-        ev.plots(run, plots)
+        if worker is not None:  # drawn while the rest is written; waited for before the summary
+            worker.submit(scenario.event, run, plots)
+            wait_plots = worker.wait
+        else:
+            ev.plots(run, plots)
     run.timings["plots"] = time.perf_counter() - t_plots
-    write_run_folder(partial, run, scenario_path, overrides or [], started_at=started_at)
+    write_run_folder(partial, run, scenario_path, overrides or [], started_at=started_at, wait_plots=wait_plots)
     partial.rename(out)
     return out, run
 
 
 def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides: list[str],
-                     started_at: float | None = None) -> None:
+                     started_at: float | None = None, wait_plots=None) -> None:
+    """Write the run's files, summary.json last. ``wait_plots``: called before the
+    summary (plots drawn elsewhere meanwhile); its wait counts as plots' time."""
     from pydrake.common.yaml import yaml_dump_typed
 
     t_write = time.perf_counter()
@@ -361,6 +384,12 @@ def write_run_folder(folder: Path, run: RunData, scenario_path: Path, overrides:
         "versions": _versions(),
         "input_hashes_sha256": inputs,
     }
+    if wait_plots is not None:
+        t_wait = time.perf_counter()
+        wait_plots()
+        waited = time.perf_counter() - t_wait
+        run.timings["plots"] = run.timings.get("plots", 0.0) + waited
+        t_write += waited
     summary.update(_time_summary(run, t_write, started_at))
     (folder / "summary.json").write_text(json.dumps(_jsonable(summary), indent=2) + "\n")
 

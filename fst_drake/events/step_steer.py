@@ -48,14 +48,10 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    import matplotlib.pyplot as plt
-
     event_plots.standard(run, folder)
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = event_plots.figure(7, 4)
     ax.plot(ch_at(run, "time_s"), ch_at(run, "yaw_rate_radps"))
     ax.set_xlabel("time [s]")
     ax.set_ylabel("yaw rate [rad/s]")
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(folder / "yaw_rate.png", dpi=110)
-    plt.close(fig)
+    event_plots.save(fig, folder / "yaw_rate.png")

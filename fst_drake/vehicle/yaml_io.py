@@ -197,8 +197,9 @@ class _Walker:
             self.check(hints[name], data[name], key, dict(f.metadata))
 
 
-class _SafeLoader(yaml.SafeLoader):
-    """PyYAML's safe loader, reading ``5.0e7`` and ``1e5`` as numbers (YAML 1.2)
+class _SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """PyYAML's safe loader (libyaml's parser when PyYAML has it: several times
+    faster at start-up), reading ``5.0e7`` and ``1e5`` as numbers (YAML 1.2)
     rather than as text, as engineers write them."""
 
 
