@@ -62,8 +62,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from fst_drake.errors import InputError
 
+    # The command's clock: from the process's start when this is the command
+    # line itself, from here when called from Python with arguments (tests).
+    started_at = process_started_at() if argv is None else time.perf_counter()
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.started_at = started_at
     try:
         status = args.func(args)
     except InputError as exc:

@@ -34,13 +34,10 @@ def _print_times(run) -> None:
     split = ", ".join(f"{k.replace('_', ' ')} {t.get(k, 0.0):.1f}" for k in
                       ("startup", "settle", "channels_and_link_forces", "plots", "writing"))
     total = f"{run.command_time:.1f} s" if run.command_time is not None else "?"
-    print(f"command {total}, simulation {run.wall_time:.1f} s (others, s: {split})")
+    print(f"time: whole command {total}, simulation {run.wall_time:.1f} s (the rest in s: {split})")
 
 
 def _run(args) -> int:
-    from fst_drake.cli.main import process_started_at
-
-    started_at = process_started_at()
     from fst_drake.events.runner import run_scenario
 
     meshcat = None
@@ -49,7 +46,8 @@ def _run(args) -> int:
 
         meshcat = open_live_view(args.scenario, args.overrides, args.host, args.port)
     folder, run = run_scenario(args.scenario, args.vehicle, args.out, args.overrides, progress=not args.quiet,
-                               meshcat=meshcat, started_at=started_at, plot_helper=True)
+                               meshcat=meshcat, started_at=getattr(args, "started_at", None),
+                               plot_helper=True)
     summary = json.loads((folder / "summary.json").read_text())
     print(f"{summary['event']}: {summary['status']}" + (f" ({summary['reason']})" if summary["reason"] else ""))
     print(f"run folder: {folder}")
