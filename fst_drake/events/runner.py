@@ -289,20 +289,6 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
     choice, not for a process with threads running, such as a live view's).
     """
     started_at = time.perf_counter() if started_at is None else started_at
-    worker = None
-    if plot_helper and meshcat is None:
-        from fst_drake.events.plot_worker import PlotWorker
-
-        worker = PlotWorker.start()
-    try:
-        return _run_scenario(scenario_path, vehicle_dir, out, overrides, progress, meshcat, started_at, worker)
-    finally:
-        if worker is not None and worker.pid is not None:
-            worker.cancel()
-
-
-def _run_scenario(scenario_path, vehicle_dir, out, overrides, progress, meshcat, started_at,
-                  worker) -> tuple[Path, RunData]:
     scenario_path = Path(scenario_path)
     if not scenario_path.is_file():
         raise InputError(scenario_path, None, "scenario file not found")
@@ -313,6 +299,21 @@ def _run_scenario(scenario_path, vehicle_dir, out, overrides, progress, meshcat,
     partial = out.with_name(out.name + ".partial")
     if out.exists():
         raise InputError(out, None, "already exists; choose another --out (a run folder is never overwritten)")
+    worker = None
+    if plot_helper and meshcat is None and hasattr(event_module(scenario.event), "plots"):
+        from fst_drake.events.plot_worker import PlotWorker
+
+        worker = PlotWorker.start()  # imports matplotlib while the car is built and simulated
+    try:
+        return _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat,
+                                   started_at, worker)
+    finally:
+        if worker is not None and worker.pid is not None:
+            worker.cancel()
+
+
+def _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, started_at,
+                        worker) -> tuple[Path, RunData]:
     if partial.exists():
         shutil.rmtree(partial)
     partial.mkdir(parents=True)
