@@ -100,15 +100,42 @@ def read_columns(path: Path) -> tuple[list[str], np.ndarray]:
     return header, data
 
 
+# Fixed figure margins (inches): room for tick labels and an axis label at
+# matplotlib's default 10 pt, and for a title on top.
+_LEFT_IN, _RIGHT_IN, _BOTTOM_IN, _TOP_IN, _GAP_IN = 0.85, 0.2, 0.6, 0.4, 0.25
+
+
+def figure(width_in: float, height_in: float, nrows: int = 1, sharex: bool = False):
+    """A figure on the Agg canvas and its axes (one, or an array of ``nrows`` stacked).
+
+    No pyplot (no window machinery, nothing to close) and fixed margins instead
+    of a layout engine, which would draw each figure a second time to measure it.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
+    ax = fig.subplots(nrows, 1, sharex=sharex)
+    plot_h = (height_in - _BOTTOM_IN - _TOP_IN - (nrows - 1) * _GAP_IN) / nrows
+    fig.subplots_adjust(left=_LEFT_IN / width_in, right=1.0 - _RIGHT_IN / width_in, bottom=_BOTTOM_IN / height_in,
+                        top=1.0 - _TOP_IN / height_in, hspace=_GAP_IN / plot_h)
+    return fig, ax
+
+
 def save_figure(fig, path: Path, dpi: int = 110) -> None:
-    """Lay out, save and close a matplotlib figure (grid on every axis)."""
-    import matplotlib.pyplot as plt
+    """Save a figure with a light grid on every axis; a pyplot figure is laid out first and closed after."""
+    import sys
 
     for ax in fig.axes:
         ax.grid(True, alpha=0.3)
-    fig.tight_layout()
+    plt = sys.modules.get("matplotlib.pyplot")
+    managed = plt is not None and plt.fignum_exists(getattr(fig, "number", -1))
+    if managed:
+        fig.tight_layout()
     fig.savefig(path, dpi=dpi)
-    plt.close(fig)
+    if managed:
+        plt.close(fig)
 
 
 def _atomic_write_text(path: Path, text: str) -> None:

@@ -25,6 +25,7 @@ from fst_drake.events.common import (ch_at, channel, closed_loop, driver_def, ma
                                      steering_ratio_estimate, wheelbase)
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import understeer_gradient
+from fst_drake.output import figure, save_figure
 from fst_drake.vehicle.yaml_io import positive
 
 
@@ -108,13 +109,11 @@ def _fits(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    import matplotlib.pyplot as plt
-
     event_plots.standard(run, folder)
     cr = run.scenario.constant_radius
     fit = _fits(run)
     ay_g = fit["ay_mps2"] / G
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = figure(7, 4.5)
     ax.plot(ay_g, np.degrees(fit["wheel_rad"]), ".", ms=2, color="C0",
             label=f"steering wheel / overall ratio {fit['ratio']:.2f}")
     ax.plot(ay_g, np.degrees(fit["road_rad"]), ".", ms=2, color="C1", label="mean front road wheel")
@@ -135,9 +134,7 @@ def plots(run, folder) -> None:
     ax.set_ylabel("steer angle [deg]")
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(folder / "steer_vs_lateral_acceleration.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, folder / "steer_vs_lateral_acceleration.png")
 
 
 def layout(cr: ConstantRadiusDef) -> GroundLayout:

@@ -1,18 +1,18 @@
-"""Plots every event writes to its run folder's ``plots/`` (matplotlib, no display)."""
+"""Plots every event writes to its run folder's ``plots/`` (matplotlib, no display).
+
+Figures are made directly on the Agg canvas (:func:`fst_drake.output.figure`: no
+pyplot, no window machinery, margins fixed so each is drawn once, when saved).
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from fst_drake.constants import G  # noqa: E402
-from fst_drake.plant.layout import CORNERS  # noqa: E402
-from fst_drake.output import save_figure  # noqa: E402
+from fst_drake.constants import G
+from fst_drake.output import figure, save_figure
+from fst_drake.plant.layout import CORNERS
 
 
 def _mark_windows(ax, windows) -> None:
@@ -25,7 +25,7 @@ def speed_and_acceleration(run, folder: Path, windows=(), title: str = "") -> No
     """Speed and accelerations against time, the event's timed windows shaded."""
     ch = run.channels
     t = ch["time_s"]
-    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    fig, ax = figure(8, 6, nrows=2, sharex=True)
     ax[0].plot(t, ch["speed_mps"] * 3.6, label="speed")
     ax[0].set_ylabel("speed [km/h]")
     ax[0].set_title(f"{title}: speed and acceleration" if title else "speed and acceleration")
@@ -43,7 +43,7 @@ def speed_and_acceleration(run, folder: Path, windows=(), title: str = "") -> No
 
 def gg_diagram(run, folder: Path, title: str = "") -> None:
     ch = run.channels
-    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    fig, ax = figure(5.5, 5.5)
     ax.plot(ch["ay_mps2"] / G, ch["ax_mps2"] / G, ".", ms=2)
     ax.set_title(f"{title}: g-g diagram" if title else "g-g diagram")
     ax.set_xlabel("lateral acceleration [g]")
@@ -58,7 +58,7 @@ def gg_diagram(run, folder: Path, title: str = "") -> None:
 def tire_loads(run, folder: Path, windows=(), title: str = "") -> None:
     ch = run.channels
     t = ch["time_s"]
-    fig, ax = plt.subplots(figsize=(8, 4))
+    fig, ax = figure(8, 4)
     for c in CORNERS:
         ax.plot(t, ch[f"{c}_Fz_N"], label=c)
     _mark_windows(ax, windows)
@@ -79,7 +79,7 @@ def track(run, folder: Path, layout, title: str = "", timed=None, hit_cones=None
     ``timed`` (a sample mask) draws the timed part of the path heavier, ``hit_cones`` (m, 2) are
     circled, ``patches`` (corner -> (n, 2)) are the tires' tracks."""
     ch = run.channels
-    fig, ax = plt.subplots(figsize=(8, 6))
+    fig, ax = figure(8, 6)
     for band in layout.bands:
         p = np.asarray(band.points, float)
         if band.closed:

@@ -25,6 +25,7 @@ from pydrake.systems.analysis import Simulator
 from fst_drake.assembly.car_diagram import CarDiagram, build_car_diagram
 from fst_drake.errors import InputError, SimulationDiverged
 from fst_drake.events import run_folder
+from fst_drake.events.initial import take_settle_info
 from fst_drake.events.channels import chassis_channels, chassis_rotation, link_channels, wheel_channels
 from fst_drake.events.registry import get_event
 from fst_drake.events.scenario import Scenario, load_scenario, time_step_warnings
@@ -32,6 +33,8 @@ from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
 
 # How often the run loop looks at the car (progress, stop conditions, divergence).
 CHECK_PERIOD_S = 0.02
+# The parts of a command's time, in summary.json's time_split_s.
+TIME_SPLIT = ("startup", "settle", "simulation", "channels_and_link_forces", "plots", "writing")
 
 
 @dataclass
@@ -57,8 +60,12 @@ class RunData:
     tire_channel_names: list[str] = field(default_factory=list)
     full_drive_torques: Any = None
     warnings: list[str] = field(default_factory=list)
-    # Wall time of each stage of the command, s (summary.json "time_split_s").
+    # Where the time went (s), filled by simulate() and run_scenario(): the keys of
+    # summary.json's time_split_s (TIME_SPLIT), plus "setup" (simulate's part of the
+    # start-up). ``settle``: where the settled start came from (events.initial.SettleInfo).
     timings: dict[str, float] = field(default_factory=dict)
+    settle: Any = None
+    command_time: float | None = None
 
     def sample_states(self) -> np.ndarray:
         """The plant state at each sample instant (``times``), (n, nq + nv)."""
@@ -98,10 +105,10 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     viewer's overlays: ``extra(builder, car, spatial) -> [ChannelSource]``)
     come from the caller; ``collect=False`` skips building the channels.
     """
+    t_enter = time.perf_counter()
     ev = get_event(scenario.event)
     vehicle = ev.adjust_vehicle(scenario, vehicle)
     sample_period = 1.0 / scenario.output.sample_rate_hz
-    t_build = time.perf_counter()
     cd = build_car_diagram(vehicle, time_step=scenario.time_step, compliant=scenario.compliant_links,
                            friction_scale=scenario.road.friction_scale,
                            driver=lambda car: ev.make_driver(scenario, vehicle, car),
@@ -110,14 +117,13 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     run = RunData(scenario=scenario, vehicle=vehicle, cd=cd, warnings=time_step_warnings(scenario))
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
-    run.timings["build"] = time.perf_counter() - t_build
     settle_failed = None
-    t_settle = time.perf_counter()
+    take_settle_info()
     try:
         ev.initialize(scenario, cd, context)
     except SimulationDiverged as exc:
         settle_failed = exc
-    run.timings["settle"] = time.perf_counter() - t_settle
+    run.settle = take_settle_info()
     simulator.Initialize()
     plant = cd.plant
     plant_ctx = plant.GetMyContextFromRoot(context)
@@ -152,7 +158,8 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     finally:
         bar.close()
     run.wall_time = time.perf_counter() - wall0
-    run.timings["simulation"] = run.wall_time
+    settle_s = run.settle.seconds if run.settle is not None else 0.0
+    run.timings.update(setup=wall0 - t_enter - settle_s, settle=settle_s, simulation=run.wall_time)
     run.end_time = context.get_time()
     run.final_state = plant.GetPositionsAndVelocities(plant_ctx).copy()
     if collect:
@@ -223,13 +230,16 @@ def _collect(run: RunData, context) -> None:
 
 def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path | None = None,
                  overrides: list[str] | None = None, progress: bool = True, meshcat=None,
-                 extra: Callable | None = None, command_start: float | None = None) -> tuple[Path, RunData]:
+                 extra: Callable | None = None, started_at: float | None = None,
+                 plot_helper: bool = False) -> tuple[Path, RunData]:
     """Load, simulate, and write the run folder. Returns (folder, run).
 
-    ``command_start`` (a ``time.perf_counter()`` reading) is when the command
-    began, for the start-up time and ``command_time_s``; default: now.
+    ``started_at``: the ``time.perf_counter()`` at which the command started, for
+    its time split (default: now). ``plot_helper``: draw the plots in a forked
+    helper process (:mod:`fst_drake.events.plot_worker`; the command line's
+    choice, not for a process with threads running, such as a live view's).
     """
-    t0 = time.perf_counter() if command_start is None else command_start
+    started_at = time.perf_counter() if started_at is None else started_at
     scenario_path = Path(scenario_path)
     if not scenario_path.is_file():
         raise InputError(scenario_path, None, "scenario file not found")
@@ -238,10 +248,24 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
     vehicle = load_vehicle(vehicle_dir or DEFAULT_VEHICLE_DIR, [o for o in overrides if o.startswith("vehicle.")])
     out = Path(out) if out is not None else run_folder.default_folder(scenario_path)
     partial = run_folder.begin(out)
-    startup = time.perf_counter() - t0
+    worker = None
+    if plot_helper and meshcat is None:
+        from fst_drake.events.plot_worker import PlotWorker
 
+        worker = PlotWorker.start()  # imports matplotlib while the car is built and simulated
+    try:
+        return _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat,
+                                   extra, started_at, worker)
+    finally:
+        if worker is not None and worker.pid is not None:
+            worker.cancel()
+
+
+def _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, extra,
+                        started_at, worker) -> tuple[Path, RunData]:
+    t_sim = time.perf_counter()
     run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat, extra=extra)
-    run.timings = {"startup": startup + run.timings.pop("build", 0.0), **run.timings}
+    run.timings["startup"] = t_sim - started_at + run.timings.pop("setup", 0.0)
     ev = get_event(scenario.event)
     t_results = time.perf_counter()
     try:
@@ -251,21 +275,34 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
             raise
         run.results = {"error": f"results incomplete: {exc}"}
     t_plots = time.perf_counter()
-    run.timings["results"] = t_plots - t_results
+    run.timings["channels_and_link_forces"] = run.timings.get("channels_and_link_forces", 0.0) + t_plots - t_results
+    wait_plots = None
     if run.status != "interrupted":  # the user asked to stop: no time for figures
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
-        ev.plots(run, plots)
+        if worker is not None:  # drawn while the rest is written; waited for before the summary
+            worker.submit(scenario.event, run, plots)
+            wait_plots = worker.wait
+        else:
+            ev.plots(run, plots)
+    run.timings["plots"] = time.perf_counter() - t_plots
     t_write = time.perf_counter()
-    run.timings["plots"] = t_write - t_plots
     run_folder.write_data(partial, run.scenario, run.vehicle, run.times, run.channels, run.sample_states(),
                           run.cd.car.layout.nq, run.cd.car.layout.nv)
-    run.timings["writing"] = time.perf_counter() - t_write
-    run_folder.write_summary(partial, _summary(run, scenario_path, overrides, time.perf_counter() - t0))
+    if wait_plots is not None:
+        t_wait = time.perf_counter()
+        wait_plots()
+        waited = time.perf_counter() - t_wait
+        run.timings["plots"] += waited
+        t_write += waited
+    now = time.perf_counter()
+    run.timings["writing"] = now - t_write
+    run.command_time = now - started_at
+    run_folder.write_summary(partial, _summary(run, scenario_path, overrides))
     return run_folder.finish(partial, out, run.status), run
 
 
-def _summary(run: RunData, scenario_path: Path, overrides: list[str], command_time: float) -> dict[str, Any]:
+def _summary(run: RunData, scenario_path: Path, overrides: list[str]) -> dict[str, Any]:
     sc, v = run.scenario, run.vehicle
     return {
         "status": run.status,
@@ -279,8 +316,9 @@ def _summary(run: RunData, scenario_path: Path, overrides: list[str], command_ti
         "compliant_links": sc.compliant_links,
         "wall_time_s": run.wall_time,
         "real_time_factor": run.end_time / run.wall_time if run.wall_time > 0 else None,
-        "command_time_s": command_time,
-        "time_split_s": run.timings,
+        "command_time_s": run.command_time,
+        "time_split_s": {k: run.timings.get(k, 0.0) for k in TIME_SPLIT},
+        "settle_source": run.settle.source if run.settle is not None else None,
         "overrides": overrides,
         "versions": run_folder.package_versions(),
         "input_hashes_sha256": run_folder.input_hashes(scenario_path, v),

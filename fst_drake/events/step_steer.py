@@ -20,6 +20,7 @@ from fst_drake.events.base import Event
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import step_response
+from fst_drake.output import figure, save_figure
 from fst_drake.vehicle.yaml_io import number, positive
 
 
@@ -60,17 +61,13 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    import matplotlib.pyplot as plt
-
     event_plots.standard(run, folder)
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = figure(7, 4)
     ax.plot(ch_at(run, "time_s"), ch_at(run, "yaw_rate_radps"))
     ax.set_xlabel("time [s]")
     ax.set_ylabel("yaw rate [rad/s]")
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(folder / "yaw_rate.png", dpi=110)
-    plt.close(fig)
+    save_figure(fig, folder / "yaw_rate.png")
 
 
 class StepSteer(Event):

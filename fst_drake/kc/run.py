@@ -11,15 +11,11 @@ Two plants of the same car, as ``build_car`` makes them with the chassis held:
 
 from __future__ import annotations
 
-import csv
 import dataclasses as dc
-import json
-import math
 import shutil
 import time
 from pathlib import Path
 
-from pydrake.systems.framework import DiagramBuilder
 
 from fst_drake import output
 from fst_drake.errors import InputError
@@ -27,7 +23,6 @@ from fst_drake.kc.compliance_tests import ComplianceProgramme, ComplianceRig
 from fst_drake.kc.kinematic_tests import KinematicProgramme, run_kinematics
 from fst_drake.plant.mechanism import AssemblyError, rigid_car
 from fst_drake.kc.summary import CONVENTIONS, compliance_summary, kinematic_summary
-from fst_drake.plant.builder import build_car
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
 
 _CORNER_NAMES = {"fl": "front-left", "fr": "front-right", "rl": "rear-left", "rr": "rear-right"}

@@ -15,28 +15,11 @@ import pytest
 
 from fst_drake.cli.main import main
 from fst_drake.constants import G
-from fst_drake.events.registry import get_event
-from fst_drake.events.runner import simulate
-from fst_drake.events.scenario import load_scenario
-from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import SCENARIOS
+from tests.events.conftest import event_run
 
 
-def _run(event: str, *overrides: str):
-    sc = load_scenario(SCENARIOS / f"{event}.yaml", list(overrides))
-    run = simulate(sc, load_vehicle())
-    run.results = get_event(event).results(run)
-    return run
-
-
-@pytest.fixture(scope="module")
-def acceleration():
-    return _run("acceleration")
-
-
-@pytest.fixture(scope="module")
-def skidpad():
-    return _run("skidpad")
+_run = event_run
 
 
 def test_acceleration_is_plausible(acceleration):

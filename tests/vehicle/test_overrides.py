@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.errors import InputError
 from fst_drake.vehicle.vehicle import load_vehicle, write_resolved_vehicle
 from tests.conftest import SCENARIOS
 
