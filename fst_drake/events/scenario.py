@@ -64,12 +64,31 @@ class Scenario:
         return getattr(self, self.event)
 
 
+_CLASS_PREFIX = "Scenario_"
+
+
 @functools.cache
 def scenario_class(event: Event) -> type:
-    """The scenario dataclass of ``event``: :class:`Scenario` plus its section, named after it."""
+    """The scenario dataclass of ``event``: :class:`Scenario` plus its section, named after it.
+
+    It is found again by name in this module (``Scenario_skidpad``), so a scenario pickles (the
+    plot helper and the sweep's workers get theirs that way).
+    """
     section = dc.field(default_factory=event.settings, metadata={"optional": True})
-    return dc.make_dataclass(f"{event.settings.__name__}Scenario", [(event.name, event.settings, section)],
-                             bases=(Scenario,))
+    cls = dc.make_dataclass(f"{_CLASS_PREFIX}{event.name}", [(event.name, event.settings, section)],
+                            bases=(Scenario,))
+    cls.__module__ = __name__
+    return cls
+
+
+def __getattr__(name: str) -> type:
+    # Module attribute lookup for the per-event scenario classes (pickle's way back to them).
+    if name.startswith(_CLASS_PREFIX):
+        try:
+            return scenario_class(get_event(name[len(_CLASS_PREFIX):]))
+        except UnknownEvent:
+            pass
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def make_scenario(event_name: str, **fields: Any) -> Scenario:
