@@ -11,7 +11,10 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-SHARED = REPO.parent / "shared"
+# The project's reference data beside the checkout (read-only; CI has it too). The
+# package never needs it; tests that do skip without it, saying so.
+# FST_DRAKE_SHARED points elsewhere (a missing folder: see what skips without it).
+SHARED = Path(os.environ.get("FST_DRAKE_SHARED", REPO.parent / "shared"))
 CAR = REPO / "models" / "fst05e"
 SCENARIOS = REPO / "scenarios"
 
@@ -22,11 +25,17 @@ os.environ["FST_DRAKE_CACHE_DIR"] = _CACHE
 atexit.register(shutil.rmtree, _CACHE, ignore_errors=True)
 
 
+def shared_file(*parts: str) -> Path:
+    """A file of the reference data in ../shared, or skip the test saying it needs it."""
+    path = SHARED.joinpath(*parts)
+    if not path.exists():
+        pytest.skip(f"needs the reference data in ../shared beside the checkout: {path} not found")
+    return path
+
+
 @pytest.fixture
 def shared_dir() -> Path:
-    if not SHARED.is_dir():
-        pytest.skip("../shared is not beside this checkout")
-    return SHARED
+    return shared_file()
 
 
 @pytest.fixture

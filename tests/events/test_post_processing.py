@@ -17,7 +17,7 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from fst_drake.events.channels import CHASSIS_CHANNELS, chassis_channels, link_channels, wheel_channels
-from fst_drake.loads.link_forces import LinkForces
+from fst_drake.plant.link_forces import LinkForces
 from fst_drake.plant.geometry import wheel_angles
 from fst_drake.plant.layout import CORNERS
 from tests.conftest import SCENARIOS

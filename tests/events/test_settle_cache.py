@@ -15,7 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fst_drake.events import initial, settle_cache
+from fst_drake.assembly import settle_cache
+from fst_drake.events import initial
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import REPO, edit
 

@@ -10,17 +10,9 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[2]
-SHARED = REPO.parent / "shared"
+from tests.conftest import REPO, SHARED, shared_file  # noqa: F401 (SHARED, shared_file used by the tests)
+
 FST_TIRE = REPO / "models" / "fst05e" / "tires" / "fst05e_10in.tir"
-
-
-def shared_file(*parts: str) -> Path:
-    """A file under the shared folder, or skip the test if it is not there."""
-    path = SHARED.joinpath(*parts)
-    if not path.is_file():
-        pytest.skip(f"reference file {path} not available")
-    return path
 
 
 @pytest.fixture
