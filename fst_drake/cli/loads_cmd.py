@@ -12,7 +12,6 @@ Output folders are never overwritten (as run folders).
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 
@@ -22,7 +21,7 @@ def register(sub) -> None:
                                    "that envelope them (greedy set cover), each as hardpoint force vectors in "
                                    "vehicle coordinates, the links' deformation and safety factors, and plots.")
     p.add_argument("runs", type=Path, nargs="+", metavar="RUN_FOLDER", help="run folders written by fst-drake run")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default: loads/loads-<time>)")
+    p.add_argument("--out", type=Path, default=None, help="output folder (default: runs/loads-<time>)")
     p.add_argument("--cover", type=float, default=0.95,
                    help="an instant covers a link's extreme at this fraction of it (default 0.95; 1 = exact)")
     p.add_argument("--min-force", type=float, default=100.0,
@@ -57,7 +56,7 @@ def register(sub) -> None:
     q.add_argument("--method", choices=("steady_turn", "design"), default="steady_turn",
                    help="steady_turn (default): turns solved for steer, pose and the tires' forces in the wheels' "
                         "axes; design: the classic method, lines at design, forces in vehicle axes")
-    q.add_argument("--out", type=Path, default=None, help="output folder (default: loads/loadcase-<time>)")
+    q.add_argument("--out", type=Path, default=None, help="output folder (default: runs/loadcase-<time>)")
     q.add_argument("--no-plots", action="store_true")
     q.set_defaults(func=_loadcase)
 
@@ -69,18 +68,20 @@ def register(sub) -> None:
     c.add_argument("--by", choices=("time", "distance"), default="time", help="common base (default: time)")
     c.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
                    help="summarise over A's time window only (e.g. a steady part of the event)")
-    c.add_argument("--out", type=Path, default=None, help="output folder (default: loads/compare-<time>)")
+    c.add_argument("--out", type=Path, default=None, help="output folder (default: runs/compare-<time>)")
     c.add_argument("--no-plots", action="store_true")
     c.set_defaults(func=_compare)
 
 
 def _out_folder(out: Path | None, kind: str) -> Path:
+    """The output folder (default ``runs/<kind>-<time>``), checked before any work: new and writable."""
+    from fst_drake.cli.outputs import check_writable, default_output
     from fst_drake.errors import InputError
 
-    out = Path(out) if out is not None else Path("loads") / f"{kind}-{time.strftime('%Y%m%d-%H%M%S')}"
+    out = Path(out) if out is not None else default_output(kind)
     if out.exists():
         raise InputError(out, None, "already exists; choose another --out (results are never overwritten)")
-    return out
+    return check_writable(out)
 
 
 def _loads(args) -> int:
@@ -92,6 +93,7 @@ def _loads(args) -> int:
 
     if not 0.0 < args.cover <= 1.0:
         raise InputError("--cover", None, f"expected a fraction in (0, 1], got {args.cover}")
+    out = _out_folder(args.out, "loads")
     runs = []
     for path in args.runs:
         run = RunFolder(path)
@@ -105,7 +107,6 @@ def _loads(args) -> int:
         runs.append(run)
     if not runs:
         raise InputError(args.runs[0], None, "no usable run folder")
-    out = _out_folder(args.out, "loads")
     res = analyse_runs(runs, out, cover=args.cover, min_force_N=args.min_force, plots=not args.no_plots)
     for line in summary_lines(res):
         print(line)
@@ -119,6 +120,7 @@ def _loadcase(args) -> int:
     from fst_drake.loads.loadcase_report import run_cases, summary_lines
     from fst_drake.vehicle.vehicle import load_vehicle
 
+    out = _out_folder(args.out, "loadcase")
     if args.cases is not None:
         cases = load_cases(args.cases)
         if args.no_tire_limit:
@@ -135,7 +137,6 @@ def _loadcase(args) -> int:
     if args.front_roll_share is not None and not 0.0 < args.front_roll_share < 1.0:
         raise InputError("--front-roll-share", None, f"expected a fraction in (0, 1), got {args.front_roll_share}")
     vehicle = load_vehicle(args.vehicle)
-    out = _out_folder(args.out, "loadcase")
     qs, results, deform, wheels = run_cases(vehicle, cases, out, args.front_roll_share, args.drive_reaction,
                                             plots=not args.no_plots, method=args.method)
     for line in summary_lines(results, deform, wheels):
@@ -151,8 +152,8 @@ def _compare(args) -> int:
     from fst_drake.loads.compare import compare_runs, summary_lines, write_comparison
     from fst_drake.loads.run_folder import RunFolder
 
-    a, b = RunFolder(args.run_a), RunFolder(args.run_b)
     out = _out_folder(args.out, "compare")
+    a, b = RunFolder(args.run_a), RunFolder(args.run_b)
     cmp = compare_runs(a, b, by=args.by)
     summary = write_comparison(cmp, out, tuple(args.window) if args.window else None, plots=not args.no_plots)
     for line in summary_lines(cmp, summary):

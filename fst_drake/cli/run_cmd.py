@@ -24,7 +24,10 @@ def register(sub) -> None:
 
 
 def _run(args) -> int:
+    from fst_drake.cli.outputs import RUNS_DIR, check_writable
     from fst_drake.events.runner import run_scenario
+
+    check_writable(args.out if args.out is not None else RUNS_DIR / "x")
 
     meshcat = None
     if args.view:  # the car live in Meshcat while it is simulated (fst_drake.viewer.live)

@@ -66,11 +66,15 @@ def _run(args) -> int:
     from fst_drake.sweep.run import DEFAULT_RETRIES, run_sweep
     from fst_drake.sweep.spec import SweepDefinition
 
+    from fst_drake.cli.outputs import check_writable
+
     if args.retries is not None and args.retries < 0:
         raise InputError("--retries", str(args.retries), "expected 0 or more")
+    if args.out is not None:
+        check_writable(args.out)
     definition = SweepDefinition.build(args.scenario, args.vehicle, args.vary, args.sample, args.seed,
                                        args.overrides)
-    out = args.out if args.out is not None else _default_out(args.scenario)
+    out = check_writable(args.out if args.out is not None else _default_out(args.scenario))
 
     def log(msg: str) -> None:
         print(f"fst-drake sweep: {msg}", file=sys.stderr)

@@ -48,7 +48,7 @@ def register(subparsers) -> None:
 
     p_plot = actions.add_parser("plot", help="PNG curves of the tire")
     p_plot.add_argument("tir", help=".tir file")
-    p_plot.add_argument("--out", default=None, help="output folder (default: <file stem>_plots next to the file)")
+    p_plot.add_argument("--out", default=None, help="output folder (default: runs/tire-<file stem>-<time>)")
     p_plot.set_defaults(func=_cmd_plot)
 
     p_info = actions.add_parser("info", help="format, dimensions, nominal load, peak friction")
@@ -142,8 +142,12 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     from fst_drake.tires.magic_formula import TireModel
     from fst_drake.tires.plots import plot_tire
 
+    from fst_drake.cli.outputs import check_writable, default_output
+
+    # Default under runs/ in the working directory: never next to the .tir, which may be in the package.
+    out_dir = Path(args.out) if args.out else default_output(f"tire-{Path(args.tir).stem}")
+    check_writable(out_dir)
     model = TireModel(args.tir)
-    out_dir = Path(args.out) if args.out else Path(args.tir).with_name(Path(args.tir).stem + "_plots")
     try:
         files = plot_tire(model, out_dir)
     except OSError as exc:

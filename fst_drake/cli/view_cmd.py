@@ -33,7 +33,10 @@ def _view(args) -> int:
     if not args.fps > 0:
         raise InputError("--fps", str(args.fps), "expected a positive number of frames per second")
     if args.html is not None:
+        from fst_drake.cli.outputs import check_writable
         from fst_drake.viewer.html_export import export_html
+
+        check_writable(args.html, "--html")
 
         size, replay = export_html(args.run_folder, args.html, fps=args.fps, follow=not args.fixed_camera)
         print(f"wrote {args.html} ({size / 1e6:.1f} MB, {replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps)")
