@@ -277,7 +277,11 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
         shutil.rmtree(partial)
     partial.mkdir(parents=True)
 
-    run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat)
+    try:
+        run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat)
+    except InputError:
+        shutil.rmtree(partial)  # refused before anything was simulated: leave nothing behind
+        raise
     ev = event_module(scenario.event)
     try:
         run.results = ev.results(run) if hasattr(ev, "results") else {}

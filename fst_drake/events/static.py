@@ -13,15 +13,24 @@ from fst_drake.plant.layout import CORNERS
 
 
 def make_stop_condition(scenario, cd):
+    """Stop when every velocity but the wheels' spin is under the tolerance (after ``min_time``);
+    a car still moving at the end of ``duration`` did not settle: status ``diverged``."""
     tol = scenario.static.settle_speed_tol
     t_min = scenario.static.min_time
     nq = cd.car.layout.nq
     spin = set(cd.car.layout.wheel_spin_v.values())
     others = [i for i in range(nq, nq + cd.car.layout.nv) if i not in spin]
 
+    end = scenario.duration
+
     def settled(t, x):
-        if t >= t_min and np.max(np.abs(x[others])) < tol:
+        fastest = float(np.max(np.abs(x[others])))
+        if t >= t_min and fastest < tol:
             return ("ok", f"settled at t = {t:.2f} s")
+        if t >= end - 1e-9:
+            # Out of time and still moving: no equilibrium to report (nor to start an event from).
+            return ("diverged", f"did not settle within {end:g} s: a velocity of {fastest:.3g} (m/s or rad/s) "
+                                f"is left, above settle_speed_tol = {tol:g}")
         return None
 
     return settled

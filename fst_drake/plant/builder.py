@@ -49,6 +49,7 @@ from fst_drake.plant.geometry import (
     CornerGeometry,
     RockerKinematics,
     all_corners,
+    check_ball_joints_in_wheel,
     link_label,
     rocker_kinematics,
 )
@@ -140,6 +141,7 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     ``fixed_chassis`` welds the chassis to the world at its design pose (the
     K&C rig and the suspension tests hold it there).
     """
+    check_ball_joints_in_wheel(vehicle)
     # Unsampled output ports: the plant's outputs are computed from its state
     # on demand rather than stored after each step, which saves a copy per step
     # (about 10 % of a step here); the force systems work in either mode.

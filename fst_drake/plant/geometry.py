@@ -185,3 +185,39 @@ def steering_ratio_estimate(vehicle) -> float:
     kingpin_x = lo[0] + f * (up[0] - lo[0])
     arm = abs(tro[0] - kingpin_x)
     return 2.0 * math.pi * arm / vehicle.steering.c_factor
+
+
+# The upright's ball joints: the points where the wishbones and the tie (toe) rod meet it.
+BALL_JOINTS = ("upper_outboard", "lower_outboard", "steer_outboard")
+
+
+def check_ball_joints_in_wheel(vehicle) -> None:
+    """Refuse an upright whose ball joints cannot be where they are: outboard of the rim's outer
+    edge, or inside the rim's width but further from the wheel's axis than the rim's radius
+    (in the tire). Checked at design, the spin axis along y (static camber and toe, a degree
+    or two, move a point by a few millimetres). The rim from the axle's .tir ``[DIMENSION]``
+    (``RIM_RADIUS``, ``RIM_WIDTH``; ``WIDTH`` if no rim width is given)."""
+    from fst_drake.errors import InputError
+    from fst_drake.tires.tir_file import read_tir
+
+    for part in ("front", "rear"):
+        axle = getattr(vehicle, part)
+        hp = axle.hardpoints
+        tir = read_tir(vehicle.tire_path(part))
+        rim_r = tir.number("DIMENSION", "RIM_RADIUS")
+        width = tir.number("DIMENSION", "RIM_WIDTH") or tir.number("DIMENSION", "WIDTH")
+        if not width:
+            continue
+        wc = np.asarray(hp.wheel_center, float)
+        for key in BALL_JOINTS:
+            p = np.asarray(getattr(hp, key), float)
+            out = float(p[1] - wc[1])  # + outboard of the wheel centre plane (left corner)
+            radial = float(math.hypot(p[0] - wc[0], p[2] - wc[2]))
+            if out > 0.5 * width:
+                raise InputError(vehicle.file_of(part), f"hardpoints.{key}",
+                                 f"expected a ball joint inside the wheel (at most {500 * width:.0f} mm outboard of "
+                                 f"the wheel centre, the rim's outer edge), got {1000 * out:.0f} mm outboard")
+            if rim_r and abs(out) <= 0.5 * width and radial > rim_r:
+                raise InputError(vehicle.file_of(part), f"hardpoints.{key}",
+                                 f"expected a ball joint within the rim ({1000 * rim_r:.0f} mm from the wheel's axis), "
+                                 f"got {1000 * radial:.0f} mm (inside the tire)")

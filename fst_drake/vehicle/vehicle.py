@@ -273,19 +273,37 @@ def _check_arb(axle: AxleDef, file: str) -> None:
         raise InputError(file, "anti_roll_bar.geometry.inner_diameter", "expected less than the outer diameter")
 
 
+# The weakest direction in which the six links hold the upright, relative to the strongest
+# (singular values of their Pluecker line matrix, moments about the wheel centre over its
+# height): about 0.10 on the built-in car's axles. Under a tenth of that the upright is
+# nearly free to move (two ball joints 10 mm apart give 0.007): refused, not simulated.
+MIN_LINK_LOCATION_RATIO = 0.01
+
+
 def _check_six_links_locate_upright(axle: AxleDef, file: str) -> None:
-    """The six link lines must be independent (Pluecker rank 6) to locate the upright."""
+    """The six link lines must be independent (Pluecker rank 6), and clearly so, to locate the upright."""
     hp = axle.hardpoints
-    pairs = list(LINK_ENDS.values())
+    wc = np.asarray(hp.wheel_center, float)
+    scale = max(float(wc[2]), 1e-3)
     rows = []
-    for a, b in pairs:
+    for a, b in LINK_ENDS.values():
         pa, pb = np.asarray(getattr(hp, a)), np.asarray(getattr(hp, b))
         u = (pb - pa) / np.linalg.norm(pb - pa)
-        rows.append(np.concatenate([u, np.cross(pb, u)]))
+        rows.append(np.concatenate([u, np.cross(pb - wc, u) / scale]))
     s = np.linalg.svd(np.array(rows), compute_uv=False)
-    if s[-1] / s[0] < 1e-6:
-        raise InputError(file, "hardpoints",
-                         "the six links do not locate the upright (their lines are dependent); the corner cannot be assembled")
+    ratio = s[-1] / s[0]
+    if ratio < MIN_LINK_LOCATION_RATIO:
+        # Name the nearest two of the upright's points: the usual cause.
+        outboard = sorted({b for _, b in LINK_ENDS.values()})
+        pairs = [(np.linalg.norm(np.subtract(getattr(hp, p), getattr(hp, q))), p, q)
+                 for i, p in enumerate(outboard) for q in outboard[i + 1:]]
+        d, p, q = min(pairs)
+        near = d < 0.02
+        raise InputError(file, f"hardpoints.{q}" if near else "hardpoints",
+                         f"expected six links that hold the upright in every direction, got lines that leave it "
+                         f"nearly free (weakest/strongest {ratio:.3g} < {MIN_LINK_LOCATION_RATIO}"
+                         + (f"; {q} is {1000 * d:.1f} mm from {p}" if near else "")
+                         + "): the corner cannot be assembled")
 
 
 def arb_rate(axle: AxleDef) -> float:

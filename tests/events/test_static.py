@@ -115,3 +115,23 @@ def test_rigid_car_static_link_forces_match_the_compliant_car(static_run):
             assert b[name] == pytest.approx(fa, rel=0.01, abs=3.0), name
         else:
             assert b[name] == pytest.approx(fa, abs=25.0), name
+
+
+def test_a_settle_still_moving_at_the_end_is_diverged_not_ok():
+    """Issue 13 item 8: status ``ok`` with ``settled: false`` was a settle that did not settle."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from fst_drake.events import static
+    from fst_drake.events.scenario import StaticDef
+
+    sc = SimpleNamespace(static=StaticDef(settle_speed_tol=1e-3, min_time=1.5), duration=4.0)
+    layout = SimpleNamespace(nq=3, nv=3, wheel_spin_v={"fl": 5})
+    stop = static.make_stop_condition(sc, SimpleNamespace(car=SimpleNamespace(layout=layout)))
+    moving = np.array([0, 0, 0, 0.02, 0.0, 50.0])  # a body still at 0.02 m/s; the wheel's spin is ignored
+    rest = np.array([0, 0, 0, 1e-4, 0.0, 50.0])
+    assert stop(2.0, moving) is None
+    status, reason = stop(4.0, moving)
+    assert status == "diverged" and "did not settle within 4 s" in reason and "0.02" in reason
+    assert stop(2.0, rest)[0] == "ok"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from fst_drake.cli.main import main
+from fst_drake.errors import InputError
 from tests.conftest import SCENARIOS, edit
 
 FRONT = "suspension_front.yaml"
@@ -79,3 +80,39 @@ def test_bad_scenario_key(tmp_path, capsys):
                    "--out", str(tmp_path / "r"), "--quiet"])
     err = capsys.readouterr().err
     assert status == 2 and "road.frictio: unknown key" in err and len(err.strip().splitlines()) == 1
+
+
+# -- issue 13 item 8: degenerate geometry ----------------------------------------------------------
+def test_ball_joints_nearly_coinciding_across_links_are_refused():
+    """upper_outboard 5 mm above lower_outboard: the upright is nearly free to turn."""
+    from fst_drake.vehicle.vehicle import load_vehicle
+
+    with pytest.raises(InputError) as e:
+        load_vehicle(None, ["vehicle.front.hardpoints.upper_outboard=[0.0, 0.570, 0.155]"])
+    msg = e.value.line()
+    assert "hardpoints.upper_outboard" in msg and "lower_outboard" in msg and "cannot be assembled" in msg
+
+
+def test_a_ball_joint_outside_the_wheel_is_refused_before_the_run(tmp_path, capsys):
+    """The lower ball joint 0.5 m outboard: refused with one line, exit 2, no run folder left."""
+    from fst_drake.cli.main import main
+    from tests.conftest import SCENARIOS
+
+    out = tmp_path / "run"
+    assert main(["run", str(SCENARIOS / "static.yaml"), "--quiet", "--out", str(out),
+                 "--set", "vehicle.front.hardpoints.lower_outboard=[0.0, 1.07, 0.150]"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert "suspension_front.yaml: hardpoints.lower_outboard: expected a ball joint inside the wheel" in err
+    assert not out.exists() and not out.with_name("run.partial").exists()
+
+
+def test_a_ball_joint_in_the_tire_is_refused_and_the_built_in_car_passes():
+    from fst_drake.plant.geometry import check_ball_joints_in_wheel
+    from fst_drake.vehicle.vehicle import load_vehicle
+
+    check_ball_joints_in_wheel(load_vehicle())  # the built-in car's joints are inside its 10 in rims
+    # 0.20 m below the wheel centre, in the wheel's width: beyond the 0.127 m rim, in the tire.
+    v = load_vehicle(None, ["vehicle.rear.hardpoints.lower_outboard=[-1.575, 0.550, 0.055]"])
+    with pytest.raises(InputError, match="hardpoints.lower_outboard: expected a ball joint within the rim"):
+        check_ball_joints_in_wheel(v)
