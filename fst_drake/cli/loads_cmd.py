@@ -154,6 +154,11 @@ def _compare(args) -> int:
 
     out = _out_folder(args.out, "compare")
     a, b = RunFolder(args.run_a), RunFolder(args.run_b)
+    from fst_drake.loads.compare import event_mismatch
+
+    warning = event_mismatch(a, b)
+    if warning:
+        print(f"fst-drake: warning: {warning}", file=sys.stderr)
     cmp = compare_runs(a, b, by=args.by)
     summary = write_comparison(cmp, out, tuple(args.window) if args.window else None, plots=not args.no_plots)
     for line in summary_lines(cmp, summary):

@@ -41,10 +41,10 @@ def _run(args) -> int:
     print(f"run folder: {folder}")
     print(f"simulated {summary['sim_time_s']:.2f} s in {summary['wall_time_s']:.1f} s "
           f"(real-time factor {summary['real_time_factor'] or 0:.2f})")
-    results = summary.get("results", {})
-    for k, v in results.items():
-        if not isinstance(v, (dict, list)):
-            print(f"  {k}: {v}")
+    from fst_drake.events.result_format import result_lines
+
+    for line in result_lines(summary.get("results", {})):
+        print(line)
     if meshcat is not None:  # the page turns into the run's replay, served until Ctrl-C
         from fst_drake.viewer.live import show_finished_run
 

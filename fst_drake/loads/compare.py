@@ -178,37 +178,55 @@ def write_comparison(cmp: Comparison, out: Path, window: tuple[float, float] | N
     return summary
 
 
+def event_mismatch(a: RunFolder, b: RunFolder) -> str | None:
+    """A warning when the two runs are of different events (their channels line up in time or
+    distance only, not in meaning), else None."""
+    ea, eb = a.summary.get("event"), b.summary.get("event")
+    if ea and eb and ea != eb:
+        return (f"comparing different events: A is {ea}, B is {eb}; the channels are lined up by time or "
+                "distance, not by what the car was doing")
+    return None
+
+
+def _shown(channel: str) -> tuple[str, float, str]:
+    """(label, scale, format) of a channel as printed: angles in degrees, named so."""
+    if channel.endswith("_rad"):
+        return channel[:-len("_rad")] + "_deg", 180.0 / math.pi, "+9.3f"
+    if channel.endswith("_N"):
+        return channel, 1.0, "+9.1f"
+    return channel, 1.0, "+9.3f"
+
+
 def summary_lines(cmp: Comparison, summary: list[dict]) -> list[str]:
-    lines = [f"A: {cmp.a.name} ({'compliant' if cmp.a.compliant else 'rigid'} links)",
-             f"B: {cmp.b.name} ({'compliant' if cmp.b.compliant else 'rigid'} links)",
-             f"compared on {len(cmp.base)} samples by {cmp.base_name.split('_')[0]}"]
+    """What ``compare`` prints: the two runs, their results, and per window the means of the key
+    channels (each labelled with the unit it is printed in)."""
+    from fst_drake.events.result_format import format_value
+
+    lines = [f"A: {cmp.a.name} ({cmp.a.summary.get('event', '?')}, {'compliant' if cmp.a.compliant else 'rigid'} links)",
+             f"B: {cmp.b.name} ({cmp.b.summary.get('event', '?')}, {'compliant' if cmp.b.compliant else 'rigid'} links)"]
+    warning = event_mismatch(cmp.a, cmp.b)
+    if warning:
+        lines.append(f"warning: {warning}")
+    lines.append(f"compared on {len(cmp.base)} samples by {cmp.base_name.split('_')[0]}")
     for r in result_rows(cmp.a, cmp.b):
-        if isinstance(r["A"], (int, float)) and not isinstance(r["A"], bool) and r["result"] not in ("sim_time_s",):
-            b = r["B"]
-            lines.append(f"  {r['result']:<28} A {r['A']:>10.4g}   B {b if b == '' else format(b, '>10.4g')}")
+        if r["result"] in ("sim_time_s", "real_time_factor"):
+            continue
+        if isinstance(r["A"], (int, float, bool)) or isinstance(r["B"], (int, float, bool)):
+            d = "" if r["B_minus_A"] == "" else f"   B - A {format_value(r['B_minus_A'])}"
+            lines.append(f"  {r['result']:<28} A {format_value(r['A'] if r['A'] != '' else None):>10}   "
+                         f"B {format_value(r['B'] if r['B'] != '' else None):>10}{d}")
     names = list(dict.fromkeys(r["window"] for r in summary))
     for w in names:
         by = {r["channel"]: r for r in summary if r["window"] == w}
         r0 = next(iter(by.values()))
         lines.append(f"[{w}: t = {r0['t0_s']:.2f} .. {r0['t1_s']:.2f} s]  mean A, mean B, mean B - A (max |B - A|)")
-        for ch in ("speed_mps", "ay_mps2", "steering_wheel_rad"):
-            if ch in by:
-                r = by[ch]
-                scale = 180 / math.pi if ch.endswith("_rad") else 1.0
-                lines.append(f"  {ch:<28} {r['mean_A'] * scale:+9.3f} {r['mean_B'] * scale:+9.3f} "
-                             f"{r['mean_diff'] * scale:+9.3f} ({r['max_abs_diff'] * scale:.3f})")
-        for ch in WHEEL + COMPLIANCE:
-            if ch in by:
-                r = by[ch]
-                lines.append(f"  {ch:<28} {math.degrees(r['mean_A']):+9.3f} {math.degrees(r['mean_B']):+9.3f} "
-                             f"{math.degrees(r['mean_diff']):+9.3f} ({math.degrees(r['max_abs_diff']):.3f}) deg")
-        for ch in [f"{c}_{q}" for q in ("Fy_N", "Fz_N") for c in CORNERS]:
-            if ch in by:
-                r = by[ch]
-                lines.append(f"  {ch:<28} {r['mean_A']:+9.1f} {r['mean_B']:+9.1f} {r['mean_diff']:+9.1f} "
-                             f"({r['max_abs_diff']:.1f}) N")
         links = sorted((r for r in by.values() if r["channel"] in LINK_COLUMNS), key=lambda r: -abs(r["mean_diff"]))[:4]
-        for r in links:
-            lines.append(f"  {r['channel']:<28} {r['mean_A']:+9.1f} {r['mean_B']:+9.1f} {r['mean_diff']:+9.1f} "
-                         f"({r['max_abs_diff']:.1f}) N")
+        chosen = (["speed_mps", "ay_mps2", "steering_wheel_rad"] + WHEEL + COMPLIANCE
+                  + [f"{c}_{q}" for q in ("Fy_N", "Fz_N") for c in CORNERS] + [r["channel"] for r in links])
+        for ch in chosen:
+            if ch in by:
+                r = by[ch]
+                label, k, fmt = _shown(ch)
+                lines.append(f"  {label:<28} {format(r['mean_A'] * k, fmt)} {format(r['mean_B'] * k, fmt)} "
+                             f"{format(r['mean_diff'] * k, fmt)} ({format(abs(r['max_abs_diff']) * k, fmt[1:])})")
     return lines
