@@ -11,6 +11,7 @@ Output folders are never overwritten (as run folders).
 
 from __future__ import annotations
 
+import argparse
 import sys
 from pathlib import Path
 
@@ -28,13 +29,21 @@ def register(sub) -> None:
                    help="extremes below this (N) need no case (default 100)")
     p.add_argument("--include-diverged", action="store_true",
                    help="use runs whose simulation diverged (their last loads are not physical)")
-    p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--no-plots", action="store_true", help="write the tables only, no plots/")
     p.set_defaults(func=_loads)
 
     q = sub.add_parser("loadcase", help="quasi-static suspension load cases from accelerations",
                        description="Contact-patch forces from weight transfer, aero and tire limits, then every link "
                                    "force from each upright's 6x6 statics at design, the links' stretch, stress and "
-                                   "buckling, and the camber/toe change they make.")
+                                   "buckling, and the camber/toe change they make.",
+                       formatter_class=argparse.RawDescriptionHelpFormatter,
+                       epilog="examples:\n"
+                              "  fst-drake loadcase --cases models/fst05e/load_cases.yaml --out runs/design-loads\n"
+                              "      every named case of the file (static, bump, cornering, braking, ...)\n"
+                              "  fst-drake loadcase --ax -1.5 --speed 20 --name braking_1g5\n"
+                              "      one case: 1.5 g braking at 20 m/s (aero included)\n"
+                              "  fst-drake loadcase --ay 1.4 --speed 15 --az 1.0 --name left_1g4\n"
+                              "      a steady left-hand turn at 1.4 g, solved for steer and pose")
     q.add_argument("--cases", type=Path, default=None,
                    help="YAML file of named cases (e.g. models/fst05e/load_cases.yaml)")
     q.add_argument("--ax", type=float, default=0.0, help="longitudinal acceleration, g, + forward (braking < 0)")
@@ -57,19 +66,21 @@ def register(sub) -> None:
                    help="steady_turn (default): turns solved for steer, pose and the tires' forces in the wheels' "
                         "axes; design: the classic method, lines at design, forces in vehicle axes")
     q.add_argument("--out", type=Path, default=None, help="output folder (default: runs/loadcase-<time>)")
-    q.add_argument("--no-plots", action="store_true")
+    q.add_argument("--no-plots", action="store_true", help="write the tables only, no plots/")
     q.set_defaults(func=_loadcase)
 
     c = sub.add_parser("compare", help="two runs side by side (e.g. rigid against compliant links)",
                        description="Event results and the differences in camber, toe, tire forces and link loads, "
                                    "B interpolated onto A's time (or distance travelled), as CSV tables and plots.")
-    c.add_argument("run_a", type=Path, metavar="RUN_A")
-    c.add_argument("run_b", type=Path, metavar="RUN_B")
+    c.add_argument("run_a", type=Path, metavar="RUN_A",
+                   help="the reference run folder (written by fst-drake run); differences are B - A, on A's samples")
+    c.add_argument("run_b", type=Path, metavar="RUN_B",
+                   help="the run folder compared with it, e.g. the same scenario with --set compliant_links=false")
     c.add_argument("--by", choices=("time", "distance"), default="time", help="common base (default: time)")
     c.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
                    help="summarise over A's time window only (e.g. a steady part of the event)")
     c.add_argument("--out", type=Path, default=None, help="output folder (default: runs/compare-<time>)")
-    c.add_argument("--no-plots", action="store_true")
+    c.add_argument("--no-plots", action="store_true", help="write the tables only, no plots/")
     c.set_defaults(func=_compare)
 
 

@@ -15,7 +15,10 @@ def register(sub) -> None:
     p.add_argument("--vehicle", type=Path, default=None, help="vehicle folder (default: the built-in FST 05e)")
     p.add_argument("--out", type=Path, default=None, help="run folder to create (default: runs/<scenario>-<time>)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a scenario key, e.g. --set road.friction_scale=0.7 (repeatable)")
+                   help="override a scenario key, e.g. --set road.friction_scale=0.7, or a vehicle key as "
+                        "vehicle.PART.KEY=VALUE with PART one of front, rear, chassis, steering, materials, aero, "
+                        "powertrain, brakes, e.g. --set vehicle.front.anti_roll_bar.rate=200 or "
+                        "--set 'vehicle.rear.hardpoints.lower_outboard[2]=0.15' (repeatable)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     from fst_drake.viewer.options import add_view_arguments  # --view, --host, --port (no Drake import)
 
