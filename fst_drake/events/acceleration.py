@@ -105,6 +105,9 @@ def plots_layout(a):
 
 
 def plots(run, folder) -> None:
-    event_plots.standard(run, folder)
+    res = run.results if getattr(run, "results", None) else results(run)
+    t0, t1 = res.get("start_line_time_s"), res.get("finish_line_time_s")
+    windows = [(t0, t1, f"timed 75 m: {res['time_s']:.3f} s")] if t0 is not None and t1 is not None else []
+    event_plots.standard(run, folder, windows=windows, title="acceleration")
     lines, cones = plots_layout(run.scenario.acceleration)
     event_plots.track(run, folder, lines, cones, title="acceleration")

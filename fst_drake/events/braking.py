@@ -92,4 +92,9 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    event_plots.standard(run, folder)
+    res = run.results if getattr(run, "results", None) else results(run)
+    t_on = run.scenario.braking.hold_s
+    windows = ([(t_on, t_on + res["stopping_time_s"], f"stop: {res['stopping_distance_m']:.1f} m, "
+                                                      f"{res['mean_decel_g']:.2f} g mean")]
+               if res.get("stopping_time_s") else [])
+    event_plots.standard(run, folder, windows=windows, title="braking")

@@ -58,3 +58,48 @@ def results(run) -> dict:
     out["spring_force_N"] = {c: last[f"{c}_spring_N"] for c in CORNERS}
     out["link_forces_N"] = {l.channel: last[l.channel] for l in run.cd.car.links()}
     return out
+
+
+def plots(run, folder) -> None:
+    """The settle (chassis height and the four wheel loads against time, the settle time marked)
+    and the settled wheel loads, the front share on them."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    res = run.results if getattr(run, "results", None) else results(run)
+    ch = run.channels
+    t = np.asarray(ch["time_s"])
+    fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax0.plot(t, 1000.0 * np.asarray(ch["z_m"]), label="chassis origin height change")
+    ax0.set_ylabel("height change [mm]")
+    for c in CORNERS:
+        ax1.plot(t, ch[f"{c}_Fz_N"], label=c)
+    ax1.set_ylabel("vertical tire load [N]")
+    ax1.set_xlabel("time [s]")
+    state = "settled" if res.get("settled") else "NOT settled"
+    ax0.set_title(f"static settle: {state} at t = {t[-1]:.2f} s, front share {100 * (res.get('front_share') or 0):.1f} %")
+    for a in (ax0, ax1):
+        a.axvline(t[-1], color="k", lw=0.8, ls=":", label="end (settle reached)" if res.get("settled") else "end")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8, ncol=3)
+    fig.tight_layout()
+    fig.savefig(folder / "settle.png", dpi=110)
+    plt.close(fig)
+
+    loads = res["wheel_loads_N"]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    names = list(CORNERS)
+    values = [loads[f"{c}_Fz_N"] for c in names]
+    bars = ax.bar(names, values, color=["C0", "C0", "C1", "C1"])
+    for b, v in zip(bars, values):
+        ax.annotate(f"{v:.0f} N", (b.get_x() + b.get_width() / 2, v), ha="center", va="bottom", fontsize=9)
+    ax.set_title(f"settled wheel loads: total {res['total_load_N']:.0f} N, "
+                 f"front share {100 * (res.get('front_share') or 0):.1f} %")
+    ax.set_xlabel("corner")
+    ax.set_ylabel("vertical tire load [N]")
+    ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(folder / "wheel_loads.png", dpi=110)
+    plt.close(fig)

@@ -48,14 +48,47 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
+    """The steering-wheel input and the yaw-rate response, with the 10-90 % rise window, the
+    steady value and the overshoot's peak marked."""
     import matplotlib.pyplot as plt
 
-    event_plots.standard(run, folder)
-    fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(ch_at(run, "time_s"), ch_at(run, "yaw_rate_radps"))
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("yaw rate [rad/s]")
-    ax.grid(True, alpha=0.3)
+    from fst_drake.events.timing import first_crossing
+
+    s = run.scenario.step_steer
+    event_plots.standard(run, folder, title="step steer")
+    res = run.results if getattr(run, "results", None) else results(run)
+    t, r = ch_at(run, "time_s"), ch_at(run, "yaw_rate_radps")
+    t_mid = s.step_time_s + 0.5 * s.step_duration_s
+    fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(8, 6), sharex=True, height_ratios=[1, 2])
+    ax0.plot(t, np.degrees(ch_at(run, "steering_wheel_rad")), color="C1")
+    ax0.axvline(t_mid, color="k", lw=0.8, ls=":", label="step half done")
+    ax0.set_ylabel("steering wheel [deg]")
+    ax0.set_title(f"step steer {s.steering_wheel_deg:g} deg at {s.speed_kmh:g} km/h: rise "
+                  + (f"{res['yaw_rate_rise_time_s']:.3f} s" if res.get("yaw_rate_rise_time_s") is not None else "n/a")
+                  + ", overshoot "
+                  + (f"{res['yaw_rate_overshoot_pct']:.1f} %" if res.get("yaw_rate_overshoot_pct") is not None
+                     else "n/a"))
+    ax0.legend(fontsize=8)
+    ax1.plot(t, r, label="yaw rate")
+    y_ss = res.get("steady_yaw_rate_radps")
+    if y_ss is not None:
+        y0 = float(np.interp(t_mid, t, r))
+        ax1.axhline(y_ss, color="k", lw=0.8, ls="--", label=f"steady {y_ss:.3f} rad/s")
+        after = t >= t_mid
+        ya = (r[after] - y0) / (y_ss - y0) if y_ss != y0 else None
+        if ya is not None:
+            t10 = first_crossing(t[after], ya, 0.1)
+            t90 = first_crossing(t[after], ya, 0.9)
+            if t10 is not None and t90 is not None:
+                ax1.axvspan(t10, t90, color="C2", alpha=0.2, label=f"10-90 % rise {t90 - t10:.3f} s")
+            i = int(np.argmax(ya))
+            ax1.plot(t[after][i], r[after][i], "v", color="C3", label="peak")
+    ax1.axvline(t_mid, color="k", lw=0.8, ls=":")
+    ax1.set_xlabel("time [s]")
+    ax1.set_ylabel("yaw rate [rad/s]")
+    ax1.legend(fontsize=8)
+    for a in (ax0, ax1):
+        a.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(folder / "yaw_rate.png", dpi=110)
     plt.close(fig)

@@ -1,6 +1,8 @@
 """Sweep plots: each result against each parameter, and a heat map when two parameters vary.
 
-One PNG per result column, ``plots/<column>.png``: a panel per parameter
+One PNG per result column that changes over the sweep (a result constant to
+rounding is left out), ``plots/<column>.png``, its axes labelled with the
+names' units: a panel per parameter
 (result against that parameter, every point; runs that ended other than ok
 are drawn as crosses, since a diverged run's numbers are where it stopped, not
 a converged answer), plus, for two parameters, a heat map of the result over
@@ -60,6 +62,33 @@ def numeric_result_columns(rows: list[dict[str, Any]], keys: list[str]) -> list[
     return out
 
 
+# Name suffixes and the units they stand for (the project's key names carry their unit).
+_UNITS = (("_deg_per_g", "deg/g"), ("_N_per_mm", "N/mm"), ("_Nm_per_deg", "N m/deg"), ("_deg_per_mm", "deg/mm"),
+          ("_mps2", "m/s^2"), ("_radps", "rad/s"), ("_kmh", "km/h"), ("_mps", "m/s"), ("_Nm", "N m"),
+          ("_rad", "rad"), ("_deg", "deg"), ("_pct", "%"), ("_frac", "fraction"), ("_s", "s"), ("_m", "m"),
+          ("_N", "N"), ("_g", "g"), ("_W", "W"), ("_Pa", "Pa"), ("_kg", "kg"))
+
+
+def label(name: str) -> str:
+    """A column or parameter name as an axis label with its unit: ``mean_lap_s`` -> ``mean lap [s]``;
+    a dotted key (a ``--vary`` parameter) keeps its path, e.g. ``vehicle.front.anti_roll_bar.rate``."""
+    head, _, last = name.rpartition(".")
+    for suffix, unit in _UNITS:
+        if last.endswith(suffix) and len(last) > len(suffix):
+            words = last[: -len(suffix)].replace("_", " ")
+            return f"{head + '.' if head else ''}{words} [{unit}]"
+    return name if head else name.replace("_", " ")
+
+
+def near_constant(y: np.ndarray) -> bool:
+    """True for a result that does not change over the sweep beyond rounding: a range under 1e-9 of
+    its size, or of one SI unit for a result near zero (a load 1e-14 N off zero). Nothing to plot."""
+    finite = y[np.isfinite(y)]
+    if len(finite) < 2:
+        return True
+    return float(np.ptp(finite)) <= 1e-9 * max(float(np.max(np.abs(finite))), 1.0)
+
+
 def _file_name(column: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", column) + ".png"
 
@@ -86,36 +115,40 @@ def plot_sweep(rows: list[dict[str, Any]], keys: list[str], plots_dir: Path, is_
     ok = np.array([r.get("status") == "ok" for r in rows])
     heat = len(keys) == 2
     n_panels = len(keys) + (1 if heat else 0)
-    fig = plt.figure(figsize=(4.0 * n_panels + (0.6 if heat else 0.0), 3.4))
-    fig.subplots_adjust(left=0.1 / n_panels ** 0.5, right=0.97 if not heat else 0.93, bottom=0.16, top=0.88,
-                        wspace=0.3)
+    fig = plt.figure(figsize=(5.5 * n_panels + (0.8 if heat else 0.0), 4.4))
+    fig.subplots_adjust(left=0.14 / n_panels ** 0.5, right=0.97 if not heat else 0.92, bottom=0.14, top=0.88,
+                        wspace=0.35)
     axes = fig.subplots(1, n_panels, squeeze=False)[0]
-    title = fig.suptitle("", fontsize=10)
+    title = fig.suptitle("", fontsize=11)
     lines = []
     for ax, k in zip(axes, keys):
         good, = ax.plot([], [], "o", color="C0", ms=5, label="ok")
         bad, = ax.plot([], [], "x", color="C3", ms=6, label="diverged / off track")
         lines.append((ax, params[k], good, bad))
         if (~ok).any():
-            ax.legend(fontsize=7, loc="best")
-        ax.set_xlabel(k, fontsize=8)
+            ax.legend(fontsize=8, loc="best")
+        ax.set_xlabel(label(k), fontsize=9)
         ax.grid(True, alpha=0.3)
-        ax.tick_params(labelsize=7)
+        ax.tick_params(labelsize=8)
     heat_map = _HeatMap(fig, axes[-1], params[keys[0]], params[keys[1]], keys, is_grid) if heat else None
     written = []
     try:
         for col in columns:
             y = np.array([np.nan if (v := as_number(r.get(col))) is None else v for r in rows])
-            title.set_text(col)
+            if near_constant(y):
+                continue
+            title.set_text(f"{label(col)} over the sweep ({col})")
             for ax, x, good, bad in lines:
+                ax.set_ylabel(label(col), fontsize=9)
                 good.set_data(x[ok], y[ok])
                 bad.set_data(x[~ok], y[~ok])
                 ax.relim()
                 ax.autoscale_view()
             if heat_map is not None:
                 heat_map.show(y)
+                heat_map.set_label(label(col))
             path = plots_dir / _file_name(col)
-            fig.savefig(path, dpi=80)
+            fig.savefig(path, dpi=110)
             written.append(path)
     finally:
         plt.close(fig)
@@ -137,10 +170,14 @@ class _HeatMap:
             self.mappable = ax.scatter(x, y, c=np.zeros(len(x)), cmap="viridis", s=40, edgecolors="k",
                                        linewidths=0.3)
         self.colorbar = fig.colorbar(self.mappable, ax=ax)
-        self.colorbar.ax.tick_params(labelsize=7)
-        ax.set_xlabel(keys[0], fontsize=8)
-        ax.set_ylabel(keys[1], fontsize=8)
-        ax.tick_params(labelsize=7)
+        self.colorbar.ax.tick_params(labelsize=8)
+        ax.set_xlabel(label(keys[0]), fontsize=9)
+        ax.set_ylabel(label(keys[1]), fontsize=9)
+        ax.tick_params(labelsize=8)
+
+    def set_label(self, text: str) -> None:
+        """The colour bar's label: the result shown."""
+        self.colorbar.set_label(text, fontsize=9)
 
     def show(self, z: np.ndarray) -> None:
         if self.cells:

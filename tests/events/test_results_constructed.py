@@ -206,3 +206,40 @@ def test_the_geometric_steering_ratio_is_the_kc_rigs_on_centre_ratio():
     vehicle = load_vehicle()
     rig = KinematicRig(rigid_car(vehicle))
     assert steering_ratio_estimate(vehicle) == pytest.approx(rig.steering_ratio(0.5), rel=0.005)
+
+
+def _standard_channels(t):
+    ch = {"time_s": t, "speed_mps": np.full_like(t, 16.7), "ax_mps2": np.zeros_like(t), "ay_mps2": np.zeros_like(t),
+          "x_m": 16.7 * t, "y_m": np.zeros_like(t), "z_m": -0.01 * (1 - np.exp(-5 * t)), "yaw_rad": np.zeros_like(t)}
+    for c in ("fl", "fr", "rl", "rr"):
+        ch[f"{c}_Fz_N"] = np.full_like(t, 700.0 if c[0] == "f" else 750.0)
+    return ch
+
+
+def test_the_static_run_writes_its_plots(tmp_path):
+    """Issue 13 item 14: the static run wrote no plots."""
+    from fst_drake.events import static
+
+    t = np.arange(0.0, 2.0, 0.01)
+    ch = _standard_channels(t)
+    res = {"settled": True, "wheel_loads_N": {f"{c}_Fz_N": 700.0 if c[0] == "f" else 750.0 for c in ("fl", "fr", "rl", "rr")},
+           "total_load_N": 2900.0, "front_share": 1400.0 / 2900.0}
+    static.plots(SimpleNamespace(channels=ch, results=res), tmp_path)
+    assert (tmp_path / "settle.png").stat().st_size > 1000 and (tmp_path / "wheel_loads.png").stat().st_size > 1000
+
+
+def test_the_step_steer_plot_shows_the_input_and_the_rise(tmp_path):
+    from fst_drake.events import step_steer
+    from fst_drake.events.scenario import StepSteerDef
+
+    s = StepSteerDef()
+    t = np.arange(0.0, 4.0, 0.005)
+    t_mid = s.step_time_s + 0.5 * s.step_duration_s
+    ch = _standard_channels(t)
+    ch["steering_wheel_rad"] = np.radians(s.steering_wheel_deg) * np.clip((t - s.step_time_s) / s.step_duration_s, 0, 1)
+    ch["yaw_rate_radps"] = 0.4 * np.clip(1 - np.exp(-(t - t_mid) / 0.05), 0, None)
+    run = SimpleNamespace(channels=ch, scenario=SimpleNamespace(step_steer=s), results=None)
+    run.results = step_steer.results(run)
+    assert run.results["yaw_rate_rise_time_s"] == pytest.approx(0.05 * math.log(9), abs=0.006)  # first order
+    step_steer.plots(run, tmp_path)
+    assert (tmp_path / "yaw_rate.png").stat().st_size > 1000

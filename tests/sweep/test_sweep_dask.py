@@ -24,7 +24,9 @@ pytestmark = pytest.mark.slow
 
 STATIC = SCENARIOS / "static.yaml"
 VARY = ["--vary", "vehicle.front.coilover.spring.rate=50000:70000:2", "--vary", "vehicle.chassis.driver.mass=65:85:2"]
-FIXED = ["--set", "duration=0.3"]
+# A short static run as the cheapest simulation: the loose tolerance ends it "settled" at 0.3 s (a
+# static run still moving at its end is diverged, issue 13 item 8), which is not what these tests test.
+FIXED = ["--set", "duration=0.3", "--set", "static.min_time=0.3", "--set", "static.settle_speed_tol=1000"]
 
 
 def sweep(out: Path, *extra: str, vary=VARY) -> int:
@@ -62,7 +64,7 @@ def test_two_workers_give_the_results_of_the_points_run_one_by_one(swept, tmp_pa
     assert len({rows[p]["worker"] for p in rows}) == 2  # both workers took points
     for p in points:
         row = rows[p["point"]]
-        overrides = ["duration=0.3"] + [f"{k}={v:g}" for k, v in p["params"].items()]
+        overrides = [FIXED[i] for i in range(1, len(FIXED), 2)] + [f"{k}={v:g}" for k, v in p["params"].items()]
         folder, run = run_scenario(STATIC, None, tmp_path / p["point"], overrides, progress=False)
         assert row["status"] == run.status == "ok"
         expected = flatten(json.loads((folder / "summary.json").read_text())["results"])

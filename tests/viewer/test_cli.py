@@ -80,7 +80,8 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(live, "serve_until_interrupted", lambda meshcat: served.append(meshcat.web_url()))
     out = tmp_path / "static"
     status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(out), "--quiet", "--view",
-                   "--set", "duration=0.3", "--set", "static.min_time=0.2"])
+                   "--set", "duration=0.3", "--set", "static.min_time=0.2",
+                   "--set", "static.settle_speed_tol=1000"])  # a short run, not a settle (issue 13 item 8)
     said = capsys.readouterr().out
     assert status == 0, said
     assert said.startswith("meshcat: http://localhost:")
