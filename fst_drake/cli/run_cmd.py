@@ -14,7 +14,10 @@ def register(sub) -> None:
     p.add_argument("--vehicle", type=Path, default=None, help="vehicle folder (default: the built-in FST 05e)")
     p.add_argument("--out", type=Path, default=None, help="run folder to create (default: runs/<scenario>-<time>)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a scenario key, e.g. --set road.friction_scale=0.7 (repeatable)")
+                   help="override a scenario key, e.g. --set road.friction_scale=0.7, or a vehicle key as "
+                        "vehicle.PART.KEY=VALUE with PART one of front, rear, chassis, steering, materials, aero, "
+                        "powertrain, brakes, e.g. --set vehicle.front.anti_roll_bar.rate=200 or "
+                        "--set 'vehicle.rear.hardpoints.lower_outboard[2]=0.15' (repeatable)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--graphviz", type=Path, default=None, metavar="FILE",
                    help="also write the car's Drake diagram (systems and their named ports) as Graphviz DOT")
@@ -39,7 +42,10 @@ def _print_times(run) -> None:
 
 
 def _run(args) -> int:
+    from fst_drake.cli.outputs import RUNS_DIR, check_writable
     from fst_drake.events.runner import run_scenario
+
+    check_writable(args.out if args.out is not None else RUNS_DIR / "x")
 
     meshcat = extra = None
     if args.view:  # the car live in Meshcat while it is simulated (fst_drake.viewer.live)
@@ -64,10 +70,10 @@ def _run(args) -> int:
           f"{summary['command_time_s']:.1f} s")
     for w in summary.get("warnings", []):
         print(f"warning: {w}", file=sys.stderr)
-    results = summary.get("results", {})
-    for k, v in results.items():
-        if not isinstance(v, (dict, list)):
-            print(f"  {k}: {v}")
+    from fst_drake.events.result_format import result_lines
+
+    for line in result_lines(summary.get("results", {})):
+        print(line)
     _print_times(run)
     if meshcat is not None:  # the page turns into the run's replay, served until Ctrl-C
         from fst_drake.viewer.live import show_finished_run

@@ -15,6 +15,7 @@ import numpy as np
 import dataclasses as dc
 
 from fst_drake.driver.path import Path as DriverPath
+from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
@@ -128,6 +129,15 @@ def layout(a: AccelerationDef) -> GroundLayout:
     return lay
 
 
+def plots(run, folder) -> None:
+    res = run.results if getattr(run, "results", None) else results(run)
+    t0, t1 = res.get("start_line_time_s"), res.get("finish_line_time_s")
+    windows = [(t0, t1, f"timed 75 m: {res['time_s']:.3f} s")] if t0 is not None and t1 is not None else []
+    event_plots.standard(run, folder, windows=windows, title="acceleration")
+    title = f"acceleration: {res['time_s']:.3f} s" if res.get("time_s") is not None else "acceleration"
+    event_plots.track(run, folder, layout(run.scenario.acceleration), title=title)
+
+
 class Acceleration(Event):
     """FS acceleration (this module's functions, bound to the event contract)."""
 
@@ -139,6 +149,7 @@ class Acceleration(Event):
     initialize = staticmethod(initialize)
     make_stop_condition = staticmethod(make_stop_condition)
     results = staticmethod(results)
+    plots = staticmethod(plots)
     layout = staticmethod(layout)
 
 

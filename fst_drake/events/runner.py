@@ -13,6 +13,7 @@ or is interrupted keeps what it computed up to there, with that status in
 from __future__ import annotations
 
 import math
+import shutil
 import sys
 import time
 from dataclasses import dataclass, field
@@ -256,6 +257,9 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
     try:
         return _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat,
                                    extra, started_at, worker)
+    except InputError:
+        shutil.rmtree(partial, ignore_errors=True)  # refused before anything was simulated: leave nothing behind
+        raise
     finally:
         if worker is not None and worker.pid is not None:
             worker.cancel()

@@ -10,7 +10,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from fst_drake.assembly.settle import is_settled, non_spin_velocities
+from fst_drake.assembly.settle import non_spin_velocities
 from fst_drake.events.base import Event
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.yaml_io import positive
@@ -24,13 +24,22 @@ class StaticDef:
 
 
 def make_stop_condition(scenario, cd):
+    """Stop when every velocity but the wheels' spin is under the tolerance (after ``min_time``);
+    a car still moving at the end of ``duration`` did not settle: status ``diverged``."""
     tol = scenario.static.settle_speed_tol
     t_min = scenario.static.min_time
     others = non_spin_velocities(cd.car.layout)
 
+    end = scenario.duration
+
     def settled(t, x, context):
-        if t >= t_min and is_settled(x, others, tol):
+        fastest = float(np.max(np.abs(x[others])))
+        if t >= t_min and fastest < tol:
             return ("ok", f"settled at t = {t:.2f} s")
+        if t >= end - 1e-9:
+            # Out of time and still moving: no equilibrium to report (nor to start an event from).
+            return ("diverged", f"did not settle within {end:g} s: a velocity of {fastest:.3g} (m/s or rad/s) "
+                                f"is left, above settle_speed_tol = {tol:g}")
         return None
 
     return settled
@@ -61,10 +70,41 @@ def results(run) -> dict:
 
 
 def plots(run, folder) -> None:
-    """The settle over time: tire loads (the standard plots need a moving car)."""
-    from fst_drake.events import plots as event_plots
+    """The settle (chassis height and the four wheel loads against time, the settle time marked)
+    and the settled wheel loads, the front share on them."""
+    from fst_drake.output import figure, save_figure
 
-    event_plots.tire_loads(run, folder)
+    res = run.results if getattr(run, "results", None) else results(run)
+    ch = run.channels
+    t = np.asarray(ch["time_s"])
+    fig, (ax0, ax1) = figure(8, 6, nrows=2, sharex=True)
+    ax0.plot(t, 1000.0 * np.asarray(ch["z_m"]), label="chassis origin height change")
+    ax0.set_ylabel("height change [mm]")
+    for c in CORNERS:
+        ax1.plot(t, ch[f"{c}_Fz_N"], label=c)
+    ax1.set_ylabel("vertical tire load [N]")
+    ax1.set_xlabel("time [s]")
+    state = "settled" if res.get("settled") else "NOT settled"
+    ax0.set_title(f"static settle: {state} at t = {t[-1]:.2f} s, front share {100 * (res.get('front_share') or 0):.1f} %")
+    for a in (ax0, ax1):
+        a.axvline(t[-1], color="k", lw=0.8, ls=":", label="end (settle reached)" if res.get("settled") else "end")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8, ncol=3)
+    save_figure(fig, folder / "settle.png")
+
+    loads = res["wheel_loads_N"]
+    fig, ax = figure(6, 4)
+    names = list(CORNERS)
+    values = [loads[f"{c}_Fz_N"] for c in names]
+    bars = ax.bar(names, values, color=["C0", "C0", "C1", "C1"])
+    for b, v in zip(bars, values):
+        ax.annotate(f"{v:.0f} N", (b.get_x() + b.get_width() / 2, v), ha="center", va="bottom", fontsize=9)
+    ax.set_title(f"settled wheel loads: total {res['total_load_N']:.0f} N, "
+                 f"front share {100 * (res.get('front_share') or 0):.1f} %")
+    ax.set_xlabel("corner")
+    ax.set_ylabel("vertical tire load [N]")
+    ax.grid(True, axis="y", alpha=0.3)
+    save_figure(fig, folder / "wheel_loads.png")
 
 
 class Static(Event):
