@@ -130,25 +130,27 @@ def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_r
     ``tire_rows`` = (full-rate tire channel rows, their names): see
     :mod:`fst_drake.loads.link_forces`.
     """
-    from fst_drake.forces.drive_reaction import reaction_moments
-    from fst_drake.loads.tire_wrench import tire_wrenches
+    from fst_drake.forces.drive_reaction import reaction_moments_many
+    from fst_drake.loads.tire_wrench import tire_wrenches_many
 
     lf = LinkForces(car)
     nq = car.layout.nq
-    rigid = not car.compliant
     ks = np.clip(np.asarray(sample_index, int), 1, len(full_states) - 1)
-    if not rigid or tire_rows is None:
+    if car.compliant or tire_rows is None:
         out = lf.from_constraints_many(full_states[ks - 1, :nq], full_states[ks, nq:])
         return {name: out[:, j] for j, name in enumerate(lf.names)}
-    out = np.empty((len(ks), len(lf.names)))
-    for i, k in enumerate(ks):
-        if k - 1 < len(tire_rows[0]):
-            row = dict(zip(tire_rows[1], tire_rows[0][k - 1]))
-            w = tire_wrenches(car, full_states[k - 1], row)
-            m = None
-            if drive_torques is not None and k - 1 < len(drive_torques):
-                m = reaction_moments(car, full_states[k - 1], drive_torques[k - 1])
-            out[i] = lf.from_upright_balance(full_states[k - 1], full_states[k], w, m)
-        else:
-            out[i] = lf.from_constraints(full_states[k - 1, :nq], full_states[k, nq:])
+    # Rigid links (no constraint law: NaN) from the uprights' balance wherever the
+    # step's tire forces were logged.
+    out = np.full((len(ks), len(lf.names)), np.nan)
+    has = ks - 1 < len(tire_rows[0])
+    kb = ks[has]
+    w = tire_wrenches_many(car, full_states[kb - 1], tire_rows[0][kb - 1], tire_rows[1])
+    m = None
+    if drive_torques is not None:
+        # A step without its logged torques (the last one) counts as torque-free, as before.
+        torques = np.zeros((len(kb), 2))
+        logged = kb - 1 < len(drive_torques)
+        torques[logged] = drive_torques[kb[logged] - 1]
+        m = reaction_moments_many(car, full_states[kb - 1], torques)
+    out[has] = lf.from_upright_balance_many(full_states[kb - 1], full_states[kb], w, m)
     return {name: out[:, j] for j, name in enumerate(lf.names)}

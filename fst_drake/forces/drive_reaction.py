@@ -38,6 +38,21 @@ def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
     return out
 
 
+def reaction_moments_many(car, states: np.ndarray, wheel_torques: np.ndarray) -> dict:
+    """:func:`reaction_moments` at every row of ``states`` (n, nx) with ``wheel_torques`` (n, 2):
+    ``{corner: (n, 3)}``."""
+    lay = car.layout
+    out = {}
+    for j, c in enumerate(REAR_CORNERS):
+        q0 = lay.upright_q[c]
+        q = states[:, q0:q0 + 4]
+        w, u = q[:, :1], q[:, 1:]
+        v = np.broadcast_to(car.corners[c].geometry.R_wheel[:, 1], u.shape)
+        t = 2.0 * np.cross(u, v)  # v rotated by q: v + w t + u x t (as _rotate)
+        out[c] = np.asarray(wheel_torques[:, j], float)[:, None] * (v + w * t + np.cross(u, t))
+    return out
+
+
 class DriveshaftReaction(LeafSystem):
     """Moves the rear motors' reaction torque from the uprights to the chassis.
 

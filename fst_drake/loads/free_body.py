@@ -22,9 +22,9 @@ import dataclasses as dc
 
 import numpy as np
 
-from fst_drake.forces.drive_reaction import reaction_moments
+from fst_drake.forces.drive_reaction import reaction_moments_many
 from fst_drake.loads.link_forces import LinkForces
-from fst_drake.loads.tire_wrench import tire_wrenches
+from fst_drake.loads.tire_wrench import tire_wrenches, tire_wrenches_many
 
 
 @dc.dataclass(frozen=True)
@@ -59,11 +59,10 @@ def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_r
     nq = car.layout.nq
     steps = np.asarray([int(k) for k in steps if 1 <= int(k) < len(full_states)], dtype=int)
     a = lf.from_constraints_many(full_states[steps - 1, :nq], full_states[steps, nq:])
-    b = np.empty_like(a)
-    for i, k in enumerate(steps):
-        w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])))
-        m = None if drive_torques is None else reaction_moments(car, full_states[k - 1], drive_torques[k - 1])
-        b[i] = lf.from_upright_balance(full_states[k - 1], full_states[k], w, m)
+    w = tire_wrenches_many(car, full_states[steps - 1], np.asarray(tire_rows)[steps - 1], tire_names)
+    m = None if drive_torques is None else reaction_moments_many(car, full_states[steps - 1],
+                                                                  np.asarray(drive_torques)[steps - 1])
+    b = lf.from_upright_balance_many(full_states[steps - 1], full_states[steps], w, m)
     return ClosureResult(steps=steps, times=np.asarray(full_times)[steps], names=list(lf.names),
                          from_constraints=a, from_balance=b)
 

@@ -143,43 +143,57 @@ class LinkForces:
         moment applied to the upright (world axes), such as the driveshafts'
         reaction (:func:`fst_drake.forces.drive_reaction.reaction_moments`).
         """
+        one = lambda a: np.asarray(a, float)[None]  # noqa: E731
+        w = {c: tuple(one(a) for a in wc) for c, wc in tire_wrenches.items()}
+        m = {c: one(v) for c, v in (upright_moments or {}).items()}
+        return self.from_upright_balance_many(one(x_prev), one(x_next), w, m)[0]
+
+    def from_upright_balance_many(self, x_prev: np.ndarray, x_next: np.ndarray,
+                                  tire_wrenches: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+                                  upright_moments: dict[str, np.ndarray] | None = None) -> np.ndarray:
+        """:meth:`from_upright_balance` for every row of ``x_prev``, ``x_next`` (n, nq + nv): (n, n_links).
+
+        Here ``tire_wrenches[corner] = (p_W, F_W, M_W)`` and ``upright_moments[corner]``
+        are (n, 3) arrays. The plant's dynamics terms are evaluated once per row; the
+        six-by-six systems of all rows and corners are built and solved as arrays.
+        """
         plant, ctx = self.plant, self.context
-        q_n, v_n = x_prev[: self.nq], x_prev[self.nq:]
-        v_n1 = x_next[self.nq:]
-        self._set(q_n, v_n)
+        x_prev = np.atleast_2d(x_prev)
+        x_next = np.atleast_2d(x_next)
+        n, nq = len(x_prev), self.nq
+        out = np.empty((n, len(self.links)))
+        if n == 0:
+            return out
         dt = self.car.time_step
-        M = plant.CalcMassMatrix(ctx)
-        Cv = plant.CalcBiasTerm(ctx)
-        tau_g = plant.CalcGravityGeneralizedForces(ctx)
-        lhs_all = M @ (v_n1 - v_n) / dt + Cv - tau_g
-        dirs = self.directions(q_n)
-        self._set(q_n, v_n)
-        out = np.empty(len(self.links))
-        for c in CORNERS:
+        starts = [self.car.corners[c].upright.floating_velocities_start_in_v() for c in CORNERS]
+        lhs = np.empty((n, len(CORNERS), 6))
+        for i in range(n):
+            self._set(x_prev[i, :nq], x_prev[i, nq:])
+            M = plant.CalcMassMatrix(ctx)
+            full = M @ ((x_next[i, nq:] - x_prev[i, nq:]) / dt) + plant.CalcBiasTerm(ctx) \
+                - plant.CalcGravityGeneralizedForces(ctx)
+            for j, s in enumerate(starts):
+                lhs[i, j] = full[s:s + 6]
+        R, p = self.body_motion(x_prev[:, :nq])
+        p_in, p_out = self._ends(R, p)
+        d = p_out - p_in
+        dirs = d / np.linalg.norm(d, axis=-1, keepdims=True)
+        where = {int(b.index()): k for k, b in enumerate(self._bodies)}
+        for j, c in enumerate(CORNERS):
             ci = self.car.corners[c]
-            start = ci.upright.floating_velocities_start_in_v()
-            rows = slice(start, start + 6)
-            X_U = plant.EvalBodyPoseInWorld(ctx, ci.upright)
-            p_U = X_U.translation()
-            A = np.empty((6, 6))
-            idx = []
-            for j, name in enumerate(LINK_NAMES):
-                li = self.links.index(ci.links[name])
-                idx.append(li)
-                link = ci.links[name]
-                p_out = X_U.multiply(link.p_out)
-                # Tension pulls the upright's end toward the inboard end: -u.
-                F = -dirs[li]
-                A[:3, j] = np.cross(p_out - p_U, F)
-                A[3:, j] = F
-            rhs = lhs_all[rows].copy()
+            li = [self.links.index(ci.links[name]) for name in LINK_NAMES]
+            p_U = p[:, where[int(ci.upright.index())]]
+            # Tension pulls the upright's end toward the inboard end: -u. Columns are links.
+            F = -dirs[:, li]  # (n, 6 links, 3)
+            A = np.empty((n, 6, 6))
+            A[:, :3, :] = np.cross(p_out[:, li] - p_U[:, None], F).transpose(0, 2, 1)
+            A[:, 3:, :] = F.transpose(0, 2, 1)
+            rhs = lhs[:, j].copy()
             if c in tire_wrenches:
-                p_W, F_W, M_W = tire_wrenches[c]
-                rhs[:3] -= M_W + np.cross(np.asarray(p_W) - p_U, F_W)
-                rhs[3:] -= F_W
+                p_W, F_W, M_W = (np.asarray(a, float) for a in tire_wrenches[c])
+                rhs[:, :3] -= M_W + np.cross(p_W - p_U, F_W)
+                rhs[:, 3:] -= F_W
             if upright_moments and c in upright_moments:
-                rhs[:3] -= upright_moments[c]
-            T = np.linalg.solve(A, rhs)
-            for j, li in enumerate(idx):
-                out[li] = T[j]
+                rhs[:, :3] -= np.asarray(upright_moments[c], float)
+            out[:, li] = np.linalg.solve(A, rhs[..., None])[..., 0]
         return out

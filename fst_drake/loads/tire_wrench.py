@@ -15,12 +15,13 @@ from fst_drake.tires.axes import contact_frame
 from fst_drake.tires.road import FlatRoad
 
 
-def tire_wrenches(car, x: np.ndarray, channels: dict[str, float], road=None) -> dict[str, tuple]:
+def tire_wrenches(car, x: np.ndarray, channels: dict[str, float], road=None, context=None) -> dict[str, tuple]:
     """``{corner: (p_W, F_W, M_W)}``: contact point, force, moment about it, for the
-    tire forces in ``channels`` (one row: ``{c}_Fx_N`` ... ``{c}_My_Nm``) at state ``x``."""
+    tire forces in ``channels`` (one row: ``{c}_Fx_N`` ... ``{c}_My_Nm``) at state ``x``.
+    ``context``: a plant context to reuse (making one costs more than the rest)."""
     road = road or FlatRoad()
     plant = car.plant
-    ctx = plant.CreateDefaultContext()
+    ctx = plant.CreateDefaultContext() if context is None else context
     plant.SetPositionsAndVelocities(ctx, x)
     out = {}
     for c in CORNERS:
@@ -34,4 +35,17 @@ def tire_wrenches(car, x: np.ndarray, channels: dict[str, float], road=None) -> 
         F = cf.to_world(channels[f"{c}_Fx_N"], channels[f"{c}_Fy_N"], channels[f"{c}_Fz_N"])
         M = cf.to_world(channels[f"{c}_Mx_Nm"], channels[f"{c}_My_Nm"], channels[f"{c}_Mz_Nm"])
         out[c] = (np.array(cf.point), np.array(F), np.array(M))
+    return out
+
+
+def tire_wrenches_many(car, states: np.ndarray, rows: np.ndarray, names: list[str], road=None) -> dict[str, tuple]:
+    """:func:`tire_wrenches` at every row of ``states`` with the tire channel ``rows`` (columns
+    ``names``): ``{corner: (p_W, F_W, M_W)}``, each (n, 3)."""
+    ctx = car.plant.CreateDefaultContext()
+    n = len(states)
+    out = {c: (np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3))) for c in CORNERS}
+    for i in range(n):
+        for c, wc in tire_wrenches(car, states[i], dict(zip(names, rows[i])), road, context=ctx).items():
+            for arr, v in zip(out[c], wc):
+                arr[i] = v
     return out

@@ -30,7 +30,8 @@ def drop_run():
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
 
-    sc = load_scenario(SCENARIOS / "static.yaml", ["duration=0.6", "output.sample_rate_hz=200"])
+    sc = load_scenario(SCENARIOS / "static.yaml", ["duration=0.6", "output.sample_rate_hz=200",
+                                                   "output.full_rate_loads=true"])
     return simulate(sc, load_vehicle())
 
 
@@ -155,3 +156,41 @@ def test_wheel_channels_on_whole_arrays_equal_the_plants_hub_frames(drop_run):
             for k, v in want.items():
                 assert ch[f"{c}_{k}"][i] == pytest.approx(v, abs=1e-11), (c, k)
         assert ch["rack_m"][i] == x[lay.rack_q] and ch["pinion_rad"][i] == x[lay.pinion_q]
+
+
+def test_the_uprights_balance_on_whole_arrays_closes_on_the_constraint_law(drop_run):
+    """Free-body closure of every upright (links, tire, gravity against its inertia) at every
+    fifth step of the drop, all steps in one solve: the batched balance gives the tensions
+    the constraint law gives, independently (the tests/loads skid pad check, on a drop)."""
+    from fst_drake.loads.free_body import force_residuals, upright_closure
+
+    car = drop_run.cd.car
+    steps = np.arange(1, len(drop_run.full_states) - 1, 5)
+    res = upright_closure(car, drop_run.full_times, drop_run.full_states, drop_run.full_tire_rows,
+                          drop_run.tire_channel_names, steps)
+    assert res.max_force_N > 300.0
+    assert res.max_residual_N < 2.0, res.max_residual_N
+    hand = force_residuals(car, drop_run.full_states, drop_run.full_tire_rows, drop_run.tire_channel_names,
+                           res.steps, res.from_constraints)
+    assert np.abs(hand).max() < 2.0
+    # One row at a time (the single-sample method) gives the same numbers as the batch.
+    from fst_drake.loads.tire_wrench import tire_wrenches
+
+    lf = LinkForces(car)
+    for i, k in enumerate(res.steps[::10]):
+        w = tire_wrenches(car, drop_run.full_states[k - 1],
+                          dict(zip(drop_run.tire_channel_names, drop_run.full_tire_rows[k - 1])))
+        one = lf.from_upright_balance(drop_run.full_states[k - 1], drop_run.full_states[k], w)
+        np.testing.assert_allclose(one, res.from_balance[10 * i], rtol=1e-9, atol=1e-6)
+
+
+def test_the_driveshaft_moments_on_whole_arrays_equal_the_per_sample_ones(drop_run):
+    from fst_drake.forces.drive_reaction import reaction_moments, reaction_moments_many
+
+    car = drop_run.cd.car
+    xs = _turned(drop_run, n=12)
+    torques = np.random.default_rng(3).uniform(-300.0, 300.0, (len(xs), 2))
+    many = reaction_moments_many(car, xs, torques)
+    for i in range(len(xs)):
+        for c, m in reaction_moments(car, xs[i], torques[i]).items():
+            np.testing.assert_allclose(many[c][i], m, rtol=1e-12, atol=1e-9)
