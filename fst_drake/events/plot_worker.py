@@ -64,15 +64,15 @@ class PlotWorker:
         with os.fdopen(fd, "wb") as f:
             pickle.dump((event, SimpleNamespace(channels=run.channels, scenario=run.scenario, vehicle=run.vehicle),
                          Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
-        with os.fdopen(self._job_w, "wb") as f:
+        fd, self._job_w = self._job_w, None  # the file object owns the descriptor from here
+        with os.fdopen(fd, "wb") as f:
             f.write(path.encode())
-        self._job_w = None
 
     def wait(self) -> None:
         """Wait for the plots; a failure in the helper is raised here, with its traceback."""
-        with os.fdopen(self._done_r, "rb") as f:
+        fd, self._done_r = self._done_r, None
+        with os.fdopen(fd, "rb") as f:
             report = f.read()
-        self._done_r = None
         self._reap()
         if report != b"ok":
             raise RuntimeError("the plots failed in the plot helper:\n" + report.decode(errors="replace"))
