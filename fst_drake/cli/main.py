@@ -8,16 +8,15 @@ line on stderr and exit status 2.
 
 from __future__ import annotations
 
+import argparse
+import importlib
+import os
+import sys
 import time
 
-# The command's own clock starts here, unless the process can say when it started
+# The command's clock starts here, unless the process can say when it started
 # (process_started_at): the interpreter's start-up and the package import count too.
 _IMPORTED_AT = time.perf_counter()
-
-import argparse  # noqa: E402
-import importlib  # noqa: E402
-import os  # noqa: E402
-import sys  # noqa: E402
 
 # Sub-command modules, in the order ``--help`` lists them (imported when the
 # parser is built; each imports Drake only when its command runs).

@@ -8,7 +8,6 @@ memory and on disk (``settle_cache``).
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 from pathlib import Path

@@ -99,8 +99,8 @@ def _serve(job_r: int, done_w: int) -> None:
         import matplotlib
 
         matplotlib.use("Agg")
-        import matplotlib.backends.backend_agg  # noqa: F401  (the import the command waits for otherwise)
-        import matplotlib.figure  # noqa: F401
+        import matplotlib.backends.backend_agg  # the import the command would wait for otherwise
+        import matplotlib.figure
 
         with os.fdopen(job_r, "rb") as f:
             job = f.read().decode()
@@ -114,7 +114,7 @@ def _serve(job_r: int, done_w: int) -> None:
 
             event_module(event).plots(run, folder)
         report = b"ok"
-    except BaseException:
+    except BaseException:  # noqa: BLE001 (whatever it was, the command reports it)
         report = traceback.format_exc().encode()
         code = 1
     try:

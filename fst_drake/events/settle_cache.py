@@ -104,7 +104,7 @@ def load(key: str, size: int | None = None) -> np.ndarray | None:
         with np.load(path, allow_pickle=False) as f:
             stored_key = str(f["key"])
             x = np.array(f["x"], float)
-    except Exception:  # a damaged or foreign file: not a cache entry
+    except Exception:  # noqa: BLE001 (a damaged or foreign file: not a cache entry)
         return None
     if stored_key != key or x.ndim != 1 or (size is not None and len(x) != size) or not np.all(np.isfinite(x)):
         return None

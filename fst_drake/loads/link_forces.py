@@ -143,7 +143,9 @@ class LinkForces:
         moment applied to the upright (world axes), such as the driveshafts'
         reaction (:func:`fst_drake.forces.drive_reaction.reaction_moments`).
         """
-        one = lambda a: np.asarray(a, float)[None]  # noqa: E731
+        def one(a):  # a row of one sample
+            return np.asarray(a, float)[None]
+
         w = {c: tuple(one(a) for a in wc) for c, wc in tire_wrenches.items()}
         m = {c: one(v) for c, v in (upright_moments or {}).items()}
         return self.from_upright_balance_many(one(x_prev), one(x_next), w, m)[0]
