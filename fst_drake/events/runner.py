@@ -135,6 +135,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     bar = _Progress(scenario.duration, progress)
     stop = ev.make_stop_condition(scenario, cd) if hasattr(ev, "make_stop_condition") else None
     wall0 = time.perf_counter()
+    cpu0 = time.process_time()
     t = 0.0
     try:
         if settle_failed is not None:
@@ -162,6 +163,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     finally:
         bar.close()
     run.wall_time = time.perf_counter() - wall0
+    run.timings["simulation_cpu"] = time.process_time() - cpu0
     run.end_time = context.get_time()
     run.final_state = plant.GetPositionsAndVelocities(plant_ctx).copy()
     settle_s = run.settle.seconds if run.settle is not None else 0.0
@@ -404,5 +406,9 @@ def _time_summary(run: RunData, t_write: float, started_at: float | None) -> dic
         run.command_time = now - started_at
         out["command_time_s"] = run.command_time
     out["time_split_s"] = {k: run.timings.get(k, 0.0) for k in TIME_SPLIT}
+    # CPU seconds of the command's own process (the plot helper runs beside it), and of
+    # the simulation: on a shared machine these are the figures the load does not inflate.
+    out["command_cpu_s"] = time.process_time()
+    out["simulation_cpu_s"] = run.timings.get("simulation_cpu")
     out["settle_source"] = run.settle.source if run.settle is not None else None
     return out
