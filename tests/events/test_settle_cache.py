@@ -99,7 +99,7 @@ def test_a_settle_is_computed_once_then_read_back_in_another_process():
             "load_vehicle; x = initial.settled_state(load_vehicle(), True, 0.002); "
             "print(initial.take_settle_info().source); np.save(__import__('sys').argv[1], x)")
     out = path.parent / "other.npy"
-    res = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, cwd=REPO,
+    res = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, cwd=REPO, check=False,
                          env={**os.environ, "PYTHONPATH": str(REPO)}, timeout=300)
     assert res.returncode == 0, res.stderr
     assert res.stdout.split()[-1] == "disk"
