@@ -132,6 +132,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     bar = _Progress(scenario.duration, progress)
     stop = ev.make_stop_condition(scenario, cd)
     wall0 = time.perf_counter()
+    cpu0 = time.process_time()
     t = 0.0
     try:
         if settle_failed is not None:
@@ -159,6 +160,7 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     finally:
         bar.close()
     run.wall_time = time.perf_counter() - wall0
+    run.timings["simulation_cpu"] = time.process_time() - cpu0
     settle_s = run.settle.seconds if run.settle is not None else 0.0
     run.timings.update(setup=wall0 - t_enter - settle_s, settle=settle_s, simulation=run.wall_time)
     run.end_time = context.get_time()
@@ -322,6 +324,10 @@ def _summary(run: RunData, scenario_path: Path, overrides: list[str]) -> dict[st
         "real_time_factor": run.end_time / run.wall_time if run.wall_time > 0 else None,
         "command_time_s": run.command_time,
         "time_split_s": {k: run.timings.get(k, 0.0) for k in TIME_SPLIT},
+        # CPU seconds of the command's own process (the plot helper runs beside it), and of
+        # the simulation: on a shared machine these are the figures the load does not inflate.
+        "command_cpu_s": time.process_time(),
+        "simulation_cpu_s": run.timings.get("simulation_cpu"),
         "settle_source": run.settle.source if run.settle is not None else None,
         "overrides": overrides,
         "versions": run_folder.package_versions(),

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fst_drake.loads.tire_wrench import tire_wrenches
+from fst_drake.plant.tire_wrench import tire_wrenches
 
 pytestmark = pytest.mark.slow
 
