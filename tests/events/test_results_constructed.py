@@ -222,7 +222,7 @@ def test_the_static_run_writes_its_plots(tmp_path):
 
 def test_the_step_steer_plot_shows_the_input_and_the_rise(tmp_path):
     from fst_drake.events import step_steer
-    from fst_drake.events.scenario import StepSteerDef
+    from fst_drake.events.step_steer import StepSteerDef
 
     s = StepSteerDef()
     t = np.arange(0.0, 4.0, 0.005)

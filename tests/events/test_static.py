@@ -125,14 +125,14 @@ def test_a_settle_still_moving_at_the_end_is_diverged_not_ok():
     import numpy as np
 
     from fst_drake.events import static
-    from fst_drake.events.scenario import StaticDef
+    from fst_drake.events.static import StaticDef
 
     sc = SimpleNamespace(static=StaticDef(settle_speed_tol=1e-3, min_time=1.5), duration=4.0)
     layout = SimpleNamespace(nq=3, nv=3, wheel_spin_v={"fl": 5})
     stop = static.make_stop_condition(sc, SimpleNamespace(car=SimpleNamespace(layout=layout)))
     moving = np.array([0, 0, 0, 0.02, 0.0, 50.0])  # a body still at 0.02 m/s; the wheel's spin is ignored
     rest = np.array([0, 0, 0, 1e-4, 0.0, 50.0])
-    assert stop(2.0, moving) is None
-    status, reason = stop(4.0, moving)
+    assert stop(2.0, moving, None) is None
+    status, reason = stop(4.0, moving, None)
     assert status == "diverged" and "did not settle within 4 s" in reason and "0.02" in reason
-    assert stop(2.0, rest)[0] == "ok"
+    assert stop(2.0, rest, None)[0] == "ok"
