@@ -27,6 +27,7 @@ from pydrake.systems.primitives import Adder, ConstantVectorSource, LogVectorOut
 
 from fst_drake.forces.aero import make_aero_system
 from fst_drake.forces.brakes import make_brake_system
+from fst_drake.forces.battery_system import make_battery_system
 from fst_drake.forces.powertrain import make_powertrain_system
 from fst_drake.forces.suspension import SuspensionForces
 from fst_drake.plant.builder import CarModel, build_car
@@ -150,6 +151,13 @@ def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, 
             drive_reaction = reaction.GetOutputPort("generalized_force")
         channels.append(ChannelSource(powertrain, powertrain.GetOutputPort("channels"), powertrain.channel_names()))
         systems["powertrain"] = powertrain
+        battery = make_battery_system(powertrain, car)
+        if battery is not None:  # state of charge; its power limits act on the torques
+            builder.AddSystem(battery)
+            builder.Connect(powertrain.GetOutputPort("channels"), battery.GetInputPort("powertrain_channels"))
+            builder.Connect(battery.GetOutputPort("limits_W"), powertrain.GetInputPort("battery_limits_W"))
+            channels.append(ChannelSource(battery, battery.GetOutputPort("channels"), battery.channel_names()))
+            systems["battery"] = battery
     else:
         zero = builder.AddSystem(ConstantVectorSource(np.zeros(plant.num_actuated_dofs(car.car_instance))))
         builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(car.car_instance))

@@ -18,6 +18,7 @@ from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
+from fst_drake.forces.battery import energy_summary
 from fst_drake.events.timing import G, first_crossing
 from fst_drake.vehicle.yaml_io import optional, positive
 
@@ -111,6 +112,8 @@ def results(run) -> dict:
         "start_line_time_s": t0,
         "finish_line_time_s": t1,
         "max_lateral_offset_m": float(np.max(np.abs(ch_at(run, "y_m")))),
+        # The whole run's energy, from the standing start to the end of the run-out.
+        **energy_summary(run.channels),
     }
 
 

@@ -19,6 +19,7 @@ from fst_drake.events import plots as event_plots
 from fst_drake.events.base import Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
+from fst_drake.forces.battery import energy_summary
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.yaml_io import positive
 
@@ -106,6 +107,8 @@ def results(run) -> dict:
         "speed_at_brake_on_kmh": v_on * 3.6,
         "wheel_lock": lock,
         "peak_decel_g": float(-np.min(ch_at(run, "ax_mps2")[i_on:])) / G if i_on < len(t) else None,
+        # The whole run's energy: holding the speed, then what regeneration (if on) feeds back.
+        **energy_summary(run.channels),
     }
 
 

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
+from fst_drake.forces.motor_efficiency import EfficiencyMap, apply_power_cap_mapped, electrical_power_mapped
 from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.plant.layout import REAR_CORNERS, CarLayout
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS, MotorDef, PowertrainDef
@@ -68,14 +69,20 @@ def throttle_fraction(throttle: float, pedal: np.ndarray, fraction: np.ndarray) 
     return float(np.interp(min(1.0, max(0.0, throttle)), pedal, fraction))
 
 
-def electrical_power(torque_Nm: float, speed_radps: float, efficiency: float) -> float:
-    """Power drawn from the accumulator (W) by one motor; negative when regenerating."""
+def electrical_power(torque_Nm: float, speed_radps: float, efficiency: "float | EfficiencyMap") -> float:
+    """Power drawn from the accumulator (W) by one motor; negative when regenerating.
+
+    ``efficiency`` is a constant or an :class:`~fst_drake.forces.motor_efficiency.EfficiencyMap`.
+    """
+    if callable(efficiency):
+        return electrical_power_mapped(torque_Nm, speed_radps, efficiency)
     p = torque_Nm * speed_radps
     return p / efficiency if p >= 0.0 else p * efficiency
 
 
 def apply_power_cap(t_left: float, t_right: float, w_left: float, w_right: float,
-                    efficiency: float, limit_W: float, regen_limit_W: float) -> tuple[float, float, float, float]:
+                    efficiency: "float | EfficiencyMap", limit_W: float,
+                    regen_limit_W: float) -> tuple[float, float, float, float]:
     """Scale motor torques so that both motors together respect the accumulator limits.
 
     Returns ``(t_left, t_right, battery_power_W, scale)``. Motoring torques are
@@ -83,7 +90,10 @@ def apply_power_cap(t_left: float, t_right: float, w_left: float, w_right: float
     (which keeps a torque-vectoring split's proportions); power fed back by a
     generating motor counts against the draw. Regeneration is likewise scaled
     to ``regen_limit_W``. ``scale`` is the factor applied to motoring torques.
+    An efficiency map (not proportional) is handed to :func:`apply_power_cap_mapped`.
     """
+    if callable(efficiency):
+        return apply_power_cap_mapped(t_left, t_right, w_left, w_right, efficiency, limit_W, regen_limit_W)
     p_l = electrical_power(t_left, w_left, efficiency)
     p_r = electrical_power(t_right, w_right, efficiency)
     p_draw = max(p_l, 0.0) + max(p_r, 0.0)
@@ -221,6 +231,10 @@ class PowertrainSystem(LeafSystem):
       - ``throttle``: pedal travel, 1-vector, 0..1 (the driver's ``throttle``).
       - ``brake_pedal_N``: pedal force, 1-vector, N (only used by regen).
       - ``steering_wheel_rad``: 1-vector, rad (only used by torque vectoring).
+      - ``battery_limits_W``: optional 2-vector [discharge, charge] power the
+        battery can give and take now at its terminals, W (>= 0); the power cap
+        uses the smaller of these and the accumulator's limits. Left
+        unconnected, only the accumulator's limits apply.
     Output ports:
       - ``wheel_torques``: [rear-left, rear-right] torque at the wheel, N m, for
         the plant's actuation input through actuators on the rear wheel spin
@@ -243,11 +257,14 @@ class PowertrainSystem(LeafSystem):
         self._iv = (layout.wheel_spin_v["rl"], layout.wheel_spin_v["rr"])
         tm = np.asarray(powertrain.throttle_map, dtype=float)
         self._map_x, self._map_y = tm[:, 0].copy(), tm[:, 1].copy()
+        em = powertrain.motor.efficiency_map
+        self._eta = powertrain.motor.efficiency if em is None else EfficiencyMap(em)
 
         self._x_port = self.DeclareVectorInputPort("plant_state", layout.nq + layout.nv)
         self._thr_port = self.DeclareVectorInputPort("throttle", 1)
         self._brk_port = self.DeclareVectorInputPort("brake_pedal_N", 1)
         self._sw_port = self.DeclareVectorInputPort("steering_wheel_rad", 1)
+        self._lim_port = self.DeclareVectorInputPort("battery_limits_W", 2)
         self.DeclareDiscreteState(_N_STATE)
         self.DeclareVectorOutputPort("wheel_torques", 2, self._calc_torques,
                                      prerequisites_of_calc={self.xd_ticket()})
@@ -294,9 +311,10 @@ class PowertrainSystem(LeafSystem):
         x = self._x_port.Eval(context)
         throttle = float(self._thr_port.Eval(context)[0])
         brake_N = float(self._brk_port.Eval(context)[0])
+        limits = self._lim_port.Eval(context) if self._lim_port.HasValue(context) else None
         out, tv_int, tc_int = self.compute(x, throttle, brake_N, float(self._sw_port.Eval(context)[0]),
                                            float(old[_I_TV]), (float(old[_I_TC]), float(old[_I_TC + 1])),
-                                           self._dt if integrate else 0.0)
+                                           self._dt if integrate else 0.0, power_limits_W=limits)
         new = discrete_state.get_mutable_vector().get_mutable_value()
         new[:_N_OUT + _N_CH] = out
         new[_I_TV] = tv_int
@@ -305,10 +323,11 @@ class PowertrainSystem(LeafSystem):
 
     def compute(self, x: np.ndarray, throttle: float, brake_N: float, steering_wheel_rad: float,
                 tv_integral: float, tc_integral: tuple[float, float],
-                dt: float) -> tuple[list[float], float, tuple[float, float]]:
+                dt: float, power_limits_W=None) -> tuple[list[float], float, tuple[float, float]]:
         """One controller step (no Drake): returns (outputs + channels, new integrals).
 
-        ``dt`` is the time the integrators advance (0 at initialisation).
+        ``dt`` is the time the integrators advance (0 at initialisation);
+        ``power_limits_W`` the battery's (discharge, charge) limits, if any.
         """
         pt, geo = self._pt, self._geo
         motor, gb = pt.motor, pt.gearbox
@@ -382,8 +401,12 @@ class PowertrainSystem(LeafSystem):
             t_r = -math.copysign(min(req, t_max[1]), w_mot[1]) if w_mot[1] != 0.0 else 0.0
 
         acc = pt.accumulator
-        t_l, t_r, p_batt, scale = apply_power_cap(t_l, t_r, w_mot[0], w_mot[1], motor.efficiency,
-                                                  acc.power_limit_W, acc.regen_power_limit_W)
+        limit_W, regen_limit_W = acc.power_limit_W, acc.regen_power_limit_W
+        if power_limits_W is not None:  # what the battery can give and take at its state of charge
+            limit_W = min(limit_W, float(power_limits_W[0]))
+            regen_limit_W = min(regen_limit_W, float(power_limits_W[1]))
+        t_l, t_r, p_batt, scale = apply_power_cap(t_l, t_r, w_mot[0], w_mot[1], self._eta,
+                                                  limit_W, regen_limit_W)
         tw_l = wheel_torque(t_l, w_mot[0], n, eta_g)
         tw_r = wheel_torque(t_r, w_mot[1], n, eta_g)
         to_rpm = 1.0 / RPM_TO_RADPS

@@ -16,8 +16,12 @@ motor speeds, which are in rpm as on every motor data sheet.
 
 import math
 from dataclasses import dataclass, field
+from typing import Optional
 
 from fst_drake.errors import InputError
+from fst_drake.vehicle import battery_def, motor_map_def
+from fst_drake.vehicle.battery_def import BatteryDef
+from fst_drake.vehicle.motor_map_def import EfficiencyMapDef
 from fst_drake.vehicle.yaml_io import nonnegative, number, optional, positive, table
 
 RPM_TO_RADPS = 2.0 * math.pi / 60.0
@@ -35,6 +39,8 @@ class MotorDef:
     speed_limit_fade_rpm: float = positive(200.0, "rpm", "torque fades linearly to zero over this band below max speed")
     rotor_inertia_kgm2: float = positive(0.005, "kg m^2", "rotor spin inertia about its own axis")
     efficiency: float = positive(0.92, "", "motor x inverter efficiency, electrical -> mechanical")
+    # Efficiency against torque and speed; when given it replaces ``efficiency``.
+    efficiency_map: Optional[EfficiencyMapDef] = optional(None)
 
 
 @dataclass
@@ -47,10 +53,17 @@ class GearboxDef:
 
 @dataclass
 class AccumulatorDef:
-    """The limits the accumulator (and the rules) put on both motors together."""
+    """The limits the accumulator (and the rules) put on both motors together, and its cells.
+
+    Both power limits are at the accumulator's terminals (where the FS energy
+    meter measures), which is the inverters' DC input: no loss is modelled in
+    the cables between them. Without ``battery`` the accumulator is an ideal
+    source (no voltage, no state of charge).
+    """
 
     power_limit_W: float = positive(80000.0, "W", "electrical power drawn by both inverters")
     regen_power_limit_W: float = nonnegative(20000.0, "W", "electrical power fed back by both inverters")
+    battery: Optional[BatteryDef] = optional(None)
 
 
 @dataclass
@@ -121,6 +134,10 @@ def validate(d: PowertrainDef, file: str) -> None:
         raise InputError(file, "motor_mount", f"expected 'chassis' (inboard, driveshafts) or 'upright' (hub motors), "
                                               f"got {d.motor_mount!r}")
     fraction("motor.efficiency", m.efficiency)
+    if m.efficiency_map is not None:
+        motor_map_def.validate(m.efficiency_map, file)
+    if d.accumulator.battery is not None:
+        battery_def.validate(d.accumulator.battery, file)
     fraction("gearbox.efficiency", g.efficiency)
     if m.base_speed_rpm >= m.max_speed_rpm:
         raise InputError(file, "motor.base_speed_rpm",

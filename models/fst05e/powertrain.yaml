@@ -32,6 +32,9 @@ motor:
   # Reflected to the wheel: 0.005 x 3.9^2 = 0.076 kg m^2 per rear wheel.
   rotor_inertia_kgm2: 0.005
   # Engineering estimate: permanent-magnet motor ~95 % x inverter ~97 % = 0.92.
+  # Constant over torque and speed: no FST 05e map is public. A measured map
+  # goes in an optional `efficiency_map` (torque_Nm, speed_rpm, efficiency
+  # rows; see fst_drake/vehicle/motor_map_def.py) and replaces this number.
   efficiency: 0.92
 
 gearbox:
@@ -46,6 +49,57 @@ accumulator:
   power_limit_W: 80000.0
   # Engineering estimate: ~6 kWh of high-power cells charged at ~3C gives ~20 kW.
   regen_power_limit_W: 20000.0
+  # The cells. REPRESENTATIVE, NOT THE FST 05e's: a typical FS accumulator of
+  # about 6.8 kWh (FS electric cars carry ~5-8 kWh for the 22 km endurance),
+  # built from high-power 18650 cells of the 2.5-2.6 Ah class (the class of
+  # e.g. Sony/Murata VTC5A: 2.6 Ah, 35 A continuous on its data sheet).
+  # Both power limits above are at these terminals (the FS energy meter's
+  # place); the limits below cut them further as the state of charge moves.
+  battery:
+    # 140 in series: 140 x 4.2 V = 588 V at full charge, under the FS 600 V
+    # limit; as 10 segments of 14s (58.8 V, ~2.4 MJ each: under the rules'
+    # 120 V / 6 MJ per segment).
+    cells_in_series: 140
+    # 5 in parallel: 13 Ah; 80 kW at ~500 V is 160 A, 32 A a cell (under 35 A).
+    # Energy: 13 Ah x 140 x ~3.72 V mean OCV = 6.8 kWh.
+    cells_in_parallel: 5
+    cell_capacity_Ah: 2.6
+    # Engineering estimate: cells of this class have ~13 mOhm AC impedance
+    # (1 kHz) on their data sheets; the 1-10 s DC pulse resistance that sets
+    # the voltage sag is typically 1.3-1.5x that: 18 mOhm. Pack: 140 x 18 / 5
+    # = 0.50 Ohm.
+    cell_resistance_ohm: 0.018
+    # Engineering estimate: 140 welded cell-to-busbar joints at ~0.1 mOhm
+    # (14 mOhm), two contactors, the fuse, HV connectors and cables (~15 mOhm).
+    interconnect_resistance_ohm: 0.03
+    # [state of charge, cell open-circuit voltage V]: the usual shape of an
+    # NMC/NCA cell's rested OCV (steep below 10 %, a gentle slope through the
+    # middle, 4.18 V full). Engineering estimate; measure your cells (pulse
+    # test with rests) and replace.
+    cell_ocv_V:
+      - [0.00, 3.00]
+      - [0.05, 3.30]
+      - [0.10, 3.45]
+      - [0.20, 3.56]
+      - [0.30, 3.63]
+      - [0.40, 3.69]
+      - [0.50, 3.75]
+      - [0.60, 3.83]
+      - [0.70, 3.92]
+      - [0.80, 4.00]
+      - [0.90, 4.08]
+      - [1.00, 4.18]
+    # Data-sheet discharge cut-off and charge voltage of Li-ion cells of this class.
+    cell_min_voltage_V: 2.5
+    cell_max_voltage_V: 4.2
+    # Data-sheet continuous discharge of the class (35 A): 175 A for the pack.
+    cell_max_discharge_current_A: 35.0
+    # Engineering estimate: ~3C (8 A) charge pulses for regeneration, 40 A for
+    # the pack (~23 kW, so regen_power_limit_W binds first). Near full charge
+    # the 4.2 V limit allows much less.
+    cell_max_charge_current_A: 8.0
+    # Engineering assumption: charged full before an event.
+    initial_soc: 1.0
 
 # Pedal travel (0..1) -> fraction of the torque available at the current speed.
 # Engineering choice: 5 % dead band at the top of the pedal against sensor noise,
