@@ -15,6 +15,8 @@ import numpy as np
 import dataclasses as dc
 
 from fst_drake.driver.path import Path as DriverPath
+from fst_drake.events import energy_plots
+from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
@@ -117,6 +119,13 @@ def results(run) -> dict:
     }
 
 
+def plots(run, folder) -> None:
+    """The standard set and the track map, and the battery's power, voltage and charge."""
+    event_plots.standard(run, folder)
+    event_plots.track(run, folder, layout(run.scenario.acceleration), title="acceleration")
+    energy_plots.battery(run, folder, title="acceleration")
+
+
 def layout(a: AccelerationDef) -> GroundLayout:
     """The lane, the start line at x = 0 and the finish line ``length_m`` on, with their timing cones."""
     lay = GroundLayout("acceleration")
@@ -142,6 +151,7 @@ class Acceleration(Event):
     initialize = staticmethod(initialize)
     make_stop_condition = staticmethod(make_stop_condition)
     results = staticmethod(results)
+    plots = staticmethod(plots)
     layout = staticmethod(layout)
 
 

@@ -15,6 +15,7 @@ import numpy as np
 from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
+from fst_drake.events import energy_plots
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
@@ -114,6 +115,7 @@ def results(run) -> dict:
 
 def plots(run, folder) -> None:
     event_plots.standard(run, folder)
+    energy_plots.battery(run, folder, title="braking")
 
 
 def runway_length_m(b: BrakingDef) -> float:
