@@ -24,6 +24,7 @@ accumulator (discharging), negative into it (regeneration).
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 from dataclasses import dataclass
 
 import numpy as np
@@ -109,9 +110,9 @@ class Battery:
 
     def __init__(self, d: BatteryDef):
         self.definition = d
-        table = np.asarray(d.cell_ocv_V, dtype=float)
-        self._soc = table[:, 0].copy()
-        self._ocv = table[:, 1] * d.cells_in_series  # pack OCV, V
+        # Plain lists: evaluated every plant step, where a bisection beats np.interp on a scalar.
+        self._soc = [float(s) for s, _ in d.cell_ocv_V]
+        self._ocv = [float(v) * d.cells_in_series for _, v in d.cell_ocv_V]  # pack OCV, V
         self.resistance_ohm = d.resistance_ohm
         self.capacity_C = d.capacity_Ah * C_PER_AH
         self.max_discharge_current_A = d.cell_max_discharge_current_A * d.cells_in_parallel
@@ -125,7 +126,13 @@ class Battery:
 
     def ocv(self, soc: float) -> float:
         """The pack's open-circuit voltage (V) at this state of charge (held at the table's ends)."""
-        return float(np.interp(soc, self._soc, self._ocv))
+        s, e = self._soc, self._ocv
+        if soc <= s[0]:
+            return e[0]
+        if soc >= s[-1]:
+            return e[-1]
+        i = bisect_right(s, soc) - 1
+        return e[i] + (e[i + 1] - e[i]) * (soc - s[i]) / (s[i + 1] - s[i])
 
     def nominal_energy_kWh(self) -> float:
         """Charge times the mean open-circuit voltage from empty to full: the pack's energy, kWh."""

@@ -323,7 +323,8 @@ class PowertrainSystem(LeafSystem):
 
     def compute(self, x: np.ndarray, throttle: float, brake_N: float, steering_wheel_rad: float,
                 tv_integral: float, tc_integral: tuple[float, float],
-                dt: float, power_limits_W=None) -> tuple[list[float], float, tuple[float, float]]:
+                dt: float, power_limits_W: tuple[float, float] | np.ndarray | None = None,
+                ) -> tuple[list[float], float, tuple[float, float]]:
         """One controller step (no Drake): returns (outputs + channels, new integrals).
 
         ``dt`` is the time the integrators advance (0 at initialisation);
