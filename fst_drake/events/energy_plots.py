@@ -1,17 +1,29 @@
-"""The accumulator's plot: terminal power, voltage and state of charge over a run (matplotlib, no display)."""
+"""The accumulator's plot: terminal power, voltage and state of charge over a run (matplotlib, no display).
+
+The figure is made on the Agg canvas without pyplot, with fixed margins.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from fst_drake.forces.battery import Battery, energy_summary
+from fst_drake.output import save_figure
 
-from fst_drake.forces.battery import Battery, energy_summary  # noqa: E402
-from fst_drake.output import save_figure  # noqa: E402
+
+def _figure(width_in: float, height_in: float, nrows: int):
+    """Stacked axes sharing x on an Agg figure, margins fixed (room for labels and a title)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
+    ax = fig.subplots(nrows, 1, sharex=True)
+    fig.subplots_adjust(left=0.85 / width_in, right=1.0 - 0.2 / width_in, bottom=0.6 / height_in,
+                        top=1.0 - 0.4 / height_in, hspace=0.15)
+    return fig, ax
 
 
 def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time [s]",
@@ -32,7 +44,7 @@ def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time
     pt = getattr(getattr(run, "vehicle", None), "powertrain", None)
     if power_limit_W is None:
         power_limit_W = pt.accumulator.power_limit_W if pt is not None else None
-    fig, ax = plt.subplots(3, 1, figsize=(8, 7.5), sharex=True)
+    fig, ax = _figure(8, 7.5, 3)
     ax[0].plot(xs, p, lw=1, label="at the terminals")
     if power_limit_W is not None:
         ax[0].axhline(power_limit_W / 1000.0, color="tab:red", ls="--", lw=1,

@@ -67,7 +67,7 @@ def validate(b: BatteryDef, file: str, key: str = "accumulator.battery") -> None
     if table_[0][0] != 0.0 or table_[-1][0] != 1.0:
         fail("cell_ocv_V", f"expected states of charge from 0 to 1 (first 0, last 1), "
                            f"got {table_[0][0]!r} to {table_[-1][0]!r}")
-    for i, (soc, v) in enumerate(table_):
+    for i, (_, v) in enumerate(table_):
         if not v > 0.0:
             fail(f"cell_ocv_V[{i}]", f"expected a positive voltage, got {v!r}")
     if any(b2[1] < a[1] for a, b2 in zip(table_, table_[1:])):

@@ -31,7 +31,11 @@ def _run(event: str, scenario_overrides=(), vehicle_overrides=()):
 
 @pytest.fixture(scope="module")
 def acceleration():
-    return _run("acceleration")
+    try:  # where the event tests share one run of each scenario per session, use it
+        from tests.events.conftest import event_run
+    except ImportError:
+        return _run("acceleration")
+    return event_run("acceleration"), load_vehicle()
 
 
 @pytest.fixture(scope="module")
