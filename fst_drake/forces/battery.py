@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_right
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -96,9 +96,8 @@ def charge_power_limit(ocv_V: float, resistance_ohm: float, max_current_A: float
 # The pack from its description.
 
 
-@dataclass(frozen=True)
-class OperatingPoint:
-    """The pack at one instant: terminal voltage, current, heat."""
+class OperatingPoint(NamedTuple):
+    """The pack at one instant: terminal voltage, current, heat (a tuple: made every plant step)."""
 
     voltage_V: float
     current_A: float

@@ -49,7 +49,7 @@ class BatterySystem(LeafSystem):
       - ``limits_W``: [discharge, charge] power limits at the terminals, W (from
         the state of charge alone: no feedthrough, so no algebraic loop).
       - ``channels``: see :meth:`channel_names`.
-    Discrete state: the state of charge.
+    Discrete state: the state of charge; the power limits at it.
     """
 
     def __init__(self, battery: BatteryDef, powertrain_channel_names: list[str], control_period_s: float):
@@ -65,8 +65,13 @@ class BatterySystem(LeafSystem):
                         for n in names if n.endswith("_motor_torque_Nm")
                         and n.replace("_motor_torque_Nm", "_motor_speed_rpm") in names]
         self._in = self.DeclareVectorInputPort("powertrain_channels", len(names))
-        self.DeclareDiscreteState(np.array([self._battery.initial_soc]))
-        self.DeclareVectorOutputPort("limits_W", 2, self._calc_limits, prerequisites_of_calc={self.xd_ticket()})
+        # Two state groups: the state of charge, and the limits at it. The
+        # limits are kept in the state (set with the charge) so the powertrain
+        # reads them straight from the context every step, with no Python call.
+        soc0 = self._battery.initial_soc
+        self._soc_group = self.DeclareDiscreteState(np.array([soc0]))
+        self._lim_group = self.DeclareDiscreteState(np.array(self._battery.power_limits(soc0)))
+        self.DeclareStateOutputPort("limits_W", self._lim_group)
         self.DeclareVectorOutputPort("channels", len(CHANNELS), self._calc_channels)
         self.DeclarePeriodicDiscreteUpdateEvent(self._dt, 0.0, self._update)
 
@@ -80,21 +85,20 @@ class BatterySystem(LeafSystem):
         return list(CHANNELS)
 
     def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
-        soc = float(context.get_discrete_state_vector().GetAtIndex(0))
+        b = self._battery
+        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
         p = float(self._in.Eval(context)[self._i_power])
-        op = self._battery.operating_point(soc, p)
-        discrete_state.get_mutable_vector().SetAtIndex(0, self._battery.soc_after(soc, op.current_A, self._dt))
-
-    def _calc_limits(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(self._battery.power_limits(float(context.get_discrete_state_vector().GetAtIndex(0))))
+        soc_new = b.soc_after(soc, b.operating_point(soc, p).current_A, self._dt)
+        discrete_state.get_mutable_vector(self._soc_group).SetAtIndex(0, soc_new)
+        discrete_state.get_mutable_vector(self._lim_group).SetFromVector(b.power_limits(soc_new))
 
     def _calc_channels(self, context: Context, output: BasicVector) -> None:
-        soc = float(context.get_discrete_state_vector().GetAtIndex(0))
+        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
         ch = self._in.Eval(context)
         p = float(ch[self._i_power])
         op = self._battery.operating_point(soc, p)
         shaft = sum(float(ch[it]) * float(ch[iw]) * RPM_TO_RADPS for it, iw in self._motors)
-        dis, chg = self._battery.power_limits(soc)
+        dis, chg = context.get_discrete_state(self._lim_group).value()
         output.SetFromVector([op.voltage_V, op.current_A, soc, op.loss_W, p - shaft, dis, chg])
 
 

@@ -59,7 +59,7 @@ def rig(battery_def):
     ch["battery_power_W"] = log_in.FindLog(ctx).data()[2]
     ch["time_s"] = log_ch.FindLog(ctx).sample_times()
     ch["limits"] = log_lim.FindLog(ctx).data()
-    final_soc = float(bat.GetMyContextFromRoot(ctx).get_discrete_state_vector().GetAtIndex(0))
+    final_soc = float(bat.GetMyContextFromRoot(ctx).get_discrete_state(0).GetAtIndex(0))
     return ch, final_soc
 
 
