@@ -26,8 +26,8 @@ from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Adder, ConstantVectorSource, LogVectorOutput, MatrixGain
 
 from fst_drake.forces.aero import make_aero_system
-from fst_drake.forces.brakes import make_brake_system
 from fst_drake.forces.battery_system import make_battery_system
+from fst_drake.forces.brakes import make_brake_system
 from fst_drake.forces.powertrain import make_powertrain_system
 from fst_drake.forces.suspension import SuspensionForces
 from fst_drake.plant.builder import CarModel, build_car

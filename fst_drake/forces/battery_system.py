@@ -102,7 +102,7 @@ class BatterySystem(LeafSystem):
         output.SetFromVector([op.voltage_V, op.current_A, soc, op.loss_W, p - shaft, dis, chg])
 
 
-def make_battery_system(powertrain: "PowertrainSystem", car) -> "BatterySystem | None":
+def make_battery_system(powertrain: PowertrainSystem, car) -> BatterySystem | None:
     """The car's battery (``accumulator.battery`` in its powertrain file), or None if it has none.
 
     It runs at the powertrain's control period, the car's plant step.

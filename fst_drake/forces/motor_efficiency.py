@@ -12,7 +12,7 @@ hands over to it when its efficiency is a map).
 from __future__ import annotations
 
 from bisect import bisect_right
-from typing import Callable
+from collections.abc import Callable
 
 from fst_drake.vehicle.motor_map_def import EfficiencyMapDef
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS

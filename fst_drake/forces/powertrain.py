@@ -69,7 +69,7 @@ def throttle_fraction(throttle: float, pedal: np.ndarray, fraction: np.ndarray) 
     return float(np.interp(min(1.0, max(0.0, throttle)), pedal, fraction))
 
 
-def electrical_power(torque_Nm: float, speed_radps: float, efficiency: "float | EfficiencyMap") -> float:
+def electrical_power(torque_Nm: float, speed_radps: float, efficiency: float | EfficiencyMap) -> float:
     """Power drawn from the accumulator (W) by one motor; negative when regenerating.
 
     ``efficiency`` is a constant or an :class:`~fst_drake.forces.motor_efficiency.EfficiencyMap`.
@@ -81,7 +81,7 @@ def electrical_power(torque_Nm: float, speed_radps: float, efficiency: "float | 
 
 
 def apply_power_cap(t_left: float, t_right: float, w_left: float, w_right: float,
-                    efficiency: "float | EfficiencyMap", limit_W: float,
+                    efficiency: float | EfficiencyMap, limit_W: float,
                     regen_limit_W: float) -> tuple[float, float, float, float]:
     """Scale motor torques so that both motors together respect the accumulator limits.
 

@@ -141,6 +141,8 @@ def test_regeneration_is_limited_and_charges_the_pack(braking_regen):
     _, q_C, _, _ = _pack(vehicle)
     net_charge = float(np.trapezoid(ch["battery_current_A"], ch["time_s"]))
     assert r["final_soc"] - r["initial_soc"] == pytest.approx(-net_charge / q_C, rel=2e-2, abs=1e-7)
-    braking = ch["time_s"] > 0.5 + 0.15
-    assert np.all(ch["battery_voltage_V"][braking & (p < -1e3)] > _pack(vehicle)[3](ch["battery_soc"][braking & (p < -1e3)]))
+    # Charging lifts the terminal voltage above the open-circuit voltage.
+    charging = (ch["time_s"] > 0.5 + 0.15) & (p < -1e3)
+    assert np.any(charging)
+    assert np.all(ch["battery_voltage_V"][charging] > _pack(vehicle)[3](ch["battery_soc"][charging]))
     assert r["stopping_distance_m"] is not None

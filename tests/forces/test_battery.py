@@ -7,8 +7,16 @@ import math
 import numpy as np
 import pytest
 
-from fst_drake.forces.battery import (Battery, charge_power_limit, current_for_power, discharge_power_limit,
-                                      energy_summary, max_power_W, resistive_loss_W, terminal_voltage)
+from fst_drake.forces.battery import (
+    Battery,
+    charge_power_limit,
+    current_for_power,
+    discharge_power_limit,
+    energy_summary,
+    max_power_W,
+    resistive_loss_W,
+    terminal_voltage,
+)
 from fst_drake.vehicle.battery_def import BatteryDef
 
 

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 
 from fst_drake.cli.main import main
-import shutil
-
 from fst_drake.errors import InputError
 from fst_drake.vehicle.powertrain_def import PowertrainDef, validate
 from fst_drake.vehicle.yaml_io import load_typed
