@@ -15,10 +15,12 @@ import numpy as np
 import dataclasses as dc
 
 from fst_drake.driver.path import Path as DriverPath
+from fst_drake.events import energy_plots
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
+from fst_drake.forces.battery import energy_summary
 from fst_drake.events.timing import G, first_crossing
 from fst_drake.vehicle.yaml_io import optional, positive
 
@@ -112,6 +114,8 @@ def results(run) -> dict:
         "start_line_time_s": t0,
         "finish_line_time_s": t1,
         "max_lateral_offset_m": float(np.max(np.abs(ch_at(run, "y_m")))),
+        # The whole run's energy, from the standing start to the end of the run-out.
+        **energy_summary(run.channels),
     }
 
 
@@ -136,6 +140,7 @@ def plots(run, folder) -> None:
     event_plots.standard(run, folder, windows=windows, title="acceleration")
     title = f"acceleration: {res['time_s']:.3f} s" if res.get("time_s") is not None else "acceleration"
     event_plots.track(run, folder, layout(run.scenario.acceleration), title=title)
+    energy_plots.battery(run, folder, title="acceleration")
 
 
 class Acceleration(Event):

@@ -15,10 +15,12 @@ import numpy as np
 from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
+from fst_drake.events import energy_plots
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
+from fst_drake.forces.battery import energy_summary
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.yaml_io import positive
 
@@ -106,6 +108,8 @@ def results(run) -> dict:
         "speed_at_brake_on_kmh": v_on * 3.6,
         "wheel_lock": lock,
         "peak_decel_g": float(-np.min(ch_at(run, "ax_mps2")[i_on:])) / G if i_on < len(t) else None,
+        # The whole run's energy: holding the speed, then what regeneration (if on) feeds back.
+        **energy_summary(run.channels),
     }
 
 
@@ -116,6 +120,7 @@ def plots(run, folder) -> None:
                                                       f"{res['mean_decel_g']:.2f} g mean")]
                if res.get("stopping_time_s") else [])
     event_plots.standard(run, folder, windows=windows, title="braking")
+    energy_plots.battery(run, folder, title="braking")
 
 
 def runway_length_m(b: BrakingDef) -> float:
