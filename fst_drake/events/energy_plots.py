@@ -10,20 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from fst_drake.forces.battery import Battery, energy_summary
-from fst_drake.output import save_figure
-
-
-def _figure(width_in: float, height_in: float, nrows: int):
-    """Stacked axes sharing x on an Agg figure, margins fixed (room for labels and a title)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(width_in, height_in))
-    FigureCanvasAgg(fig)
-    ax = fig.subplots(nrows, 1, sharex=True)
-    fig.subplots_adjust(left=0.85 / width_in, right=1.0 - 0.2 / width_in, bottom=0.6 / height_in,
-                        top=1.0 - 0.4 / height_in, hspace=0.15)
-    return fig, ax
+from fst_drake.output import figure, save_figure
 
 
 def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time [s]",
@@ -44,7 +31,7 @@ def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time
     pt = getattr(getattr(run, "vehicle", None), "powertrain", None)
     if power_limit_W is None:
         power_limit_W = pt.accumulator.power_limit_W if pt is not None else None
-    fig, ax = _figure(8, 7.5, 3)
+    fig, ax = figure(8, 7.5, nrows=3, sharex=True)
     ax[0].plot(xs, p, lw=1, label="at the terminals")
     if power_limit_W is not None:
         ax[0].axhline(power_limit_W / 1000.0, color="tab:red", ls="--", lw=1,
