@@ -57,3 +57,56 @@ def test_the_rear_wheels_energy_closes_with_the_logged_drive_torque_at_part_thro
     # The sampled channel is the applied torque (the same controller state, at the sample's step).
     idx = np.clip(np.searchsorted(t, run.times - 1e-9), 0, len(t) - 1)
     np.testing.assert_allclose(run.channels["rl_drive_torque_Nm"], run.full_drive_torques[idx, 0], atol=1e-9)
+
+
+def test_the_whole_cars_power_balance_closes_at_part_throttle(skidpad_run):
+    """The whole car over the circle's part-throttle stretch: the work of every force but gravity
+    (the plant's discrete equations of motion, v_{k+1} . (M dv / dt + C v - g)) against the drive
+    (the logged torque at the spin joints and its reaction on the uprights and chassis), the tires
+    (the logged wrench on each wheel at its contact point) and the aero drag and downforce. What is
+    left is the suspension, the links and the column: springs that give back what they took, and
+    dampers that can only take. An energy source (the 0.78 % gain of issue 13 item 4) shows up as a
+    positive remainder."""
+    from fst_drake.forces.drive_reaction import reaction_moments
+    from fst_drake.loads.weight_transfer import aero_forces
+
+    _, run, tire_rows, tire_names = skidpad_run
+    car = run.cd.car
+    plant, lay = car.plant, car.layout
+    ctx = plant.CreateDefaultContext()
+    nq, dt = lay.nq, car.time_step
+    ch0 = car.chassis.floating_velocities_start_in_v()
+    t = run.full_times
+    steps = np.nonzero(t >= 4.0)[0][::2]
+    w = {"all": 0.0, "drive": 0.0, "tire": 0.0, "aero": 0.0}
+    for k in steps:
+        xp, xn = run.full_states[k - 1], run.full_states[k]
+        vn = xn[nq:]
+        plant.SetPositionsAndVelocities(ctx, xp)
+        lhs = (plant.CalcMassMatrix(ctx) @ (vn - xp[nq:]) / dt + plant.CalcBiasTerm(ctx)
+               - plant.CalcGravityGeneralizedForces(ctx))
+        w["all"] += float(vn @ lhs) * dt
+        T = run.full_drive_torques[k - 1]
+        p = T[0] * vn[lay.wheel_spin_vdof["rl"]] + T[1] * vn[lay.wheel_spin_vdof["rr"]]
+        for c, m in reaction_moments(car, xp, T).items():
+            u0 = car.corners[c].upright.floating_velocities_start_in_v()
+            p += float(m @ vn[u0:u0 + 3]) - float(m @ vn[ch0:ch0 + 3])
+        w["drive"] += p * dt
+        wrench = tire_wrenches(car, xp, dict(zip(tire_names, tire_rows[k - 1])))
+        plant.SetPositionsAndVelocities(ctx, np.concatenate([xp[:nq], vn]))  # the step's velocities
+        for c, (pt, F, M) in wrench.items():
+            V = plant.EvalBodySpatialVelocityInWorld(ctx, car.corners[c].wheel)
+            X = plant.EvalBodyPoseInWorld(ctx, car.corners[c].wheel)
+            w["tire"] += float(F @ (V.translational() + np.cross(V.rotational(), pt - X.translation()))
+                               + M @ V.rotational()) * dt
+        Xc = plant.EvalBodyPoseInWorld(ctx, car.chassis)
+        Rc = Xc.rotation().matrix()
+        Vc = plant.EvalBodySpatialVelocityInWorld(ctx, car.chassis)
+        u = float(Rc[:, 0] @ Vc.translational())
+        drag, lift, pa = aero_forces(car.vehicle, u)
+        F_a = Rc @ np.array([-np.sign(u) * drag, 0.0, -lift])
+        w["aero"] += float(F_a @ (Vc.translational() + np.cross(Vc.rotational(), Rc @ np.asarray(pa)))) * dt
+    rest = w["all"] - w["drive"] - w["tire"] - w["aero"]
+    assert w["drive"] > 5000.0 and w["tire"] < 0.0 and w["aero"] < 0.0, w
+    # The suspension and links dissipate a little and create nothing (measured: -0.04 % of the drive).
+    assert -3e-3 * w["drive"] < rest < 2e-4 * w["drive"], f"{w}, remainder {rest:.1f} J"
