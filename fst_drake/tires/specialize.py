@@ -168,6 +168,11 @@ def _drop_dead(body: list[ast.stmt]) -> list[ast.stmt]:
     return list(reversed(kept))
 
 
+# Compiled functions by (template, coefficients' values, namespace): a car's left and
+# right tires share one file's coefficients, so each axle's formula is compiled once.
+_COMPILED: dict[tuple, Callable] = {}
+
+
 def specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     """Compile ``template`` (a function of ``(c, ...)``) with ``coeffs`` folded in.
 
@@ -175,6 +180,14 @@ def specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     the returned function keeps the template's signature, ``c`` included, so
     that it is a drop-in replacement.
     """
+    key = (template.__module__, template.__qualname__, repr(sorted(vars(coeffs).items())),
+           tuple(sorted((k, id(v)) for k, v in namespace.items())))
+    if key not in _COMPILED:
+        _COMPILED[key] = _specialize(template, coeffs, namespace)
+    return _COMPILED[key]
+
+
+def _specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     source = textwrap.dedent(inspect.getsource(template))
     tree = ast.parse(source)
     fn = tree.body[0]
