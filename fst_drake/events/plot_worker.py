@@ -30,6 +30,7 @@ class PlotWorker:
         self.pid: int | None = None
         self._job_w: int | None = None
         self._done_r: int | None = None
+        self._job_file: Path | None = None
 
     @classmethod
     def start(cls) -> PlotWorker | None:
@@ -61,6 +62,7 @@ class PlotWorker:
         so the command never waits here for a helper still importing matplotlib.
         """
         fd, path = tempfile.mkstemp(prefix="fst-drake-plots-", suffix=".pickle")
+        self._job_file = Path(path)
         with os.fdopen(fd, "wb") as f:
             pickle.dump((event, SimpleNamespace(channels=run.channels, scenario=run.scenario, vehicle=run.vehicle),
                          Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
@@ -89,6 +91,9 @@ class PlotWorker:
         if self.pid is not None:
             os.waitpid(self.pid, 0)
             self.pid = None
+        if self._job_file is not None:  # the helper removes it; not if it died before reading it
+            self._job_file.unlink(missing_ok=True)
+            self._job_file = None
 
 
 def _serve(job_r: int, done_w: int) -> None:
