@@ -34,6 +34,9 @@ class Track:
     start_s: float = 0.0
     finish_s: float | None = None  # None: the end of the centre line (open) or the start line (closed)
     source: str = ""  # the file it was read from
+    # What an error calls each edge cone (a CSV row, a YAML list entry), in the order of cones_left / _right.
+    labels_left: list[str] = dc.field(default_factory=list)
+    labels_right: list[str] = dc.field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.centre = np.asarray(self.centre, float).reshape(-1, 2)
