@@ -145,7 +145,7 @@ def smooth(p: np.ndarray, sigma_pts: float, closed: bool) -> np.ndarray:
     else:
         # Reflect through the end points, so a straight end stays straight.
         ext = np.vstack([2 * p[0] - p[half:0:-1], p, 2 * p[-1] - p[-2:-half - 2:-1]])
-    out = np.column_stack([np.convolve(ext[:, i], k, mode="valid") for i in range(2)])
+    out = np.column_stack([np.convolve(ext[:, i], k, mode="valid") for i in range(p.shape[1])])
     return out
 
 
@@ -261,8 +261,9 @@ def centre_line(cm: ConeMap, spacing_m: float = 1.0, name: str = "") -> Track:
         # No hit (an edge ends before the centre line, a gap between cones): the nearest edge point.
         wl = np.where(np.isnan(wl), np.hypot(*(c - _nearest_on_polyline(c, L)).T), wl)
         wr = np.where(np.isnan(wr), np.hypot(*(c - _nearest_on_polyline(c, R)).T), wr)
-        c = c + n * (0.5 * (wl - wr))[:, None]
-        c = resample(smooth(c, 1.0, closed), spacing_m, closed)
+        # The shift smoothed, not the points (smoothing points shrinks arcs by exp(-sigma^2 / 2 R^2)).
+        shift = smooth((0.5 * (wl - wr))[:, None], 1.5, closed)[:, 0]
+        c = resample(c + n * shift[:, None], spacing_m, closed)
     n = _normals(c, closed)
     wl = _ray_hits(c, n, L, span)
     wr = _ray_hits(c, -n, R, span)
