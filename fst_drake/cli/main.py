@@ -25,6 +25,7 @@ _COMMANDS = [
     "fst_drake.cli.loads_cmd",
     "fst_drake.cli.kc_cmd",
     "fst_drake.cli.sweep_cmd",
+    "fst_drake.cli.lapsim_cmd",
 ]
 
 

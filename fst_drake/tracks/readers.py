@@ -120,13 +120,14 @@ def _read_segments(path: Path, data) -> Track:
     return track_from_segments(data, str(path))
 
 
-def _float_row(cols: list[str], n: int, file: Path, row: int, what: str) -> list[float]:
+def _float_row(cols: list[str], n: int, file: Path, row: int, what: str, line: str = "") -> list[float]:
+    got = line or ",".join(cols)
     try:
         vals = [float(c) for c in cols[:n]]
     except ValueError:
-        raise InputError(file, f"row {row}", f"expected {what}, got {','.join(cols)!r}") from None
+        raise InputError(file, f"row {row}", f"expected {what}, got {got!r}") from None
     if len(vals) < n or not all(math.isfinite(v) for v in vals):
-        raise InputError(file, f"row {row}", f"expected {what}, got {','.join(cols)!r}")
+        raise InputError(file, f"row {row}", f"expected {what}, got {got!r}")
     return vals
 
 
@@ -156,7 +157,7 @@ def read_cone_csv(path: Path, text: str) -> Track:
         cols = [c.strip() for c in line.split(",")]
         if not line.strip() or cols[0] == "tag":
             continue
-        x, y = _float_row(cols[1:], 2, path, i, "tag,x,y,... with numbers for x and y")
+        x, y = _float_row(cols[1:], 2, path, i, "tag,x,y,... with numbers for x and y", line.strip())
         tag = cols[0]
         if tag == "car_start":
             start = (x, y)

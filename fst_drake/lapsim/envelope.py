@@ -1,0 +1,198 @@
+"""The car's g-g-v envelope, computed from its description: tires, load transfer, aero, powertrain, brakes.
+
+Source: computed (not measured by the car's own events). At each speed v on
+a grid, the car is a rigid body (mass and CG as the plant builds it) on four
+tires at the design contact points, with drag ``D`` and downforce ``L`` at the
+aero reference point (``0.5 rho CxA v^2``):
+
+- axle loads: weight and downforce split by their x positions, the drag's
+  pitch moment ``D z_a``, the longitudinal transfer ``m a_x h / l``;
+- lateral limit ``a_y,max(v)``: the largest ``a_y`` each axle can carry, its
+  share of ``m a_y`` being the one that leaves no yaw moment about the CG,
+  with the lateral transfer ``m a_y h`` split by the roll-stiffness share
+  and each tire's peak ``mu_y`` at its own load (the .tir file's pure-slip
+  peak, :meth:`~fst_drake.tires.magic_formula.TireModel.peak_friction`,
+  times the road's friction scale);
+- driving limit ``a_x,drive(v)``: the least of the rear tires' traction
+  (peak ``mu_x`` at the rear loads with the transfer) and the motors' wheel
+  force (peak torque, peak power, the battery power limit through the motor
+  and gearbox efficiencies, zero torque at the motors' top speed), less drag;
+- braking limit ``a_x,brake(v)``: the deceleration at which the first axle
+  reaches its tires' peak ``mu_x`` with the brakes' fixed front/rear balance,
+  plus drag;
+- combined: a friction ellipse, ``a_x = a_x,max sqrt(1 - (a_y / a_y,max)^2)``.
+
+Rolling resistance, camber and the tires' load sensitivity at the limit slip
+(the peak values are used at each load) are the approximations.
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import math
+
+import numpy as np
+
+from fst_drake.constants import G
+from fst_drake.loads.roll_stiffness import roll_stiffness
+from fst_drake.loads.weight_transfer import brake_front_share, mass_properties
+from fst_drake.plant.geometry import all_corners
+from fst_drake.tires.magic_formula import TireModel
+from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS
+
+SOURCE = "computed from the vehicle files: tire peak friction at the axle loads with load transfer, aero, " \
+         "powertrain torque/power/battery limits, brake balance"
+
+
+@dc.dataclass
+class Envelope:
+    """The g-g-v envelope on a speed grid (m/s and m/s^2)."""
+
+    v: np.ndarray
+    ay_max: np.ndarray
+    ax_drive_max: np.ndarray  # at a_y = 0, drag included (negative past the top speed)
+    ax_brake_max: np.ndarray  # deceleration, positive, drag included
+    v_max: float  # the motors' top speed on the road, m/s
+    source: str = SOURCE
+
+    def ay(self, v):
+        return np.interp(v, self.v, self.ay_max)
+
+    def _ellipse(self, v, ay):
+        return np.sqrt(np.clip(1.0 - (np.asarray(ay) / np.maximum(self.ay(v), 1e-9)) ** 2, 0.0, 1.0))
+
+    def ax_drive(self, v, ay=0.0):
+        """Largest forward acceleration at speed v while turning at ay, m/s^2 (drag included)."""
+        f = self._ellipse(v, ay)
+        a = np.interp(v, self.v, self.ax_drive_max)
+        drag = np.interp(v, self.v, self._drag)
+        # The ellipse scales the tires' part; drag is there whatever the tires do.
+        return np.minimum((a + drag) * f, np.interp(v, self.v, self._motor)) - drag
+
+    def ax_brake(self, v, ay=0.0):
+        """Largest deceleration at speed v while turning at ay, m/s^2 (positive, drag included)."""
+        drag = np.interp(v, self.v, self._drag)
+        return (np.interp(v, self.v, self.ax_brake_max) - drag) * self._ellipse(v, ay) + drag
+
+    # Set by car_envelope: drag deceleration and the motors' limit (without drag) on the grid.
+    _drag: np.ndarray = dc.field(default_factory=lambda: np.zeros(0), repr=False)
+    _motor: np.ndarray = dc.field(default_factory=lambda: np.zeros(0), repr=False)
+
+
+def _mu_table(tire: TireModel, loads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Peak |Fx|/Fz and |Fy|/Fz of the pure-slip curves at each load, on a slip grid (one vectorised
+    evaluation; :meth:`TireModel.peak_friction` does the same one load at a time)."""
+    c = tire.c
+    kappa = np.linspace(max(c.kpumin, -1.0), min(c.kpumax, 1.0), 401)
+    a_lim = min(c.alpmax, -c.alpmin, math.radians(30.0))
+    alpha = np.linspace(-a_lim, a_lim, 241)
+    fz = loads[:, None]
+    fx = tire.evaluate(fz, kappa[None, :], 0.0, 0.0).Fx
+    fy = tire.evaluate(fz, 0.0, alpha[None, :], 0.0).Fy
+    return np.abs(fx).max(axis=1) / loads, np.abs(fy).max(axis=1) / loads
+
+
+def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> Envelope:
+    """The envelope of ``vehicle`` (see the module's docstring for the method)."""
+    v = np.arange(0.0, 45.01, 0.5) if v_grid is None else np.asarray(v_grid, float)
+    mp = mass_properties(vehicle)
+    m = mp.mass
+    x_cg, h = float(mp.cg[0]), float(mp.cg[2])
+    geo = all_corners(vehicle)
+    l = float(geo["fl"].wheel_center[0] - geo["rl"].wheel_center[0])
+    x_f, x_r = float(geo["fl"].wheel_center[0]), float(geo["rl"].wheel_center[0])
+    t_f = 2.0 * abs(float(geo["fl"].wheel_center[1]))
+    t_r = 2.0 * abs(float(geo["rl"].wheel_center[1]))
+    r_w = float(geo["rl"].wheel_center[2])
+    front_share_cg = (x_cg - x_r) / l  # share of a force at the CG carried by the front axle
+
+    a = vehicle.aero
+    q = 0.5 * (a.air_density_kgpm3 if a else 1.225) * v * v
+    drag = q * (a.cda_m2 if a else 0.0)
+    lift = q * (a.cla_m2 if a else 0.0)
+    x_a, z_a = (float(a.reference_point[0]), float(a.reference_point[2])) if a else (x_cg, h)
+    fz_f0 = m * G * front_share_cg + lift * (x_a - x_r) / l - drag * z_a / l
+    fz_r0 = m * G + lift - fz_f0
+
+    loads = np.linspace(50.0, 6000.0, 25)
+    tires = {ax: TireModel(vehicle.tire_path(ax), friction_scale=friction_scale) for ax in ("front", "rear")}
+    mu = {ax: _mu_table(t, loads) for ax, t in tires.items()}
+
+    def mux(ax, fz):
+        return np.interp(fz, loads, mu[ax][0])
+
+    def muy(ax, fz):
+        return np.interp(fz, loads, mu[ax][1])
+
+    chi = roll_stiffness(vehicle).front_share
+
+    def axle_fy_cap(ax, fz_axle, ay, t):
+        d = (chi if ax == "front" else 1.0 - chi) * m * ay * h / t
+        out = np.maximum(0.5 * fz_axle + d, 0.0)
+        inn = np.maximum(0.5 * fz_axle - d, 0.0)
+        return muy(ax, out) * out + muy(ax, inn) * inn
+
+    # Lateral: bisection on a_y for every speed at once.
+    lo, hi = np.zeros_like(v), np.full_like(v, 4.0 * G)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        ok = (axle_fy_cap("front", fz_f0, mid, t_f) >= m * mid * front_share_cg) & \
+             (axle_fy_cap("rear", fz_r0, mid, t_r) >= m * mid * (1.0 - front_share_cg))
+        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    ay_max = lo
+
+    # Motors: wheel force of both driven wheels.
+    pt = vehicle.powertrain
+    motor = np.full_like(v, np.inf)
+    v_max = math.inf
+    if pt is not None:
+        mo, gb = pt.motor, pt.gearbox
+        w_m = v / r_w * gb.ratio
+        torque = np.full_like(v, mo.peak_torque_Nm)
+        torque = np.minimum(torque, mo.peak_power_W / np.maximum(w_m, 1e-6))
+        w_max = mo.max_speed_rpm * RPM_TO_RADPS
+        w_fade = (mo.max_speed_rpm - mo.speed_limit_fade_rpm) * RPM_TO_RADPS
+        torque = torque * np.clip((w_max - w_m) / max(w_max - w_fade, 1e-9), 0.0, 1.0)
+        f_wheels = 2.0 * torque * gb.ratio * gb.efficiency / r_w
+        battery = getattr(getattr(pt, "accumulator", None), "power_limit_W", math.inf)
+        # The battery's limit at the wheels: through the motor/inverter and the gearbox.
+        f_batt = battery * mo.efficiency * gb.efficiency / np.maximum(v, 1e-6)
+        motor = np.minimum(f_wheels, f_batt) / m
+        v_max = w_max * r_w / gb.ratio
+
+    # Traction of the rear (driven) axle with the longitudinal transfer: fixed point in a_x.
+    ax_t = np.zeros_like(v)
+    for _ in range(30):
+        fz_r = fz_r0 + m * ax_t * h / l
+        ax_t = mux("rear", 0.5 * fz_r) * fz_r / m
+    ax_drive = np.minimum(ax_t, motor) - drag / m
+
+    # Braking: the first axle at its tires' peak with the fixed balance; bisection on the deceleration.
+    beta = brake_front_share(vehicle)
+    lo, hi = np.zeros_like(v), np.full_like(v, 4.0 * G)
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        fz_f = fz_f0 + m * mid * h / l
+        fz_r = fz_r0 - m * mid * h / l
+        ok = (beta * m * mid <= mux("front", 0.5 * np.maximum(fz_f, 0)) * np.maximum(fz_f, 0)) & \
+             ((1 - beta) * m * mid <= mux("rear", 0.5 * np.maximum(fz_r, 0)) * np.maximum(fz_r, 0))
+        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    ax_brake = lo + drag / m
+
+    env = Envelope(v=v, ay_max=ay_max, ax_drive_max=ax_drive, ax_brake_max=ax_brake, v_max=float(v_max))
+    env._drag = drag / m
+    env._motor = np.where(np.isfinite(motor), motor, 1e9)
+    return env
+
+
+def point_mass_envelope(mu: float, v_max: float = 60.0, ax_drive: float | None = None,
+                        ax_brake: float | None = None) -> Envelope:
+    """A friction circle of ``mu g`` (no aero, no powertrain limit unless given): the analytic check's envelope."""
+    v = np.arange(0.0, v_max + 0.01, 0.5)
+    a = mu * G
+    env = Envelope(v=v, ay_max=np.full_like(v, a), ax_drive_max=np.full_like(v, a if ax_drive is None else ax_drive),
+                   ax_brake_max=np.full_like(v, a if ax_brake is None else ax_brake), v_max=v_max,
+                   source=f"point mass, friction circle mu = {mu:g}")
+    env._drag = np.zeros_like(v)
+    env._motor = np.full_like(v, 1e9)
+    return env

@@ -1,0 +1,138 @@
+"""A racing line inside a track's edges: minimum curvature, with a margin for the car's width.
+
+The line is the centre line moved along its normals by offsets ``alpha``
+(positive to the left), each within the lane less ``margin_m`` on either side
+(half the car's width plus a clearance). Its curvature is approximated by the
+second difference of the points, ``p[i-1] - 2 p[i] + p[i+1]``, which is
+linear in ``alpha`` for a fixed reference line, so the sum of its squares is a
+quadratic program with box constraints; Drake's MathematicalProgram solves
+it (OSQP). The approximation holds while the spacing stays about even; two
+more passes, each about the previous line with the bounds carried over, take
+out most of what it leaves (the classic minimum-curvature method: Braghin et
+al. 2008; Heilmeier et al. 2019 use the same idea on splines).
+"""
+
+from __future__ import annotations
+
+import dataclasses as dc
+
+import numpy as np
+
+from fst_drake.tracks.centreline import resample, smooth
+from fst_drake.tracks.track import Track
+
+SPACING_M = 1.0  # the line's point spacing
+
+
+@dc.dataclass
+class RacingLine:
+    """The line the car drives: points, arc length, curvature (left positive), and where it is on the track."""
+
+    points: np.ndarray  # (n, 2), m
+    s: np.ndarray  # (n,) arc length along the line, m
+    curvature: np.ndarray  # (n,) 1/m
+    closed: bool
+    centre_s: np.ndarray  # (n,) the centre line's arc length at each point, m
+    offset: np.ndarray  # (n,) lateral offset from the centre line, m (left positive)
+    method: str = "minimum curvature"
+
+    @property
+    def length(self) -> float:
+        """Length of the line, m (round the loop for a closed line)."""
+        if self.closed:
+            return float(self.s[-1] + np.hypot(*(self.points[0] - self.points[-1])))
+        return float(self.s[-1])
+
+
+def _normals(c: np.ndarray, closed: bool) -> np.ndarray:
+    d = (np.roll(c, -1, axis=0) - np.roll(c, 1, axis=0)) if closed else np.gradient(c, axis=0)
+    t = d / np.linalg.norm(d, axis=1, keepdims=True)
+    return np.column_stack([-t[:, 1], t[:, 0]])
+
+
+def _arc_length(p: np.ndarray) -> np.ndarray:
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p, axis=0).T))])
+
+
+def curvature(p: np.ndarray, closed: bool, sigma_m: float = 1.0, spacing: float = SPACING_M) -> np.ndarray:
+    """Curvature of evenly spaced points from the turning of the heading, lightly smoothed (1/m)."""
+    q = np.vstack([p[-1:], p, p[:1]]) if closed else np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]])
+    d = np.diff(q, axis=0)
+    h = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+    seg = np.hypot(d[:, 0], d[:, 1])
+    k = np.diff(h) / (0.5 * (seg[:-1] + seg[1:]))
+    return smooth(k[:, None], sigma_m / spacing, closed)[:, 0]
+
+
+def _project_s(points: np.ndarray, centre: np.ndarray, s_centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Arc length on the centre polyline of each point's nearest vertex neighbourhood, and the signed offset."""
+    d = np.hypot(points[:, None, 0] - centre[None, :, 0], points[:, None, 1] - centre[None, :, 1])
+    j = np.argmin(d, axis=1)
+    return s_centre[j], d[np.arange(len(points)), j]
+
+
+def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m: float = SPACING_M) -> RacingLine:
+    """The minimum-curvature line of ``track`` at least ``margin_m`` inside each edge (see the module docstring).
+
+    Where the lane is narrower than twice the margin the line keeps to the middle.
+    """
+    from pydrake.solvers import MathematicalProgram, OsqpSolver
+
+    closed = track.closed
+    c0 = resample(track.centre, spacing_m, closed)
+    s_tr = track.s
+    s0 = _arc_length(np.vstack([c0, c0[:1]]) if closed else c0)[: len(c0)]
+    # Widths on the resampled centre line (the centre's own arc length).
+    wl = np.interp(s0, s_tr, track.width_left)
+    wr = np.interp(s0, s_tr, track.width_right)
+    lo = np.minimum(-(wr - margin_m), 0.5 * (wl - wr))
+    hi = np.maximum(wl - margin_m, 0.5 * (wl - wr))
+    n = len(c0)
+    ref = c0.copy()
+    total = np.zeros(n)
+    nrm0 = _normals(c0, closed)
+    for _ in range(passes):
+        nrm = _normals(ref, closed)
+        # Second differences: rows of [i-1, i, i+1] weights.
+        idx = np.arange(n) if closed else np.arange(1, n - 1)
+        # Each second difference is sum_k w_k (ref[j_k] + nrm[j_k] alpha[j_k]): its square gives
+        # H[j_a, j_b] += w_a w_b nrm[j_a].nrm[j_b] and g[j_a] += w_a nrm[j_a].d, d its value at alpha = 0
+        # (a banded H, built without the dense second-difference matrix).
+        js = [(idx + off) % n for off in (-1, 0, 1)]
+        ws = (1.0, -2.0, 1.0)
+        d2 = sum(w * ref[j] for w, j in zip(ws, js))
+        H = np.zeros((n, n))
+        g = np.zeros(n)
+        for wa, ja in zip(ws, js):
+            np.add.at(g, ja, wa * np.einsum("ij,ij->i", nrm[ja], d2))
+            for wb, jb in zip(ws, js):
+                np.add.at(H, (ja, jb), wa * wb * np.einsum("ij,ij->i", nrm[ja], nrm[jb]))
+        prog = MathematicalProgram()
+        a = prog.NewContinuousVariables(n, "alpha")
+        # Offsets from ref: the bounds about the centre line less what ref already moved.
+        shift = np.einsum("ij,ij->i", ref - c0, nrm0)
+        prog.AddBoundingBoxConstraint(lo - shift, hi - shift, a)
+        H[np.diag_indices(n)] += 1e-9  # strictly convex where the line is straight
+        prog.AddQuadraticCost(2.0 * H, 2.0 * g, a, is_convex=True)
+        res = OsqpSolver().Solve(prog)
+        if not res.is_success():
+            break
+        alpha = res.GetSolution(a)
+        ref = ref + nrm * alpha[:, None]
+        total = np.einsum("ij,ij->i", ref - c0, nrm0)
+        # Keep the points on the centre line's normals, so the bounds stay exact.
+        ref = c0 + nrm0 * np.clip(total, lo, hi)[:, None]
+    pts = resample(ref, spacing_m, closed)
+    s = _arc_length(pts)
+    k = curvature(pts, closed, spacing=float(np.mean(np.diff(s))))
+    cs, _ = _project_s(pts, c0, s0)
+    off = np.interp(cs, s0, np.clip(total, lo, hi))
+    return RacingLine(points=pts, s=s, curvature=k, closed=closed, centre_s=cs, offset=off)
+
+
+def centre_as_line(track: Track, spacing_m: float = SPACING_M) -> RacingLine:
+    """The centre line itself as the line to drive (no optimisation)."""
+    c = resample(track.centre, spacing_m, track.closed)
+    s = _arc_length(c)
+    return RacingLine(points=c, s=s, curvature=curvature(c, track.closed, spacing=float(np.mean(np.diff(s)))),
+                      closed=track.closed, centre_s=s.copy(), offset=np.zeros(len(c)), method="centre line")
