@@ -1,0 +1,456 @@
+"""What the lap events (autocross, endurance) share: the track, the lap plan, the driver, the lap results.
+
+The driver follows the racing line (minimum curvature, half the car's width
+plus 0.3 m inside each edge) with the path follower, and a speed target
+against distance along the line: the QSS profile of the car's own envelope
+(:mod:`fst_drake.lapsim.envelope`, computed from its tires, aero,
+powertrain and brakes) with the lateral and braking limits scaled by the
+driver's margins (``lateral_margin``, ``brake_margin``), looked up
+``preview_time_s`` ahead of the car. So the driver brakes before a corner
+as late as the car's braking allows, keeps braking into it while the lateral
+demand grows (trail braking: the target falls along the entry, and the friction
+ellipse leaves less for braking as the turn tightens), and asks for full throttle
+on the straights, where the motors' power limit (and the battery's 80 kW) decides
+the speed. Nothing in it depends on the track: the same settings drive every
+layout.
+
+Timing uses the CG's distance along the centre line (its projection), the
+same distance the lap-time simulator uses.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from fst_drake.driver.path import Path as DriverPath
+from fst_drake.driver.system import DriverSystem
+from fst_drake.errors import InputError
+from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, GroundLayout
+from fst_drake.events.common import ch_at
+
+REPO = Path(__file__).resolve().parents[2]
+TRACKS_DIR = REPO / "models" / "tracks"
+# The FS tire contact patch against a cone: a hit when a tire's centre line passes within half its
+# width plus the cone's base radius of the cone's centre (FSG small cone: 228 mm base).
+CONE_RADIUS_M = 0.114
+_PLANS: dict = {}
+
+
+def resolve_track(track: str, default: str, file: str) -> str:
+    """A track path as given: absolute, or against the scenario file's folder, the working folder, or the
+    repository (the shipped tracks); the default when empty. Returns the resolved path as text."""
+    name = track or str(TRACKS_DIR / default)
+    p = Path(name)
+    candidates = [p] if p.is_absolute() else [Path(file).resolve().parent / p, Path.cwd() / p, REPO / p]
+    for c in candidates:
+        if c.is_file():
+            return str(c.resolve())
+    raise InputError(file, "track", f"expected a track file, got {track!r} (not found beside the scenario, "
+                     "in the working folder or in the repository)")
+
+
+def check_track(settings, file: str, default: str, key: str) -> None:
+    """Resolve ``settings.track`` in place and read it (a bad track file stops the run before it starts)."""
+    from fst_drake.tracks.readers import read_track
+
+    settings.track = resolve_track(settings.track, default, file)
+    read_track(settings.track)
+    for name in ("lateral_margin", "brake_margin"):
+        v = getattr(settings, name)
+        if not 0.3 <= v <= 1.0:
+            raise InputError(file, f"{key}.{name}", f"expected a fraction in [0.3, 1], got {v:g}")
+
+
+def track_of(settings):
+    from fst_drake.tracks.readers import read_track
+
+    return read_track(settings.track)
+
+
+def plans(settings, vehicle, friction_scale: float, standing_start: bool):
+    """(the QSS lap plan on the car's own envelope, the driver's plan on the envelope less its margins),
+    cached per track, car and road."""
+    key = (settings.track, repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain,
+                                 vehicle.brakes)), friction_scale, standing_start, settings.lateral_margin,
+           settings.brake_margin, settings.staging_m)
+    if key not in _PLANS:
+        import copy
+
+        from fst_drake.lapsim.lap import car_width, plan_lap, plan_on_line
+
+        track = track_of(settings)
+        width = car_width(vehicle)
+        narrow = np.flatnonzero(track.width_left + track.width_right < width)
+        if len(narrow):
+            i = int(narrow[0])
+            raise InputError(track.source, f"at {track.s[i]:.1f} m along the centre line",
+                             f"expected a lane wider than the car ({width:.2f} m), got "
+                             f"{track.width_left[i] + track.width_right[i]:.2f} m")
+        qss = plan_lap(track, vehicle, friction_scale, standing_start=standing_start, staging_m=settings.staging_m)
+        env = copy.deepcopy(qss.envelope)
+        env.ay_max = env.ay_max * settings.lateral_margin
+        env.ax_brake_max = (env.ax_brake_max - env._drag) * settings.brake_margin + env._drag
+        env.source = (qss.envelope.source + f"; the driver's target: lateral x {settings.lateral_margin:g}, "
+                      f"braking x {settings.brake_margin:g}")
+        drive = plan_on_line(track, qss.line, env, standing_start, settings.staging_m)
+        _PLANS[key] = (qss, drive)
+    return _PLANS[key]
+
+
+class LapDriver(DriverSystem):
+    """The path follower on the racing line with the speed target from a lap plan's profile.
+
+    ``s_offset`` is the racing line's arc length at the driver path's start;
+    ``lap_length`` the line's length on a closed track (the profile repeats).
+    The target is the profile ``preview_time_s x v + preview_distance_m``
+    ahead of the rear axle (the point whose path distance the driver measures).
+    """
+
+    def __init__(self, *args, profile=None, s_offset: float = 0.0, lap_length: float | None = None,
+                 preview_time_s: float = 0.3, preview_distance_m: float = 1.5, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._prof_s = np.asarray(profile.s, float)
+        self._prof_v = np.asarray(profile.v, float)
+        self._s_offset = float(s_offset)
+        self._lap = lap_length
+        self._prev_t = float(preview_time_s)
+        self._prev_d = float(preview_distance_m)
+        self._last_s = 0.0
+        self._last_cte = 0.0
+        self._last_v = 0.0
+        self._target = self._profile_target
+
+    def _profile_target(self, t: float, distance: float) -> float:
+        s = self._last_s + self._s_offset + self._prev_d + self._prev_t * max(self._last_v, 0.0)
+        if self._lap:
+            s = s % self._lap
+        return float(np.interp(s, self._prof_s, self._prof_v))
+
+    def compute(self, x, t, old, first=False):
+        self._last_s = float(old[4])
+        self._last_cte = float(old[5])
+        self._last_v = float(old[7])
+        return super().compute(x, t, old, first)
+
+
+def line_path(line, s_from: float, laps: int, run_out_m: float = 40.0) -> DriverPath:
+    """The racing line as the driver's path: from ``s_from`` on, ``laps`` more times round a closed line,
+    then a straight run-out."""
+    pts = line.points
+    if line.closed:
+        parts = [pts[line.s >= s_from]] + [pts] * laps + [pts[:1]]
+        p = np.vstack(parts)
+    else:
+        p = pts[line.s >= s_from]
+    d = p[-1] - p[-2]
+    d = d / np.linalg.norm(d)
+    p = np.vstack([p, p[-1] + d * run_out_m])
+    return DriverPath(p)
+
+
+# --- results ----------------------------------------------------------------------------------
+
+
+def centre_projection(track, xy: np.ndarray, closed: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Distance along the centre line (unwrapped over laps) and lateral offset (left positive) of points in
+    driving order. Each point is searched near the last one (tracks may pass close to themselves)."""
+    c = track.centre
+    s = track.s
+    L = track.length
+    n = len(c)
+    t = track.tangents()
+    out_s = np.empty(len(xy))
+    out_d = np.empty(len(xy))
+    j = int(np.argmin(np.hypot(*(c - xy[0]).T)))
+    laps = 0
+    window = 60
+    for k, p in enumerate(xy):
+        idx = (j + np.arange(-window // 3, window)) % n if closed else np.clip(j + np.arange(-window // 3, window),
+                                                                                 0, n - 1)
+        d = np.hypot(c[idx, 0] - p[0], c[idx, 1] - p[1])
+        jn = int(idx[int(np.argmin(d))])
+        if closed and jn < j - n // 2:
+            laps += 1
+        elif closed and jn > j + n // 2:
+            laps -= 1
+        j = jn
+        r = p - c[j]
+        along = float(r @ t[j])
+        out_s[k] = s[j] + along + laps * L
+        out_d[k] = float(t[j, 0] * r[1] - t[j, 1] * r[0])
+    return out_s, out_d
+
+
+def cg_xy(run) -> tuple[np.ndarray, np.ndarray]:
+    """The CG's path: the vehicle origin (x_m, y_m, the front axle) plus the CG's x rotated by the yaw."""
+    from fst_drake.loads.weight_transfer import mass_properties
+
+    x_cg = float(mass_properties(run.vehicle).cg[0])
+    yaw = ch_at(run, "yaw_rad")
+    return ch_at(run, "x_m") + x_cg * np.cos(yaw), ch_at(run, "y_m") + x_cg * np.sin(yaw)
+
+
+def wheel_xy(run) -> dict[str, np.ndarray]:
+    """Each wheel's centre on the ground at the samples, (n, 2) per corner (the contact patch's centre)."""
+    lay = run.cd.car.layout
+    st = run.sample_states()
+    return {c: st[:, lay.upright_q[c] + 4:lay.upright_q[c] + 6] for c in run.cd.car.corners}
+
+
+def crossings(t: np.ndarray, s: np.ndarray, lines: list[float]) -> list[float]:
+    """Times the distance ``s`` first passes each of ``lines`` (increasing), interpolated; stops at the first missed."""
+    out = []
+    for line in lines:
+        i = np.flatnonzero((s[:-1] < line) & (s[1:] >= line))
+        if not len(i):
+            break
+        k = int(i[0])
+        f = (line - s[k]) / max(s[k + 1] - s[k], 1e-12)
+        out.append(float(t[k] + f * (t[k + 1] - t[k])))
+    return out
+
+
+def cones_hit(track, wheels: dict[str, np.ndarray], tire_half_width: float) -> int:
+    """Cones within half a tire's width plus a cone's radius of any contact patch's centre at any sample."""
+    cones = np.vstack([track.cones_left, track.cones_right, track.cones_timing])
+    if not len(cones):
+        return 0
+    hit = np.zeros(len(cones), bool)
+    r = tire_half_width + CONE_RADIUS_M
+    for xy in wheels.values():
+        for k in range(0, len(xy), 2000):
+            seg = xy[k:k + 2000]
+            d = np.hypot(seg[:, None, 0] - cones[None, :, 0], seg[:, None, 1] - cones[None, :, 1])
+            hit |= (d < r).any(axis=0)
+    return int(hit.sum())
+
+
+def off_course(track, wheels: dict[str, np.ndarray], closed: bool) -> tuple[int, np.ndarray]:
+    """Excursions with all four wheels outside the edges (counted as runs of samples) and the per-sample flag."""
+    outside = None
+    for xy in wheels.values():
+        s, d = centre_projection(track, xy, closed)
+        sl = np.mod(s, track.length) if closed else np.clip(s, 0, track.s[-1])
+        wl = np.interp(sl, track.s, track.width_left)
+        wr = np.interp(sl, track.s, track.width_right)
+        out = (d > wl) | (d < -wr)
+        outside = out if outside is None else outside & out
+    if outside is None or not len(outside):
+        return 0, np.zeros(0, bool)
+    starts = np.flatnonzero(outside & ~np.concatenate([[False], outside[:-1]]))
+    return int(len(starts)), outside
+
+
+def energy(run) -> dict:
+    """The battery's energy figures when the run has its channels (fst_drake.forces.battery), else None."""
+    keys = ("energy_used_kWh", "energy_regen_kWh", "max_battery_power_kW", "final_soc")
+    if "battery_power_W" not in run.channels:
+        return {k: None for k in keys}
+    try:
+        from fst_drake.forces.battery import energy_summary
+    except ImportError:
+        return {k: None for k in keys}
+    out = energy_summary(run.channels)
+    return {k: out.get(k) for k in keys}
+
+
+def lap_results(run, settings, track, qss, lines: list[float], closed: bool) -> dict:
+    """The lap events' results, and the channels track_distance_m / track_offset_m added to the run."""
+    t = ch_at(run, "time_s")
+    x, y = cg_xy(run)
+    s, d = centre_projection(track, np.column_stack([x, y]), closed)
+    if closed and len(s) and s[0] > 0.5 * track.length:
+        s = s - track.length  # a flying start in the lap before the start line
+    run.channels["track_distance_m"] = s
+    run.channels["track_offset_m"] = d
+    cross = crossings(t, s, lines)
+    laps = [b - a for a, b in zip(cross[:-1], cross[1:])]
+    wheels = wheel_xy(run)
+    from fst_drake.tires.magic_formula import TireModel
+
+    half_w = 0.5 * float(getattr(TireModel(run.vehicle.tire_path("front")).c, "WIDTH", 0.2) or 0.2)
+    hit = cones_hit(track, wheels, half_w)
+    n_off, _ = off_course(track, wheels, closed)
+    total = (cross[-1] - cross[0]) if len(cross) >= 2 else None
+    done = len(cross) == len(lines)
+    dist = float(s[-1] - s[0]) if len(s) else 0.0
+    timed = (lines[-1] - lines[0]) if done else None
+    out = {
+        "lap_times_s": laps,
+        "best_lap_s": min(laps) if laps else None,
+        "total_time_s": total if done else None,
+        "distance_m": timed if timed is not None else dist,
+        "mean_speed_kmh": (timed / total * 3.6) if (done and total) else None,
+        "cones_hit": hit,
+        "off_course": n_off,
+        "penalised_time_s": (total + 2.0 * hit) if (done and total) else None,
+        "completed": done,
+        "qss_lap_s": qss.lap_time_s,
+        "lap_vs_qss": (min(laps) / qss.lap_time_s) if laps else None,
+        "max_abs_track_offset_m": float(np.max(np.abs(d))) if len(d) else None,
+        "envelope": qss.envelope.source,
+        "racing_line": qss.line.method,
+    }
+    out.update(energy(run))
+    return out
+
+
+# Without a plan in this process (the viewer replaying a run): the line at a typical FS car's margin,
+# half of 1.45 m plus the 0.3 m clearance.
+DEFAULT_LINE_MARGIN_M = 1.0
+_LINES: dict = {}
+
+
+def layout_line(settings) -> np.ndarray:
+    """The racing line to draw: the plan's if one was made in this process, else one at the default margin."""
+    for key, (qss, _) in _PLANS.items():
+        if key[0] == settings.track:
+            return qss.line.points
+    if settings.track not in _LINES:
+        from fst_drake.tracks.racing_line import minimum_curvature
+
+        _LINES[settings.track] = minimum_curvature(track_of(settings), DEFAULT_LINE_MARGIN_M).points
+    return _LINES[settings.track]
+
+
+def lap_layout(name: str, track, line_points: np.ndarray | None) -> GroundLayout:
+    """Cones (blue left, yellow right, big orange timing) and the racing line and edges as bands."""
+    lay = GroundLayout(name)
+    left, right = track.edges()
+    lay.bands.append(Band("edge_left", left, closed=track.closed, width=0.05))
+    lay.bands.append(Band("edge_right", right, closed=track.closed, width=0.05))
+    if line_points is not None:
+        lay.bands.append(Band("racing_line", line_points, closed=track.closed, width=0.10))
+    lay.cones += [Cone(f"left_{i:03d}", float(p[0]), float(p[1]), CONE_BLUE) for i, p in enumerate(track.cones_left)]
+    lay.cones += [Cone(f"right_{i:03d}", float(p[0]), float(p[1]), CONE_YELLOW)
+                  for i, p in enumerate(track.cones_right)]
+    lay.cones += [Cone(f"timing_{i:02d}", float(p[0]), float(p[1]), CONE_ORANGE, BIG_CONE)
+                  for i, p in enumerate(track.cones_timing)]
+    allp = np.vstack([left, right])
+    lo, hi = allp.min(axis=0) - 5.0, allp.max(axis=0) + 5.0
+    lay.pad = (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
+    lay.notes = {"track_length_m": track.length}
+    return lay
+
+
+def lap_plots(run, folder, title: str, track, qss, drive) -> None:
+    from fst_drake.events import plots as event_plots
+    from fst_drake.lapsim import plots
+    from fst_drake.lapsim.report import centre_distance
+
+    event_plots.standard(run, folder)
+    r = run.results
+    x, y = cg_xy(run)
+    best = r.get("best_lap_s")
+    note = (f"best lap {best:.2f} s (QSS {qss.lap_time_s:.2f} s), cones hit {r.get('cones_hit')}, "
+            f"off course {r.get('off_course')}") if best else "no complete lap"
+    plots.track_map(folder / "track_speed.png", track, qss.line.points, np.column_stack([x, y]),
+                    ch_at(run, "speed_mps"), f"{title}: the car's path coloured by speed", note)
+    d = run.channels.get("track_distance_m")
+    curves = [("multibody car", d, ch_at(run, "speed_mps")),
+              ("QSS on the car's envelope", centre_distance(qss, qss.profile.s), qss.profile.v),
+              ("driver's target profile", centre_distance(drive, drive.profile.s), drive.profile.v)]
+    if track.closed and len(d):
+        # Laps after the first: the QSS curves repeated.
+        n_laps = int(np.ceil((d.max() - d.min()) / track.length)) + 1
+        base = curves[1:]
+        curves = curves[:1]
+        for label, dd, vv in base:
+            curves.append((label, np.concatenate([dd + k * track.length for k in range(-1, n_laps)]),
+                           np.tile(vv, n_laps + 1)))
+    plots.speed_distance(folder / "speed_distance.png", curves, title, note=note)
+    plots.gg_envelope(folder / "gg_envelope.png", qss.envelope,
+                      [("multibody car", ch_at(run, "ay_mps2"), ch_at(run, "ax_mps2"))], title)
+    plots.lap_times(folder / "lap_times.png", list(r.get("lap_times_s") or []), f"{title}: lap times",
+                    qss.lap_time_s)
+
+
+# --- the event steps both lap events share ---------------------------------------------------
+
+
+def _settings(scenario):
+    return scenario.settings
+
+
+def lap_count(settings, track) -> int:
+    """Laps to drive: ``laps`` if set, else enough for ``distance_m`` (open tracks: one)."""
+    if not track.closed:
+        return 1
+    if getattr(settings, "laps", 0):
+        return int(settings.laps)
+    return int(math.ceil(getattr(settings, "distance_m", 0.0) / track.length - 1e-9))
+
+
+def _setup(scenario, vehicle):
+    st = _settings(scenario)
+    track = track_of(st)
+    standing = not track.closed
+    qss, drive = plans(st, vehicle, scenario.road.friction_scale, standing)
+    L = qss.line.length
+    if track.closed:
+        s_from = (qss.start_line_s - st.run_in_m - 5.0) % L
+    else:
+        s_from = max(qss.stage_s - 5.0, 0.0)
+    return st, track, qss, drive, s_from, L
+
+
+def make_lap_driver(scenario, vehicle, car):
+    from fst_drake.events.common import channel, closed_loop, driver_def, make_driver_system
+
+    st, track, qss, drive, s_from, L = _setup(scenario, vehicle)
+    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
+                   steering=channel("closed_loop"))
+    from fst_drake.driver.config import SpeedTargetDef
+
+    d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=0.0), path=True)
+    path = line_path(qss.line, s_from, lap_count(st, track) + 1)
+    return make_driver_system(vehicle, car.layout, d, path=path, cls=LapDriver, profile=drive.profile,
+                              s_offset=s_from, lap_length=L if track.closed else None,
+                              preview_time_s=st.preview_time_s)
+
+
+def start_pose(qss, line_s: float, x_cg: float) -> tuple[tuple[float, float], float]:
+    """Vehicle origin (front axle) and yaw that put the CG on the racing line at ``line_s``, heading along it."""
+    p = np.array([np.interp(line_s, qss.line.s, qss.line.points[:, i]) for i in range(2)])
+    q = np.array([np.interp(line_s + 0.5, qss.line.s, qss.line.points[:, i]) for i in range(2)])
+    yaw = math.atan2(*(q - p)[::-1])
+    return (float(p[0] - x_cg * math.cos(yaw)), float(p[1] - x_cg * math.sin(yaw))), yaw
+
+
+def initialize_lap(scenario, cd, context) -> None:
+    from fst_drake.events.initial import start_settled
+    from fst_drake.loads.weight_transfer import mass_properties
+
+    st, track, qss, drive, s_from, L = _setup(scenario, cd.car.vehicle)
+    x_cg = float(mass_properties(cd.car.vehicle).cg[0])
+    if track.closed:
+        s0 = (qss.start_line_s - st.run_in_m) % L
+        v0 = float(np.interp(s0, drive.profile.s, drive.profile.v))
+    else:
+        s0, v0 = qss.stage_s, 0.0
+    xy, yaw = start_pose(qss, s0, x_cg)
+    start_settled(scenario, cd, context, position_xy=xy, yaw=yaw, speed=v0)
+
+
+def lap_stop_condition(scenario, cd):
+    st, track, qss, drive, s_from, L = _setup(scenario, cd.car.vehicle)
+    if track.closed:
+        # Unwrapped line distance: the path starts in the lap before the start line.
+        end = (L if s_from > qss.start_line_s else 0.0) + qss.start_line_s + lap_count(st, track) * L
+    else:
+        end = qss.finish_line_s
+    end += st.run_out_m
+    limit = st.off_track_m + 0.5 * float(np.max(track.width_left + track.width_right))
+
+    def stop(t, x):
+        drv = cd.systems["driver"]
+        if drv._last_s + s_from > end:
+            return ("ok", "past the finish line")
+        if abs(drv._last_cte) > limit:
+            return ("off_track", f"{abs(drv._last_cte):.1f} m off the racing line at t = {t:.2f} s")
+        return None
+
+    return stop

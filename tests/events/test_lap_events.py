@@ -1,0 +1,137 @@
+"""The lap events (autocross, endurance): settings, track resolution, layout, results on constructed paths,
+and (slow) the driver holding the car inside the edges of the project's autocross."""
+
+from __future__ import annotations
+
+import dataclasses as dc
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fst_drake.errors import InputError
+from fst_drake.events import lap
+from fst_drake.events.registry import get_event
+from fst_drake.events.scenario import load_scenario
+from fst_drake.tracks.readers import read_track
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_scenarios_load_and_resolve_the_shipped_tracks():
+    for name in ("autocross", "endurance"):
+        sc = load_scenario(REPO / "scenarios" / f"{name}.yaml")
+        assert Path(sc.settings.track) == (REPO / "models" / "tracks" / f"{name}.yaml").resolve()
+
+
+def test_track_relative_to_the_scenario_file(tmp_path):
+    (tmp_path / "t").mkdir()
+    (tmp_path / "t" / "oval.yaml").write_text(
+        "closed: true\nwidth_m: 4.0\nsegments:\n- {line: 40.0}\n- {arc: [15.0, 180.0]}\n- {line: 40.0}\n"
+        "- {arc: [15.0, 180.0]}\n")
+    sc_file = tmp_path / "e.yaml"
+    sc_file.write_text("event: endurance\ntime_step: 0.002\nduration: 10\nendurance: {track: t/oval.yaml, laps: 2}\n")
+    sc = load_scenario(sc_file)
+    assert Path(sc.endurance.track) == (tmp_path / "t" / "oval.yaml").resolve()
+    tr = read_track(sc.endurance.track)
+    assert tr.length == pytest.approx(80.0 + 2 * math.pi * 15.0, rel=1e-3)
+    assert lap.lap_count(sc.endurance, tr) == 2
+    sc.endurance.laps = 0
+    assert lap.lap_count(sc.endurance, tr) == math.ceil(22000.0 / tr.length)
+
+
+def test_missing_track_is_one_line_exit_2(tmp_path):
+    sc_file = tmp_path / "a.yaml"
+    sc_file.write_text("event: autocross\ntime_step: 0.002\nduration: 10\nautocross: {track: nowhere.csv}\n")
+    r = subprocess.run([sys.executable, "-m", "fst_drake.cli.main", "run", str(sc_file), "--out",
+                        str(tmp_path / "run")], capture_output=True, text=True, cwd=tmp_path,
+                       env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"})
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "autocross.track" not in lines[0] and "track: expected a track file" in lines[0]
+    assert not (tmp_path / "run").exists()
+
+
+def test_endurance_refuses_an_open_track(tmp_path):
+    sc_file = tmp_path / "e.yaml"
+    sc_file.write_text(f"event: endurance\ntime_step: 0.002\nduration: 10\n"
+                       f"endurance: {{track: {REPO / 'models' / 'tracks' / 'autocross.yaml'}}}\n")
+    with pytest.raises(InputError, match="closed track"):
+        load_scenario(sc_file)
+
+
+def test_layout_has_cones_and_racing_line():
+    sc = load_scenario(REPO / "scenarios" / "autocross.yaml")
+    lay = get_event("autocross").layout(sc.autocross)
+    names = {b.name for b in lay.bands}
+    assert {"edge_left", "edge_right", "racing_line"} <= names
+    tr = read_track(sc.autocross.track)
+    assert len(lay.cones) == len(tr.cones_left) + len(tr.cones_right) + len(tr.cones_timing)
+    line = next(b for b in lay.bands if b.name == "racing_line").points
+    # The line stays inside the lane, at least the default margin from each edge (to 5 cm).
+    s, d = lap.centre_projection(tr, line, tr.closed)
+    wl = np.interp(s, tr.s, tr.width_left)
+    assert np.all(d <= wl - lap.DEFAULT_LINE_MARGIN_M + 0.05)
+    assert np.all(d >= -(wl - lap.DEFAULT_LINE_MARGIN_M) - 0.05)
+
+
+def test_centre_projection_unwraps_laps():
+    tr = read_track(REPO / "models" / "tracks" / "endurance.yaml")
+    pts = np.vstack([tr.centre, tr.centre, tr.centre[:10]])
+    s, d = lap.centre_projection(tr, pts, True)
+    assert np.all(np.diff(s) > 0)
+    assert s[-1] - s[0] == pytest.approx(2 * tr.length + tr.s[9], rel=1e-3)
+    assert np.max(np.abs(d)) < 1e-6
+
+
+def test_crossings_and_cones_hit_on_constructed_paths():
+    t = np.linspace(0, 10, 1001)
+    s = 5.0 * t  # 5 m/s
+    assert lap.crossings(t, s, [10.0, 40.0]) == pytest.approx([2.0, 8.0])
+    tr = read_track(REPO / "models" / "tracks" / "autocross.yaml")
+    # A wheel along the centre line hits no cone; one along the left cones hits each it passes.
+    centre = {"fl": tr.centre}
+    assert lap.cones_hit(tr, centre, 0.09) == 0
+    left = {"fl": tr.cones_left[:10] + np.array([0.05, 0.0])}
+    assert lap.cones_hit(tr, left, 0.09) >= 10
+    # All four wheels outside the right edge over one stretch: one excursion.
+    t_ = tr.tangents()
+    n = np.column_stack([-t_[:, 1], t_[:, 0]])
+    off = tr.centre - n * 0.0
+    off[100:150] = tr.centre[100:150] - n[100:150] * (tr.width_right[100:150, None] + 1.0)
+    count, flag = lap.off_course(tr, {c: off for c in ("fl", "fr", "rl", "rr")}, False)
+    assert count == 1 and flag.sum() == 50
+
+
+def test_energy_keys_none_without_a_battery():
+    class Run:
+        channels = {"time_s": np.zeros(3)}
+
+    e = lap.energy(Run())
+    assert e == {"energy_used_kWh": None, "energy_regen_kWh": None, "max_battery_power_kW": None,
+                 "final_soc": None}
+
+
+@pytest.mark.slow
+def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
+    from fst_drake.events.runner import run_scenario
+    from fst_drake.events.run_folder import RunFolder
+
+    folder, run = run_scenario(REPO / "scenarios" / "autocross.yaml", out=tmp_path / "ac", progress=False)
+    r = RunFolder(folder).results
+    assert run.status == "ok", run.reason
+    assert r["completed"]
+    assert r["off_course"] == 0
+    tr = read_track(run.scenario.autocross.track)
+    # Every wheel's centre inside the lane (cone faces) all lap long.
+    wheels = lap.wheel_xy(run)
+    for xy in wheels.values():
+        s, d = lap.centre_projection(tr, xy, False)
+        sl = np.clip(s, 0, tr.s[-1])
+        assert np.all(d < np.interp(sl, tr.s, tr.width_left))
+        assert np.all(d > -np.interp(sl, tr.s, tr.width_right))
+    # No faster than the QSS lap of the car's own envelope (a point mass at the limit everywhere).
+    assert r["best_lap_s"] > r["qss_lap_s"]
