@@ -2,14 +2,15 @@
 
 The line is the centre line moved along its normals by offsets ``alpha``
 (positive to the left), each within the lane less ``margin_m`` on either side
-(half the car's width plus a clearance). Its curvature is approximated by the
-second difference of the points, ``p[i-1] - 2 p[i] + p[i+1]``, which is
-linear in ``alpha`` for a fixed reference line, so the sum of its squares is a
-quadratic program with box constraints; Drake's MathematicalProgram solves
-it (OSQP). The approximation holds while the spacing stays about even; two
-more passes, each about the previous line with the bounds carried over, take
-out most of what it leaves (the classic minimum-curvature method: Braghin et
-al. 2008; Heilmeier et al. 2019 use the same idea on splines).
+(half the car's width plus a clearance). To first order in ``alpha`` the
+offset line's curvature is ``k0 + k0^2 alpha + alpha''`` (``k0`` the
+reference's curvature, the prime its arc length): linear in ``alpha``, so
+the sum of its squares is a quadratic program with box constraints, which
+Drake's MathematicalProgram solves (Clarabel, an interior-point solver: the
+problem's terms span 1/du^4 and k0^4, too wide for OSQP's default tolerances). Two more passes, each about the
+previous line with the bounds carried over, take out most of what the first
+order leaves (the minimum-curvature method of Braghin et al. 2008 and
+Heilmeier et al. 2019, here on points rather than splines).
 """
 
 from __future__ import annotations
@@ -54,8 +55,9 @@ def _arc_length(p: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p, axis=0).T))])
 
 
-def curvature(p: np.ndarray, closed: bool, sigma_m: float = 1.0, spacing: float = SPACING_M) -> np.ndarray:
-    """Curvature of evenly spaced points from the turning of the heading, lightly smoothed (1/m)."""
+def curvature(p: np.ndarray, closed: bool, sigma_m: float = 2.0, spacing: float = SPACING_M) -> np.ndarray:
+    """Curvature of evenly spaced points from the turning of the heading, smoothed over ``sigma_m`` (1/m):
+    at 1 m spacing a millimetre of noise in the points is 0.002 1/m of curvature."""
     q = np.vstack([p[-1:], p, p[:1]]) if closed else np.vstack([2 * p[0] - p[1], p, 2 * p[-1] - p[-2]])
     d = np.diff(q, axis=0)
     h = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
@@ -76,7 +78,7 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
 
     Where the lane is narrower than twice the margin the line keeps to the middle.
     """
-    from pydrake.solvers import MathematicalProgram, OsqpSolver
+    from pydrake.solvers import ClarabelSolver, MathematicalProgram
 
     closed = track.closed
     c0 = resample(track.centre, spacing_m, closed)
@@ -95,18 +97,18 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
         nrm = _normals(ref, closed)
         # Second differences: rows of [i-1, i, i+1] weights.
         idx = np.arange(n) if closed else np.arange(1, n - 1)
-        # Each second difference is sum_k w_k (ref[j_k] + nrm[j_k] alpha[j_k]): its square gives
-        # H[j_a, j_b] += w_a w_b nrm[j_a].nrm[j_b] and g[j_a] += w_a nrm[j_a].d, d its value at alpha = 0
-        # (a banded H, built without the dense second-difference matrix).
-        js = [(idx + off) % n for off in (-1, 0, 1)]
-        ws = (1.0, -2.0, 1.0)
-        d2 = sum(w * ref[j] for w, j in zip(ws, js))
-        H = np.zeros((n, n))
-        g = np.zeros(n)
-        for wa, ja in zip(ws, js):
-            np.add.at(g, ja, wa * np.einsum("ij,ij->i", nrm[ja], d2))
-            for wb, jb in zip(ws, js):
-                np.add.at(H, (ja, jb), wa * wb * np.einsum("ij,ij->i", nrm[ja], nrm[jb]))
+        # Curvature of the offset line to first order in alpha (alpha along the left normal of a
+        # reference of curvature k0, arc length u): k = k0 + k0^2 alpha + alpha''. Least squares of k
+        # over the points: r = k0 + M alpha with M = diag(k0^2) + D2 / du^2 (a banded H = M'M).
+        du = float(np.mean(np.hypot(*np.diff(ref, axis=0).T)))
+        k0 = curvature(ref, closed, spacing=du)
+        M = np.zeros((len(idx), n))
+        rows = np.arange(len(idx))
+        for off, w in ((-1, 1.0), (0, -2.0), (1, 1.0)):
+            np.add.at(M, (rows, (idx + off) % n), w / du ** 2)
+        np.add.at(M, (rows, idx), k0[idx] ** 2)
+        H = M.T @ M
+        g = M.T @ k0[idx]
         prog = MathematicalProgram()
         a = prog.NewContinuousVariables(n, "alpha")
         # Offsets from ref: the bounds about the centre line less what ref already moved.
@@ -114,7 +116,7 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
         prog.AddBoundingBoxConstraint(lo - shift, hi - shift, a)
         H[np.diag_indices(n)] += 1e-9  # strictly convex where the line is straight
         prog.AddQuadraticCost(2.0 * H, 2.0 * g, a, is_convex=True)
-        res = OsqpSolver().Solve(prog)
+        res = ClarabelSolver().Solve(prog)
         if not res.is_success():
             break
         alpha = res.GetSolution(a)
