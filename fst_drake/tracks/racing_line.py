@@ -67,21 +67,31 @@ def curvature(p: np.ndarray, closed: bool, sigma_m: float = 2.0, spacing: float 
 
 
 def _project_s(points: np.ndarray, centre: np.ndarray, s_centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Arc length on the centre polyline of each point's nearest vertex neighbourhood, and the signed offset."""
-    d = np.hypot(points[:, None, 0] - centre[None, :, 0], points[:, None, 1] - centre[None, :, 1])
-    j = np.argmin(d, axis=1)
-    return s_centre[j], d[np.arange(len(points)), j]
+    """Arc length of each point's nearest centre vertex and its distance. Both run in driving order, so
+    point i is searched near centre vertex i n_centre / n_points (a line that passes close to another part
+    of the track is not matched to it)."""
+    n, m = len(points), len(centre)
+    guess = np.round(np.arange(n) * (m / n)).astype(int)
+    win = np.arange(-60, 61)
+    cand = (guess[:, None] + win[None, :]) % m
+    d = np.hypot(points[:, None, 0] - centre[cand, 0], points[:, None, 1] - centre[cand, 1])
+    k = np.argmin(d, axis=1)
+    j = cand[np.arange(n), k]
+    return s_centre[j], d[np.arange(n), k]
 
 
-def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m: float = SPACING_M) -> RacingLine:
+def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m: float = SPACING_M,
+                      qp_spacing_m: float = 2.0) -> RacingLine:
     """The minimum-curvature line of ``track`` at least ``margin_m`` inside each edge (see the module docstring).
 
-    Where the lane is narrower than twice the margin the line keeps to the middle.
+    The program is solved on points ``qp_spacing_m`` apart (FS corners are 9 m across and more) and the
+    line resampled every ``spacing_m``. Where the lane is narrower than twice the margin the line keeps
+    to the middle.
     """
     from pydrake.solvers import ClarabelSolver, MathematicalProgram
 
     closed = track.closed
-    c0 = resample(track.centre, spacing_m, closed)
+    c0 = resample(track.centre, qp_spacing_m, closed)
     s_tr = track.s
     s0 = _arc_length(np.vstack([c0, c0[:1]]) if closed else c0)[: len(c0)]
     # Widths on the resampled centre line (the centre's own arc length).
@@ -102,13 +112,16 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
         # over the points: r = k0 + M alpha with M = diag(k0^2) + D2 / du^2 (a banded H = M'M).
         du = float(np.mean(np.hypot(*np.diff(ref, axis=0).T)))
         k0 = curvature(ref, closed, spacing=du)
-        M = np.zeros((len(idx), n))
-        rows = np.arange(len(idx))
-        for off, w in ((-1, 1.0), (0, -2.0), (1, 1.0)):
-            np.add.at(M, (rows, (idx + off) % n), w / du ** 2)
-        np.add.at(M, (rows, idx), k0[idx] ** 2)
-        H = M.T @ M
-        g = M.T @ k0[idx]
+        # Row r of M: w / du^2 at columns idx-1, idx, idx+1 (plus k0^2 on idx); H = M'M built band by
+        # band (np.add.at), never the dense product.
+        cols = [(idx - 1) % n, idx, (idx + 1) % n]
+        vals = [np.full(len(idx), 1.0 / du ** 2), -2.0 / du ** 2 + k0[idx] ** 2, np.full(len(idx), 1.0 / du ** 2)]
+        H = np.zeros((n, n))
+        g = np.zeros(n)
+        for ca, va in zip(cols, vals):
+            np.add.at(g, ca, va * k0[idx])
+            for cb, vb in zip(cols, vals):
+                np.add.at(H, (ca, cb), va * vb)
         prog = MathematicalProgram()
         a = prog.NewContinuousVariables(n, "alpha")
         # Offsets from ref: the bounds about the centre line less what ref already moved.
@@ -124,11 +137,16 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
         total = np.einsum("ij,ij->i", ref - c0, nrm0)
         # Keep the points on the centre line's normals, so the bounds stay exact.
         ref = c0 + nrm0 * np.clip(total, lo, hi)[:, None]
-    pts = resample(ref, spacing_m, closed)
+    # The offsets carried to a centre line resampled every spacing_m (points on its normals, not on
+    # the chords between the program's points).
+    c1 = resample(track.centre, spacing_m, closed)
+    s1 = _arc_length(np.vstack([c1, c1[:1]]) if closed else c1)[: len(c1)]
+    off = np.interp(s1 * (s0[-1] / s1[-1]) if not closed else s1, s0, np.clip(total, lo, hi),
+                    period=(s0[-1] + float(np.hypot(*(c0[0] - c0[-1])))) if closed else None)
+    pts = c1 + _normals(c1, closed) * off[:, None]
     s = _arc_length(pts)
     k = curvature(pts, closed, spacing=float(np.mean(np.diff(s))))
-    cs, _ = _project_s(pts, c0, s0)
-    off = np.interp(cs, s0, np.clip(total, lo, hi))
+    cs = s1
     return RacingLine(points=pts, s=s, curvature=k, closed=closed, centre_s=cs, offset=off)
 
 
