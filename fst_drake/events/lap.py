@@ -37,6 +37,8 @@ TRACKS_DIR = REPO / "models" / "tracks"
 # width plus the cone's base radius of the cone's centre (FSG small cone: 228 mm base).
 CONE_RADIUS_M = 0.114
 _PLANS: dict = {}
+# How long the throttle cap remembers a peak of lateral acceleration, s.
+AY_HOLD_S = 0.4
 
 
 def resolve_track(track: str, default: str, file: str) -> str:
@@ -106,12 +108,15 @@ class LapDriver(DriverSystem):
     ``s_offset`` is the racing line's arc length at the driver path's start;
     ``lap_length`` the line's length on a closed track (the profile repeats).
     The target is the profile ``preview_time_s x v + preview_distance_m``
-    ahead of the rear axle (the point whose path distance the driver measures).
+    ahead of the rear axle (the point whose path distance the driver measures). With ``envelope``
+    the throttle and the brake are capped by its friction ellipse at the car's own lateral acceleration.
     """
 
     def __init__(self, *args, profile=None, s_offset: float = 0.0, lap_length: float | None = None,
-                 preview_time_s: float = 0.3, preview_distance_m: float = 1.5, **kwargs):
+                 preview_time_s: float = 0.3, preview_distance_m: float = 1.5, envelope=None, **kwargs):
         super().__init__(*args, **kwargs)
+        self._env = envelope
+        self._ay_hold = 0.0
         self._prof_s = np.asarray(profile.s, float)
         self._prof_v = np.asarray(profile.v, float)
         self._s_offset = float(s_offset)
@@ -133,7 +138,31 @@ class LapDriver(DriverSystem):
         self._last_s = float(old[4])
         self._last_cte = float(old[5])
         self._last_v = float(old[7])
-        return super().compute(x, t, old, first)
+        new = super().compute(x, t, old, first)
+        if self._env is not None:
+            # The friction ellipse at the lateral acceleration the car has now (v times yaw rate): the
+            # throttle only as far as the rear tires have grip left (a driver feeding in the power out
+            # of a corner), the brake eased as the turn tightens (trail braking).
+            from fst_drake.plant.chassis_state import read_chassis
+
+            ch = read_chassis(x, self._chassis)
+            v = max(ch.forward_speed, 0.0)
+            # The lateral acceleration's recent peak (decaying over AY_HOLD_S): through a slalom's
+            # change of direction |ay| passes zero for an instant, which is no time to floor it.
+            dt = 0.0 if first else self.update_period_s
+            self._ay_hold = max(abs(v * ch.yaw_rate), self._ay_hold * math.exp(-dt / AY_HOLD_S)) \
+                if not first else abs(v * ch.yaw_rate)
+            ay = self._ay_hold
+            env = self._env
+            motor = float(np.interp(v, env.v, env._motor))
+            drag = float(np.interp(v, env.v, env._drag))
+            if motor > 0:
+                new[1] = min(new[1], max(0.0, (float(env.ax_drive(v, ay)) + drag) / motor))
+            full = float(env.ax_brake(v, 0.0))
+            if full > 0 and self._d.speed_control is not None:
+                pedal = self._d.speed_control.brake_pedal_full_N
+                new[2] = min(new[2], pedal * float(env.ax_brake(v, ay)) / full)
+        return new
 
 
 def line_path(line, s_from: float, laps: int, run_out_m: float = 40.0) -> DriverPath:
@@ -406,10 +435,14 @@ def make_lap_driver(scenario, vehicle, car):
     from fst_drake.driver.config import SpeedTargetDef
 
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=0.0), path=True)
+    if scenario.driver is None or scenario.driver.path_follow is None:
+        # A lap is driven at up to ~30 m/s through transients (a slalom's 1 Hz weave): a longer
+        # preview than the default 0.15 s keeps pure pursuit from building up a weave of its own.
+        d.path_follow.preview_time_s = 0.3
     path = line_path(qss.line, s_from, lap_count(st, track) + 1)
     return make_driver_system(vehicle, car.layout, d, path=path, cls=LapDriver, profile=drive.profile,
                               s_offset=s_from, lap_length=L if track.closed else None,
-                              preview_time_s=st.preview_time_s)
+                              preview_time_s=st.preview_time_s, envelope=drive.envelope)
 
 
 def start_pose(qss, line_s: float, x_cg: float) -> tuple[tuple[float, float], float]:
