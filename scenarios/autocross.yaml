@@ -14,6 +14,6 @@ autocross:
   track: ""            # empty: models/tracks/autocross.yaml
   lateral_margin: 0.85 # the driver plans with 85 % of the envelope's lateral limit ...
   brake_margin: 0.85   # ... and of its braking limit
-  preview_time_s: 0.3
+  preview_time_s: 0.15
   staging_m: 3.0
   launch_control: true

@@ -17,5 +17,5 @@ endurance:
   laps: 0              # 0: enough laps for distance_m
   lateral_margin: 0.85
   brake_margin: 0.85
-  preview_time_s: 0.3
+  preview_time_s: 0.15
   run_in_m: 30.0

@@ -10,7 +10,7 @@ def register(sub) -> None:
     p = sub.add_parser(
         "lapsim", help="quasi-steady-state point-mass lap time on a track (fast, for sweeps)",
         description="Plan the racing line (minimum curvature inside the edges, half the car's width plus "
-                    "0.3 m from each), compute the car's g-g-v envelope from its tires, aero, powertrain "
+                    "0.5 m from each), compute the car's g-g-v envelope from its tires, aero, powertrain "
                     "and brakes, and run the forward/backward passes: a flying lap on a closed track, a "
                     "standing start on an open one. Writes summary.json (results.lap_time_s), lapsim.csv "
                     "(distance, speed, ax, ay) and plots/ to a new folder.")

@@ -29,7 +29,7 @@ class AutocrossDef:
     # The driver's share of the car's envelope: the lateral limit and the braking limit it plans with.
     lateral_margin: float = positive(0.85, optional=True, doc="fraction of the envelope's lateral limit")
     brake_margin: float = positive(0.85, optional=True, doc="fraction of the envelope's braking limit")
-    preview_time_s: float = positive(0.3, unit="s", optional=True, doc="the speed target is looked up this far ahead")
+    preview_time_s: float = positive(0.15, unit="s", optional=True, doc="the speed target is looked up this far ahead")
     staging_m: float = positive(3.0, unit="m", optional=True, doc="CG behind the start line at rest")
     run_out_m: float = positive(3.0, unit="m", optional=True, doc="simulated past the finish line")
     off_track_m: float = positive(6.0, unit="m", optional=True, doc="past the lane's half width: the run stops")

@@ -1,7 +1,7 @@
 """What the lap events (autocross, endurance) share: the track, the lap plan, the driver, the lap results.
 
 The driver follows the racing line (minimum curvature, half the car's width
-plus 0.3 m inside each edge) with the path follower, and a speed target
+plus 0.5 m inside each edge) with the path follower, and a speed target
 against distance along the line: the QSS profile of the car's own envelope
 (:mod:`fst_drake.lapsim.envelope`, computed from its tires, aero,
 powertrain and brakes) with the lateral and braking limits scaled by the
@@ -328,8 +328,8 @@ def lap_results(run, settings, track, qss, lines: list[float], closed: bool) -> 
 
 
 # Without a plan in this process (the viewer replaying a run): the line at a typical FS car's margin,
-# half of 1.45 m plus the 0.3 m clearance.
-DEFAULT_LINE_MARGIN_M = 1.0
+# half of 1.45 m plus the 0.5 m clearance.
+DEFAULT_LINE_MARGIN_M = 1.2
 _LINES: dict = {}
 
 

@@ -16,7 +16,7 @@ from fst_drake.tracks.racing_line import RacingLine, minimum_curvature
 from fst_drake.tracks.track import Track
 
 # Clearance between the car's widest point and a cone's face on the racing line, m.
-EDGE_CLEARANCE_M = 0.3
+EDGE_CLEARANCE_M = 0.5
 # A standing start: the CG stands this far behind the start line (FS autocross stages the car just
 # behind the timing line; an engineering choice, a scenario setting in the events).
 STAGING_M = 3.0

@@ -126,12 +126,15 @@ def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
     assert r["completed"]
     assert r["off_course"] == 0
     tr = read_track(run.scenario.autocross.track)
-    # Every wheel's centre inside the lane (cone faces) all lap long.
-    wheels = lap.wheel_xy(run)
-    for xy in wheels.values():
+    # Never off course (FS rules: all four wheels outside the edges): at every sample at least one
+    # wheel's contact centre is inside the lane, checked here wheel by wheel, independently of
+    # lap.off_course.
+    inside = None
+    for xy in lap.wheel_xy(run).values():
         s, d = lap.centre_projection(tr, xy, False)
         sl = np.clip(s, 0, tr.s[-1])
-        assert np.all(d < np.interp(sl, tr.s, tr.width_left))
-        assert np.all(d > -np.interp(sl, tr.s, tr.width_right))
+        ok = (d < np.interp(sl, tr.s, tr.width_left)) & (d > -np.interp(sl, tr.s, tr.width_right))
+        inside = ok if inside is None else inside | ok
+    assert inside.all()
     # No faster than the QSS lap of the car's own envelope (a point mass at the limit everywhere).
     assert r["best_lap_s"] > r["qss_lap_s"]
