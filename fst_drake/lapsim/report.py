@@ -78,6 +78,8 @@ def write_lapsim_folder(plan: LapPlan, out: Path, vehicle, compare: Path | None 
         v_pts = np.interp(plan.line.s, p.s, p.v, left=np.nan)
     plots.track_map(pl / "track_speed.png", plan.track, xy, xy, np.nan_to_num(v_pts), title)
     curves = [("QSS point mass", d, p.v)]
+    if other is not None and results.get("compare_lap_s"):
+        title += f", multibody {results['compare_lap_s']:.2f} s ({results['compare_ratio']:.3f} x)"
     if other is not None:
         ch = other.channels
         curves.append((f"multibody ({other.name})", ch["track_distance_m"], ch["speed_mps"]))
