@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from fst_drake.driver.path import Path as DriverPath
-from fst_drake.driver.system import DriverSystem
+from fst_drake.driver.system import _I_CTE_INT, DriverSystem
 from fst_drake.errors import InputError
 from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, GroundLayout
 from fst_drake.events.common import ch_at
@@ -39,6 +39,8 @@ CONE_RADIUS_M = 0.114
 _PLANS: dict = {}
 # How long the throttle cap remembers a peak of lateral acceleration, s.
 AY_HOLD_S = 0.4
+# Time constant of the cross-track integral's leak, s (about a corner's duration at FS speeds).
+CTE_LEAK_S = 1.0
 
 
 def resolve_track(track: str, default: str, file: str) -> str:
@@ -139,6 +141,10 @@ class LapDriver(DriverSystem):
         self._last_cte = float(old[5])
         self._last_v = float(old[7])
         new = super().compute(x, t, old, first)
+        if not first:
+            # The cross-track integral leaks (CTE_LEAK_S): on a lap of short alternating corners an
+            # integral held from the last corner would steer the car off the line down the next straight.
+            new[_I_CTE_INT] *= math.exp(-self.update_period_s / CTE_LEAK_S)
         if self._env is not None:
             # The friction ellipse at the lateral acceleration the car has now (v times yaw rate): the
             # throttle only as far as the rear tires have grip left (a driver feeding in the power out
