@@ -31,7 +31,7 @@ def register(sub) -> None:
 def _run(args) -> int:
     from fst_drake.errors import InputError
     from fst_drake.lapsim.lap import plan_lap
-    from fst_drake.lapsim.report import write_lapsim_folder
+    from fst_drake.cli.lapsim_folder import write_lapsim_folder
     from fst_drake.tracks.readers import read_track
     from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
 

@@ -221,7 +221,7 @@ def centre_projection(track, xy: np.ndarray, closed: bool) -> tuple[np.ndarray, 
 
 def cg_xy(run) -> tuple[np.ndarray, np.ndarray]:
     """The CG's path: the vehicle origin (x_m, y_m, the front axle) plus the CG's x rotated by the yaw."""
-    from fst_drake.loads.weight_transfer import mass_properties
+    from fst_drake.mechanics.weight_transfer import mass_properties
 
     x_cg = float(mass_properties(run.vehicle).cg[0])
     yaw = ch_at(run, "yaw_rad")
@@ -374,7 +374,7 @@ def lap_layout(name: str, track, line_points: np.ndarray | None) -> GroundLayout
 def lap_plots(run, folder, title: str, track, qss, drive) -> None:
     from fst_drake.events import plots as event_plots
     from fst_drake.lapsim import plots
-    from fst_drake.lapsim.report import centre_distance
+    from fst_drake.lapsim.lap import centre_distance
 
     event_plots.standard(run, folder)
     r = run.results
@@ -461,7 +461,7 @@ def start_pose(qss, line_s: float, x_cg: float) -> tuple[tuple[float, float], fl
 
 def initialize_lap(scenario, cd, context) -> None:
     from fst_drake.events.initial import start_settled
-    from fst_drake.loads.weight_transfer import mass_properties
+    from fst_drake.mechanics.weight_transfer import mass_properties
 
     st, track, qss, drive, s_from, L = _setup(scenario, cd.car.vehicle)
     x_cg = float(mass_properties(cd.car.vehicle).cg[0])

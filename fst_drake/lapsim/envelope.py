@@ -34,8 +34,8 @@ import math
 import numpy as np
 
 from fst_drake.constants import G
-from fst_drake.loads.roll_stiffness import roll_stiffness
-from fst_drake.loads.weight_transfer import brake_front_share, mass_properties
+from fst_drake.mechanics.roll_stiffness import roll_stiffness
+from fst_drake.mechanics.weight_transfer import brake_front_share, mass_properties
 from fst_drake.plant.geometry import all_corners
 from fst_drake.tires.magic_formula import TireModel
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS

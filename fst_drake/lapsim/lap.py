@@ -87,3 +87,11 @@ def plan_on_line(track: Track, line: RacingLine, env: Envelope, standing_start: 
         lap = prof.time_between(start, finish)
     return LapPlan(track=track, line=line, envelope=env, profile=prof, standing_start=standing_start,
                    start_line_s=start, finish_line_s=finish, stage_s=stage, lap_time_s=float(lap))
+
+
+def centre_distance(plan: LapPlan, line_s: np.ndarray) -> np.ndarray:
+    """Distance along the centre line at arc lengths of the racing line (past one lap: laps added)."""
+    L = plan.line.length
+    lap = np.floor(line_s / L) if plan.line.closed else np.zeros_like(line_s)
+    cs = np.interp(line_s - lap * L, plan.line.s, np.maximum.accumulate(plan.line.centre_s))
+    return cs + lap * plan.track.length

@@ -20,7 +20,7 @@ PACKAGE = Path(__file__).resolve().parents[2] / "fst_drake"
 # Top-level modules and sub-packages of fst_drake, by floor.
 FLOORS: dict[str, int] = {
     "__init__": 0, "errors": 0, "constants": 0, "output": 0, "vehicle": 0, "structures": 0, "tracks": 0,
-    "plant": 1, "tires": 1, "forces": 1, "driver": 1, "lapsim": 1,
+    "plant": 1, "tires": 1, "forces": 1, "driver": 1, "mechanics": 1, "lapsim": 1,
     "assembly": 2,
     "events": 3,
     "loads": 4, "kc": 4, "sweep": 4, "viewer": 4, "rigs": 4,

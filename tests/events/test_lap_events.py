@@ -3,7 +3,6 @@ and (slow) the driver holding the car inside the edges of the project's autocros
 
 from __future__ import annotations
 
-import dataclasses as dc
 import math
 import subprocess
 import sys

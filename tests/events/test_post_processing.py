@@ -162,7 +162,7 @@ def test_the_uprights_balance_on_whole_arrays_closes_on_the_constraint_law(drop_
     """Free-body closure of every upright (links, tire, gravity against its inertia) at every
     fifth step of the drop, all steps in one solve: the batched balance gives the tensions
     the constraint law gives, independently (the tests/loads skid pad check, on a drop)."""
-    from fst_drake.loads.free_body import force_residuals, upright_closure
+    from fst_drake.mechanics.free_body import force_residuals, upright_closure
 
     car = drop_run.cd.car
     steps = np.arange(1, len(drop_run.full_states) - 1, 5)

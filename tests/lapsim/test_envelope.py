@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from fst_drake.constants import G
 from fst_drake.lapsim.envelope import car_envelope
-from fst_drake.loads.weight_transfer import mass_properties
+from fst_drake.mechanics.weight_transfer import mass_properties
 from fst_drake.tires.magic_formula import TireModel
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
 

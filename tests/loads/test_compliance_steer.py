@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from fst_drake.loads.mechanics.contact import design_contact_point
-from fst_drake.loads.mechanics.deformation import corner_deflection, corner_stiffnesses, rotation_of
-from fst_drake.loads.mechanics.upright_statics import design_lines, link_tensions, wrench_about
+from fst_drake.mechanics.contact import design_contact_point
+from fst_drake.mechanics.deformation import corner_deflection, corner_stiffnesses, rotation_of
+from fst_drake.mechanics.upright_statics import design_lines, link_tensions, wrench_about
 from fst_drake.plant.geometry import LINK_NAMES, all_corners, wheel_angles
 from fst_drake.vehicle.vehicle import load_vehicle
 
@@ -124,8 +124,8 @@ def test_linear_compliance_agrees_with_the_simulated_kc_rig(vehicle, geo):
     held at its height here too, and the rack moves under both tie rods as the column twists."""
     from fst_drake.kc.compliance_tests import ComplianceProgramme
     from fst_drake.kc.run import run_rig
-    from fst_drake.loads.mechanics.deformation import steering_twist
-    from fst_drake.loads.mechanics.roll_stiffness import ride_motion
+    from fst_drake.mechanics.deformation import steering_twist
+    from fst_drake.mechanics.roll_stiffness import ride_motion
 
     kc = run_rig(vehicle, compliance=ComplianceProgramme(lateral_N=(1000.0, -1000.0), braking_N=(1000.0,),
                                                          traction_N=(), aligning_Nm=(50.0, -50.0),

@@ -68,7 +68,7 @@ def test_the_whole_cars_power_balance_closes_at_part_throttle(skidpad_run):
     dampers that can only take. An energy source (the 0.78 % gain of issue 13 item 4) shows up as a
     positive remainder."""
     from fst_drake.forces.drive_reaction import reaction_moments
-    from fst_drake.loads.weight_transfer import aero_forces
+    from fst_drake.mechanics.weight_transfer import aero_forces
 
     _, run, tire_rows, tire_names = skidpad_run
     car = run.cd.car

@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fst_drake.loads.mechanics.free_body import force_residuals, upright_closure
+from fst_drake.mechanics.free_body import force_residuals, upright_closure
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.loads.cases.statics_check import StaticsCheck, steady_samples, worst_relative_error
-from fst_drake.loads.mechanics.weight_transfer import G, mass_properties
+from fst_drake.mechanics.weight_transfer import G, mass_properties
 from fst_drake.plant.layout import CORNERS
 
 pytestmark = pytest.mark.slow

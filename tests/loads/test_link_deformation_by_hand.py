@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from fst_drake.loads.mechanics.deformation import corner_stiffnesses, link_deformation, steering_twist
+from fst_drake.mechanics.deformation import corner_stiffnesses, link_deformation, steering_twist
 from fst_drake.plant.geometry import all_corners
 from fst_drake.structures.laminate import laminate_axial_modulus, ply_properties
 from fst_drake.vehicle.vehicle import load_vehicle

@@ -12,8 +12,8 @@ from fst_drake.cli.main import main
 from fst_drake.errors import InputError
 from fst_drake.loads.cases.load_case_file import LoadCaseDef, load_cases
 from fst_drake.loads.cases.quasi_static import QuasiStaticCar
-from fst_drake.loads.mechanics.roll_stiffness import roll_stiffness
-from fst_drake.loads.mechanics.weight_transfer import G, aero_forces
+from fst_drake.mechanics.roll_stiffness import roll_stiffness
+from fst_drake.mechanics.weight_transfer import G, aero_forces
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import CAR

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from fst_drake.loads.mechanics.contact import design_contact_point
-from fst_drake.loads.mechanics.upright_statics import (
+from fst_drake.mechanics.contact import design_contact_point
+from fst_drake.mechanics.upright_statics import (
     LinkLines,
     design_lines,
     link_force_resultant,

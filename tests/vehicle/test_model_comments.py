@@ -11,7 +11,7 @@ import re
 
 import pytest
 
-from fst_drake.loads.mechanics.weight_transfer import WeightTransfer
+from fst_drake.mechanics.weight_transfer import WeightTransfer
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
 
 

@@ -10,7 +10,7 @@ upright and wheel bodies). It carries
   tractive force act on the upright as if at the hub. ``drive_reaction="upright"``
   leaves it out, which is what the plant does today (its motor torque acts
   between wheel and upright, like a hub motor);
-- the six link forces, from ``J^T T = W`` (:mod:`fst_drake.loads.mechanics.upright_statics`)
+- the six link forces, from ``J^T T = W`` (:mod:`fst_drake.mechanics.upright_statics`)
   with the link lines at design.
 
 The brake torque of an outboard caliper is internal to this free body.
@@ -24,8 +24,8 @@ import numpy as np
 
 from fst_drake.loads.cases.load_case_file import LoadCaseDef
 from fst_drake.loads.cases.steady_turn import SteadyTurn, SteadyTurnModel
-from fst_drake.loads.mechanics.upright_statics import LinkLines, corner_wrench, design_lines, link_tensions
-from fst_drake.loads.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
+from fst_drake.mechanics.upright_statics import LinkLines, corner_wrench, design_lines, link_tensions
+from fst_drake.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
 from fst_drake.plant.geometry import all_corners
 from fst_drake.plant.layout import CORNERS
 

@@ -11,7 +11,7 @@ forces are compared with the ones the run recorded:
 - ``statics_design``: the same measured forces with the link lines at design
   (the classic quasi-static assumption: no steer, no travel);
 - ``transfer``: the weight-transfer model's own contact forces
-  (:mod:`fst_drake.loads.mechanics.weight_transfer`) at the run's measured ax, ay and speed,
+  (:mod:`fst_drake.mechanics.weight_transfer`) at the run's measured ax, ay and speed,
   link lines at design: the classic whole quasi-static method;
 - ``turn``: the steady-turn quasi-static method (:class:`~fst_drake.loads.cases.quasi_static.SteadyTurnModel`)
   at the run's measured acceleration of the CG, speed and the circle's radius: weight
@@ -26,13 +26,13 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.loads.cases.load_case_file import LoadCaseDef
-from fst_drake.loads.mechanics.pose import PoseReader
+from fst_drake.mechanics.pose import PoseReader
 from fst_drake.loads.cases.quasi_static import QuasiStaticCar
-from fst_drake.loads.mechanics.upright_statics import corner_wrench
+from fst_drake.mechanics.upright_statics import corner_wrench
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
-from fst_drake.loads.mechanics.upright_statics import link_tensions
-from fst_drake.loads.mechanics.weight_transfer import G, ContactLoads
+from fst_drake.mechanics.upright_statics import link_tensions
+from fst_drake.mechanics.weight_transfer import G, ContactLoads
 from fst_drake.plant.geometry import LINK_NAMES, link_label
 from fst_drake.plant.layout import CORNERS
 

@@ -9,8 +9,8 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.loads.cases.numerics import newton
-from fst_drake.loads.mechanics.upright_statics import LinkLines, corner_wrench, link_tensions
-from fst_drake.loads.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
+from fst_drake.mechanics.upright_statics import LinkLines, corner_wrench, link_tensions
+from fst_drake.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
 
@@ -117,7 +117,7 @@ class SteadyTurnModel:
         self.o_road = np.zeros(3)  # a point of the road plane, chassis coordinates
         # The links' compliance (the plant's compliant links and steering column): each upright's
         # small motion under the solved link loads, applied to the rigidly posed wheel.
-        from fst_drake.loads.mechanics.deformation import corner_stiffnesses
+        from fst_drake.mechanics.deformation import corner_stiffnesses
 
         geo = all_corners(vehicle)
         self.link_k = {c: np.array([corner_stiffnesses(vehicle, geo[c])[n].total for n in LINK_NAMES])
@@ -179,7 +179,7 @@ class SteadyTurnModel:
         if not np.any(tw):
             return wp
         from fst_drake.plant.wheel_measures import contact_point
-        from fst_drake.loads.mechanics.deformation import rotation_of
+        from fst_drake.mechanics.deformation import rotation_of
 
         R = rotation_of(tw[3:]) @ wp.R_hub
         centre = wp.center + tw[:3]
@@ -264,7 +264,7 @@ class SteadyTurnModel:
         """The whole car's (force, moment about its CG) imbalance, road axes: tires, aero (drag
         along -x and downforce along -z of the chassis, as the plant applies it), gravity, the
         d'Alembert force ``-m a`` and the spinning wheels' ``dH/dt = Omega x H``."""
-        from fst_drake.loads.mechanics.weight_transfer import aero_forces
+        from fst_drake.mechanics.weight_transfer import aero_forces
 
         Rr, o = self.R_rc, self.o_road
         m = self.mass.mass
@@ -317,8 +317,8 @@ class SteadyTurnModel:
         ``tt``: the links stretched by ``T / k`` (the plant's link stiffnesses), and at the front
         the rack moved by the tie rods' pull through the c-factor against the steering column's
         stiffness (steering wheel held). The same loads as :meth:`QuasiStaticCar.solve_turn`."""
-        from fst_drake.loads.mechanics.deformation import steering_twist
-        from fst_drake.loads.mechanics.upright_statics import point_motion, upright_twist
+        from fst_drake.mechanics.deformation import steering_twist
+        from fst_drake.mechanics.upright_statics import point_motion, upright_twist
 
         RT = self.R_rc.T
         cg = self.mass.cg
@@ -348,7 +348,7 @@ class SteadyTurnModel:
 
     def _deflected_lines(self, c: str) -> LinkLines:
         """The link lines at the pose with the outboard ends moved by the upright's compliance."""
-        from fst_drake.loads.mechanics.upright_statics import point_motion
+        from fst_drake.mechanics.upright_statics import point_motion
 
         L = self._lines(c)
         tw, centre = self.twists[c], self._wheel(c).center

@@ -8,7 +8,7 @@ and the tire's force, in chassis (vehicle) coordinates. From it:
   bar drop link and rocker pivot), ready for a finite element model of an
   upright, a wishbone or a chassis pickup;
 - :func:`deformation_rows`: each link's stretch, stress, strain and safety
-  factors (:mod:`fst_drake.loads.mechanics.deformation`);
+  factors (:mod:`fst_drake.mechanics.deformation`);
 - :func:`wheel_rows`: the camber and toe change per corner from those
   stretches, without and with the steering column's twist.
 """
@@ -20,13 +20,13 @@ import math
 
 import numpy as np
 
-from fst_drake.loads.mechanics.deformation import (
+from fst_drake.mechanics.deformation import (
     corner_deflection,
     corner_stiffnesses,
     link_deformation,
     steering_twist,
 )
-from fst_drake.loads.mechanics.upright_statics import LinkLines
+from fst_drake.mechanics.upright_statics import LinkLines
 from fst_drake.plant.geometry import LINK_NAMES, all_corners, link_label
 from fst_drake.plant.layout import CORNERS
 

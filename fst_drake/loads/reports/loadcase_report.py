@@ -25,7 +25,7 @@ import numpy as np
 
 from fst_drake.loads.reports.case_tables import CaseLoads, CornerCase, deformation_rows, hardpoint_rows, wheel_rows
 from fst_drake.output import write_csv
-from fst_drake.loads.mechanics.compliance_matrix import compliance_rows
+from fst_drake.mechanics.compliance_matrix import compliance_rows
 from fst_drake.loads.cases.load_case_file import LoadCaseDef
 from fst_drake.loads.reports.plots import case_bars
 from fst_drake.loads.cases.quasi_static import QuasiStaticCar, QuasiStaticCase

@@ -5,7 +5,7 @@ kinematics, and (on the compliant car) the links' stretch. The stretch part
 alone follows from the recorded link forces: ``stretch = F / k`` for each link
 (its tube, bonds and fittings in series), then the upright's small motion from
 ``J dX = dL`` with the link lines where the plant had them at that sample
-(:mod:`fst_drake.loads.mechanics.deformation`). On a compliant run this is what the
+(:mod:`fst_drake.mechanics.deformation`). On a compliant run this is what the
 compliance did; on a rigid run, what it would have done under those loads.
 The steering column's twist is left out: it is in both plants.
 """
@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from fst_drake.loads.mechanics.deformation import corner_deflection, corner_stiffnesses
-from fst_drake.loads.mechanics.pose import PoseReader
+from fst_drake.mechanics.deformation import corner_deflection, corner_stiffnesses
+from fst_drake.mechanics.pose import PoseReader
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.geometry import LINK_NAMES, all_corners

@@ -21,7 +21,7 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.loads.reports.case_tables import CaseLoads, CornerCase, ExtraForce
-from fst_drake.loads.mechanics.pose import PoseReader
+from fst_drake.mechanics.pose import PoseReader
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.layout import CORNERS

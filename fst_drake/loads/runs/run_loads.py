@@ -24,7 +24,7 @@ import numpy as np
 
 from fst_drake.loads.reports.case_tables import deformation_rows, hardpoint_rows, wheel_rows
 from fst_drake.output import write_csv
-from fst_drake.loads.mechanics.deformation import corner_stiffnesses
+from fst_drake.mechanics.deformation import corner_stiffnesses
 from fst_drake.loads.runs.envelopes import (
     LINK_COLUMNS,
     STATE_COLUMNS,
@@ -35,7 +35,7 @@ from fst_drake.loads.runs.envelopes import (
     link_extremes,
 )
 from fst_drake.loads.reports.plots import envelope_plot
-from fst_drake.loads.mechanics.pose import PoseReader
+from fst_drake.mechanics.pose import PoseReader
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.geometry import LINK_NAMES, all_corners

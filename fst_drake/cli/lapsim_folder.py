@@ -1,4 +1,4 @@
-"""The lap-time simulator's folder: summary.json, lapsim.csv, plots/ (written as NAME.partial, then renamed)."""
+"""``fst-drake lapsim``'s output folder: summary.json, lapsim.csv, plots/ (written as NAME.partial, then renamed)."""
 
 from __future__ import annotations
 
@@ -9,16 +9,8 @@ import numpy as np
 
 from fst_drake.events import run_folder
 from fst_drake.lapsim import plots
-from fst_drake.lapsim.lap import LapPlan
+from fst_drake.lapsim.lap import LapPlan, centre_distance
 from fst_drake.output import write_columns, write_json
-
-
-def centre_distance(plan: LapPlan, line_s: np.ndarray) -> np.ndarray:
-    """Distance along the centre line at arc lengths of the racing line (past one lap: laps added)."""
-    L = plan.line.length
-    lap = np.floor(line_s / L) if plan.line.closed else np.zeros_like(line_s)
-    cs = np.interp(line_s - lap * L, plan.line.s, np.maximum.accumulate(plan.line.centre_s))
-    return cs + lap * plan.track.length
 
 
 def write_lapsim_folder(plan: LapPlan, out: Path, vehicle, compare: Path | None = None,

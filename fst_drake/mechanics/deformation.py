@@ -8,7 +8,7 @@ which is conservative: the fittings are stiffer than the tube) and the safety
 factors against buckling and against the material's strength.
 
 Per corner: the upright's small motion from the six stretches (``J dX = dL``,
-:mod:`fst_drake.loads.mechanics.upright_statics`) with the inboard ends held, and the
+:mod:`fst_drake.mechanics.upright_statics`) with the inboard ends held, and the
 camber and toe change it makes, read with the same
 :func:`~fst_drake.plant.geometry.wheel_angles` the run channels use, so the
 signs are those of the run: negative camber = top of the wheel inboard,
@@ -29,7 +29,7 @@ import math
 import numpy as np
 from pydrake.math import RotationMatrix
 
-from fst_drake.loads.mechanics.upright_statics import LinkLines, point_motion, upright_twist
+from fst_drake.mechanics.upright_statics import LinkLines, point_motion, upright_twist
 from fst_drake.plant.geometry import LINK_NAMES, CornerGeometry, wheel_angles
 from fst_drake.structures.link_stiffness import LinkStiffness, link_stiffness, shaft_torsional_stiffness
 
@@ -125,7 +125,7 @@ def corner_deflection(g: CornerGeometry, lines: LinkLines, stretches: np.ndarray
     The rocker is held (the compliance alone). ``hold_patch = (patch point,
     ride twist per metre of patch rise)`` instead lets the suspension travel so
     the contact patch keeps its height, as on a K&C rig whose pads are
-    re-levelled (:func:`fst_drake.loads.mechanics.roll_stiffness.ride_motion`).
+    re-levelled (:func:`fst_drake.mechanics.roll_stiffness.ride_motion`).
     """
     dL = np.asarray(stretches, float).copy()
     if inboard_motion is not None:

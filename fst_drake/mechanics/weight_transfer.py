@@ -11,7 +11,7 @@ d'Alembert's balance gives:
 - pitch: ``sum x_i Fz_i = m g az x_cg + L x_a - m ax h - D z_a`` (so each axle's load);
 - roll: ``sum y_i Fz_i = -m ay h``. The split of that moment between the axles
   is statically indeterminate; it follows the roll stiffness share
-  (:mod:`fst_drake.loads.mechanics.roll_stiffness`, from the car's springs, installation
+  (:mod:`fst_drake.mechanics.roll_stiffness`, from the car's springs, installation
   ratios, bars and tires, unless a share is given): ``t_f dF_f = share m ay h``,
   ``dF`` moving from the inner to the outer wheel. Roll centres (the geometric
   part of the transfer) are not modelled: the method uses the total CG height;
@@ -35,7 +35,7 @@ import math
 
 import numpy as np
 
-from fst_drake.loads.mechanics.contact import design_contact_frame
+from fst_drake.mechanics.contact import design_contact_frame
 from fst_drake.plant.geometry import all_corners
 from fst_drake.plant.layout import CORNERS
 
@@ -126,7 +126,7 @@ class ContactLoads:
 class WeightTransfer:
     """The quasi-static contact forces of one car (see the module).
 
-    ``front_roll_share`` None: from :func:`~fst_drake.loads.mechanics.roll_stiffness.roll_stiffness`;
+    ``front_roll_share`` None: from :func:`~fst_drake.mechanics.roll_stiffness.roll_stiffness`;
     ``brake_share`` None: from brakes.yaml.
     """
 
@@ -140,7 +140,7 @@ class WeightTransfer:
         self.frames = {c: design_contact_frame(vehicle, self.geometry[c]) for c in CORNERS}
         self.points = {c: np.array(self.frames[c].point, float) for c in CORNERS}
         if front_roll_share is None:
-            from fst_drake.loads.mechanics.roll_stiffness import roll_stiffness
+            from fst_drake.mechanics.roll_stiffness import roll_stiffness
 
             front_roll_share = roll_stiffness(vehicle).front_share
         self.front_roll_share = float(front_roll_share)

@@ -4,7 +4,7 @@ The figure a K&C rig's compliance tests give, from the link stiffnesses alone:
 a unit force (1 kN along the vehicle's x, y or z) or moment (100 N m about z)
 at one wheel's design contact patch, the six link forces from the 6x6 statics,
 their stretches, and the camber and toe the upright's resulting small motion
-makes (:mod:`fst_drake.loads.mechanics.deformation`). For a front wheel the toe is also
+makes (:mod:`fst_drake.mechanics.deformation`). For a front wheel the toe is also
 given with the steering column's twist (steering wheel held), which the
 lone tie rod's pull on the rack causes. Springs, bars and tires are not in it:
 it is the links' share only.
@@ -21,10 +21,10 @@ import math
 
 import numpy as np
 
-from fst_drake.loads.mechanics.contact import design_contact_point
-from fst_drake.loads.mechanics.deformation import corner_deflection, corner_stiffnesses, steering_twist
-from fst_drake.loads.mechanics.roll_stiffness import ride_motion
-from fst_drake.loads.mechanics.upright_statics import design_lines, link_tensions, point_motion, wrench_about
+from fst_drake.mechanics.contact import design_contact_point
+from fst_drake.mechanics.deformation import corner_deflection, corner_stiffnesses, steering_twist
+from fst_drake.mechanics.roll_stiffness import ride_motion
+from fst_drake.mechanics.upright_statics import design_lines, link_tensions, point_motion, wrench_about
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
 

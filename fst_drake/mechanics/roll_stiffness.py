@@ -29,8 +29,8 @@ import math
 
 import numpy as np
 
-from fst_drake.loads.mechanics.contact import design_contact_point
-from fst_drake.loads.mechanics.upright_statics import design_lines, point_motion
+from fst_drake.mechanics.contact import design_contact_point
+from fst_drake.mechanics.upright_statics import design_lines, point_motion
 from fst_drake.plant.geometry import CornerGeometry, all_corners, rocker_kinematics
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.vehicle import arb_rate

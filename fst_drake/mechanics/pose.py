@@ -23,7 +23,7 @@ import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
 
-from fst_drake.loads.mechanics.upright_statics import LinkLines
+from fst_drake.mechanics.upright_statics import LinkLines
 from fst_drake.plant.geometry import LINK_NAMES
 from fst_drake.plant.layout import CORNERS
 
