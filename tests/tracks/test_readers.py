@@ -9,23 +9,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.conftest import REPO, SHARED
+
 from fst_drake.errors import InputError
 from fst_drake.tracks.readers import detect, read_track
 from fst_drake.tracks.segments import slalom_arcs, chain_end
 
-REPO = Path(__file__).resolve().parents[2]
-
-
-def _shared_tracks() -> Path | None:
-    # ../shared beside the checkout (main), or beside the folder of worktrees.
-    for base in REPO.parents:
-        d = base / "shared" / "reference" / "tracks"
-        if d.is_dir():
-            return d
-    return None
-
-
-TRACKS = _shared_tracks()
+TRACKS = SHARED / "reference" / "tracks" if (SHARED / "reference" / "tracks").is_dir() else None
 FILES = sorted(p for p in TRACKS.rglob("*") if p.suffix in (".csv", ".yaml", ".json")) if TRACKS else []
 # Files that are not one lane round a lap (refused with one line each, tested below).
 NOT_A_LAP = {"skidpad.yaml", "competition_FSG_2012.json", "competition_FSG_2025.json"}
@@ -36,7 +26,7 @@ def _polyline_length(p: np.ndarray, closed: bool) -> float:
     return float(np.hypot(*np.diff(q, axis=0).T).sum())
 
 
-@pytest.mark.skipif(TRACKS is None, reason="../shared/reference/tracks is not beside this checkout")
+@pytest.mark.skipif(TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found")
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
 def test_reader_on_public_tracks(path, capsys):
     if path.name in NOT_A_LAP:
@@ -62,7 +52,7 @@ def test_reader_on_public_tracks(path, capsys):
         assert tr.length == pytest.approx(total, rel=0.01)
 
 
-@pytest.mark.skipif(TRACKS is None, reason="../shared/reference/tracks is not beside this checkout")
+@pytest.mark.skipif(TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found")
 def test_unknown_colours_counted_on_stderr(capsys):
     read_track(TRACKS / "pacsim" / "FSG24.yaml")
     err = capsys.readouterr().err
