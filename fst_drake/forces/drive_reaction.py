@@ -1,11 +1,11 @@
 """Where the motors' reaction torque goes: into the chassis, through the driveshafts.
 
-The motor actuators act on the rear wheels' spin joints, whose parent is the
-upright, so on their own they would push the reaction torque into the upright
-(a hub motor). The FST 05e's motors sit in the chassis and drive the wheels
-through driveshafts, so the upright carries no drive torque: this system adds
-the torque about the spin axis back onto the upright and takes it off the
-chassis. Net: wheel +T, upright 0, chassis -T about the wheel's spin axis
+The motor actuators act on the driven wheels' spin joints, whose parent is
+the upright, so on their own they push the reaction torque into the upright:
+right for a hub motor, which needs nothing more. Inboard motors (the FST
+05e's) sit in the chassis and drive the wheels through driveshafts, so the
+upright carries no drive torque: this system adds the torque about the spin
+axis back onto the upright and takes it off the chassis. Net: wheel +T, upright 0, chassis -T about the wheel's spin axis
 (the driveshaft's angle to the spin axis is neglected).
 """
 
@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
-
-from fst_drake.plant.layout import REAR_CORNERS
 
 def _rotate(q: np.ndarray, v: np.ndarray) -> tuple[float, float, float]:
     """v rotated by the unit quaternion q = [w, x, y, z] (plain floats: this runs every step)."""
@@ -26,12 +24,12 @@ def _rotate(q: np.ndarray, v: np.ndarray) -> tuple[float, float, float]:
 
 
 def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
-    """``{corner: M_W}``: the moment this system puts on each rear upright (world axes)
-    at state ``x`` for the rear wheel torques ``[rl, rr]``; the chassis takes minus
-    their sum. For the load analysis, which must see the same moments."""
+    """``{corner: M_W}``: the moment this system puts on each driven upright (world axes)
+    at state ``x`` for the wheel torques (``car.driven_corners`` order); the chassis
+    takes minus their sum. For the load analysis, which must see the same moments."""
     lay = car.layout
     out = {}
-    for c, T in zip(REAR_CORNERS, wheel_torques):
+    for c, T in zip(car.driven_corners, wheel_torques):
         q0 = lay.upright_q[c]
         axis_U = car.corners[c].geometry.R_wheel[:, 1]
         out[c] = float(T) * np.array(_rotate(x[q0:q0 + 4], axis_U))
@@ -39,10 +37,11 @@ def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
 
 
 class DriveshaftReaction(LeafSystem):
-    """Moves the rear motors' reaction torque from the uprights to the chassis.
+    """Moves the inboard motors' reaction torque from the uprights to the chassis.
 
-    Inputs: ``plant_state`` (full state), ``wheel_torques`` ([rl, rr] torque at
-    the wheel, N m, as sent to the motor actuators). Output:
+    Inputs: ``plant_state`` (full state), ``wheel_torques`` (torque at each
+    driven wheel, N m, in ``car.driven_corners`` order, as sent to the motor
+    actuators). Output:
     ``generalized_force`` (size nv) for the plant's applied generalized force
     (through the Adder with the suspension and the brakes).
 
@@ -58,14 +57,14 @@ class DriveshaftReaction(LeafSystem):
         lay = car.layout
         self._nv = lay.nv
         self._rows = []
-        for c in REAR_CORNERS:
+        for c in car.driven_corners:
             ci = car.corners[c]
             q0 = lay.upright_q[c]
             w0 = ci.upright.floating_velocities_start_in_v()
             self._rows.append((list(range(q0, q0 + 4)), ci.geometry.R_wheel[:, 1].copy(), w0))
         self._chassis_w0 = car.chassis.floating_velocities_start_in_v()
         self._state = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
-        self._torques = self.DeclareVectorInputPort("wheel_torques", len(REAR_CORNERS))
+        self._torques = self.DeclareVectorInputPort("wheel_torques", len(car.driven_corners))
         self.DeclareVectorOutputPort("generalized_force", self._nv, self._calc)
 
     def _calc(self, context, output) -> None:

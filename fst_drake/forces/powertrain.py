@@ -34,7 +34,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
 from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
-from fst_drake.plant.layout import REAR_CORNERS, CarLayout
+from fst_drake.plant.layout import CarLayout
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS, MotorDef, PowertrainDef
 
 if TYPE_CHECKING:
@@ -78,34 +78,42 @@ def apply_power_cap(t_left: float, t_right: float, w_left: float, w_right: float
                     efficiency: float, limit_W: float, regen_limit_W: float) -> tuple[float, float, float, float]:
     """Scale motor torques so that both motors together respect the accumulator limits.
 
-    Returns ``(t_left, t_right, battery_power_W, scale)``. Motoring torques are
-    scaled by one common factor so the drawn power is exactly ``limit_W``
-    (which keeps a torque-vectoring split's proportions); power fed back by a
-    generating motor counts against the draw. Regeneration is likewise scaled
-    to ``regen_limit_W``. ``scale`` is the factor applied to motoring torques.
+    Returns ``(t_left, t_right, battery_power_W, scale)``; see :func:`apply_power_cap_n`.
     """
-    p_l = electrical_power(t_left, w_left, efficiency)
-    p_r = electrical_power(t_right, w_right, efficiency)
-    p_draw = max(p_l, 0.0) + max(p_r, 0.0)
-    p_feed = min(p_l, 0.0) + min(p_r, 0.0)  # <= 0
+    (t_left, t_right), p, scale = apply_power_cap_n([t_left, t_right], [w_left, w_right], efficiency,
+                                                    limit_W, regen_limit_W)
+    return t_left, t_right, p, scale
+
+
+def apply_power_cap_n(torques: list[float], speeds: list[float], efficiency: float, limit_W: float,
+                      regen_limit_W: float) -> tuple[list[float], float, float]:
+    """Scale the motor torques of any number of motors to the accumulator limits.
+
+    Returns ``(torques, battery_power_W, scale)``. Motoring torques are
+    scaled by one common factor so the drawn power is exactly ``limit_W``
+    (which keeps a torque-vectoring or front/rear split's proportions); power
+    fed back by a generating motor counts against the draw. Regeneration is
+    likewise scaled to ``regen_limit_W``. ``scale`` is the factor applied to
+    motoring torques.
+    """
+    t = list(torques)
+    p = [electrical_power(ti, wi, efficiency) for ti, wi in zip(t, speeds)]
+    p_draw = sum(max(pi, 0.0) for pi in p)
+    p_feed = sum(min(pi, 0.0) for pi in p)  # <= 0
     scale = 1.0
     if p_draw + p_feed > limit_W and p_draw > 0.0:
         scale = max(0.0, (limit_W - p_feed) / p_draw)
-        if p_l > 0.0:
-            t_left *= scale
-            p_l *= scale
-        if p_r > 0.0:
-            t_right *= scale
-            p_r *= scale
+        for i, pi in enumerate(p):
+            if pi > 0.0:
+                t[i] *= scale
+                p[i] *= scale
     if p_draw * scale + p_feed < -regen_limit_W and p_feed < 0.0:
         s_regen = max(0.0, (regen_limit_W + p_draw * scale) / -p_feed)
-        if p_l < 0.0:
-            t_left *= s_regen
-            p_l *= s_regen
-        if p_r < 0.0:
-            t_right *= s_regen
-            p_r *= s_regen
-    return t_left, t_right, p_l + p_r, scale
+        for i, pi in enumerate(p):
+            if pi < 0.0:
+                t[i] *= s_regen
+                p[i] *= s_regen
+    return t, sum(p), scale
 
 
 def wheel_torque(motor_torque_Nm: float, motor_speed_radps: float, ratio: float, efficiency: float) -> float:
@@ -183,18 +191,28 @@ class DriveGeometry:
     wheelbase_m: float  # for the torque vectoring's bicycle-model reference
     rear_track_m: float  # converts a yaw moment into a left/right torque difference
     steering_ratio: float  # steering-wheel angle / road-wheel angle
+    front_track_m: float = 0.0  # 0: the rear track (only used when the front wheels are driven)
+    # The axle-load estimate of a four-wheel-drive car's front/rear split:
+    # static front share of the weight, CG height (m) and front axle x (m,
+    # vehicle coordinates, for the steered front wheels' speed).
+    static_front_share: float = 0.5
+    cg_height_m: float = 0.0
+    front_axle_x_m: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("wheel_radius_m", "wheelbase_m", "rear_track_m", "steering_ratio"):
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"DriveGeometry.{name} must be positive, got {getattr(self, name)!r}")
+        if not self.front_track_m > 0.0:
+            self.front_track_m = self.rear_track_m
 
 
-# The ``channels`` output: motor shaft speed and torque; electrical power drawn
-# from the accumulator by both inverters (negative = regenerating); the torque
-# each motor puts on its wheel (= the ``wheel_torques`` output); the power
-# cap's scale on motoring torque (1 = not limiting); torque vectoring's target
-# yaw rate and yaw moment (0 when off); each driven wheel's slip ratio as the
+# The ``channels`` output, per driven wheel in corner order (the rear pair
+# shown): motor shaft speed and torque; electrical power drawn from the
+# accumulator by all inverters (negative = regenerating); the torque each
+# motor puts on its wheel (= the ``wheel_torques`` output); the power cap's
+# scale on motoring torque (1 = not limiting); torque vectoring's target yaw
+# rate and yaw moment (0 when off); each driven wheel's slip ratio as the
 # traction control sees it.
 CHANNELS = (
     "rl_motor_speed_rpm", "rr_motor_speed_rpm",
@@ -205,27 +223,40 @@ CHANNELS = (
     "tv_yaw_rate_target_radps", "tv_yaw_moment_Nm",
     "rl_slip_ratio_nd", "rr_slip_ratio_nd",
 )
-# Discrete state: [wheel torque rl, rr] + channels + [tv integral, tc integral rl, rr].
-_N_OUT = 2
-_N_CH = len(CHANNELS)
-_I_TV = _N_OUT + _N_CH
-_I_TC = _I_TV + 1
-_N_STATE = _I_TC + 2
+# Time constant (s) of the longitudinal-acceleration estimate behind a
+# four-wheel-drive car's load split: long against the 2-5 ms wheel-slip
+# oscillations, short against the 0.2-0.5 s of a launch (engineering choice).
+AX_FILTER_TAU_S = 0.02
+
+
+def channel_names_for(corners: tuple[str, ...]) -> list[str]:
+    """The ``channels`` entries of a powertrain driving ``corners``."""
+    return ([f"{c}_motor_speed_rpm" for c in corners] + [f"{c}_motor_torque_Nm" for c in corners]
+            + ["battery_power_W"] + [f"{c}_drive_torque_Nm" for c in corners]
+            + ["power_limit_factor_frac", "tv_yaw_rate_target_radps", "tv_yaw_moment_Nm"]
+            + [f"{c}_slip_ratio_nd" for c in corners])
 
 
 class PowertrainSystem(LeafSystem):
-    """Two rear motors with gearboxes, power cap, torque split, TC and regen.
+    """One motor per driven wheel with its gearbox; power cap, torque split, TC and regen.
 
     Input ports:
       - ``plant_state``: the plant's full state x (``plant.get_state_output_port()``).
       - ``throttle``: pedal travel, 1-vector, 0..1 (the driver's ``throttle``).
       - ``brake_pedal_N``: pedal force, 1-vector, N (only used by regen).
-      - ``steering_wheel_rad``: 1-vector, rad (only used by torque vectoring).
+      - ``steering_wheel_rad``: 1-vector, rad (torque vectoring, front wheel slip).
     Output ports:
-      - ``wheel_torques``: [rear-left, rear-right] torque at the wheel, N m, for
-        the plant's actuation input through actuators on the rear wheel spin
-        joints (in that actuator order).
+      - ``wheel_torques``: torque at each driven wheel (corner order, the rear
+        pair by default: [rear-left, rear-right]), N m, for the plant's
+        actuation input through actuators on those wheels' spin joints.
       - ``channels``: see :meth:`channel_names`.
+
+    With the front wheels driven too, the torque goes front and rear in
+    proportion to the axle loads the controller estimates (static split plus
+    the longitudinal weight transfer of its filtered acceleration estimate,
+    ``axle_split: load``) or equally; torque vectoring's yaw moment is shared
+    by the axles in proportion to their torque, traction control and regen
+    act on every driven wheel.
 
     It is a discrete controller (an ECU): every ``control_period_s`` it reads
     its inputs and stores the new torques in its state, so the outputs lag the
@@ -240,18 +271,28 @@ class PowertrainSystem(LeafSystem):
         self._geo = geometry
         self._dt = float(control_period_s)
         self._chassis = ChassisIndex.from_layout(layout)
-        self._iv = (layout.wheel_spin_v["rl"], layout.wheel_spin_v["rr"])
+        self._corners = tuple(powertrain.driven_corners)
+        self._iv = tuple(layout.wheel_spin_v[c] for c in self._corners)
+        n = len(self._corners)
+        self._names = channel_names_for(self._corners)
         tm = np.asarray(powertrain.throttle_map, dtype=float)
         self._map_x, self._map_y = tm[:, 0].copy(), tm[:, 1].copy()
+        # Discrete state: [wheel torques] + channels + [tv integral, tc integrals,
+        # previous forward speed, filtered acceleration].
+        self._n_out = n
+        self._n_ch = len(self._names)
+        self._i_tv = n + self._n_ch
+        self._i_tc = self._i_tv + 1
+        self._i_ax = self._i_tc + n
 
         self._x_port = self.DeclareVectorInputPort("plant_state", layout.nq + layout.nv)
         self._thr_port = self.DeclareVectorInputPort("throttle", 1)
         self._brk_port = self.DeclareVectorInputPort("brake_pedal_N", 1)
         self._sw_port = self.DeclareVectorInputPort("steering_wheel_rad", 1)
-        self.DeclareDiscreteState(_N_STATE)
-        self.DeclareVectorOutputPort("wheel_torques", 2, self._calc_torques,
+        self.DeclareDiscreteState(self._i_ax + 2)
+        self.DeclareVectorOutputPort("wheel_torques", n, self._calc_torques,
                                      prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("channels", _N_CH, self._calc_channels,
+        self.DeclareVectorOutputPort("channels", self._n_ch, self._calc_channels,
                                      prerequisites_of_calc={self.xd_ticket()})
         self.DeclarePeriodicDiscreteUpdateEvent(self._dt, 0.0, self._update)
         # Outputs at t = 0 must already be the controller's answer for the
@@ -270,10 +311,14 @@ class PowertrainSystem(LeafSystem):
         """Gear ratio (motor / wheel speed) for ``JointActuator.set_default_gear_ratio``."""
         return self._pt.gearbox.ratio
 
-    @staticmethod
-    def channel_names() -> list[str]:
+    @property
+    def driven_corners(self) -> tuple[str, ...]:
+        """The driven wheels, in the order of ``wheel_torques``."""
+        return self._corners
+
+    def channel_names(self) -> list[str]:
         """Names of the ``channels`` output entries, ``{name}_{unit}``."""
-        return list(CHANNELS)
+        return list(self._names)
 
     # -- events and outputs --------------------------------------------------
 
@@ -284,53 +329,98 @@ class PowertrainSystem(LeafSystem):
         self._step(context, discrete_state, integrate=True)
 
     def _calc_torques(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(context.get_discrete_state_vector().value()[:_N_OUT])
+        output.SetFromVector(context.get_discrete_state_vector().value()[:self._n_out])
 
     def _calc_channels(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(context.get_discrete_state_vector().value()[_N_OUT:_N_OUT + _N_CH])
+        output.SetFromVector(context.get_discrete_state_vector().value()[self._n_out:self._n_out + self._n_ch])
 
     def _step(self, context: Context, discrete_state: DiscreteValues, integrate: bool) -> None:
         old = context.get_discrete_state_vector().value()
         x = self._x_port.Eval(context)
         throttle = float(self._thr_port.Eval(context)[0])
         brake_N = float(self._brk_port.Eval(context)[0])
+        n = self._n_out
+        tc_old = tuple(float(v) for v in old[self._i_tc:self._i_tc + n])
+        ax_state = (float(old[self._i_ax]), float(old[self._i_ax + 1]))
         out, tv_int, tc_int = self.compute(x, throttle, brake_N, float(self._sw_port.Eval(context)[0]),
-                                           float(old[_I_TV]), (float(old[_I_TC]), float(old[_I_TC + 1])),
-                                           self._dt if integrate else 0.0)
+                                           float(old[self._i_tv]), tc_old,
+                                           self._dt if integrate else 0.0, ax_state=ax_state)
         new = discrete_state.get_mutable_vector().get_mutable_value()
-        new[:_N_OUT + _N_CH] = out
-        new[_I_TV] = tv_int
-        new[_I_TC] = tc_int[0]
-        new[_I_TC + 1] = tc_int[1]
+        new[:self._i_tv] = out
+        new[self._i_tv] = tv_int
+        new[self._i_tc:self._i_tc + n] = tc_int
+        new[self._i_ax:self._i_ax + 2] = self._ax_new
+
+    def _axle_loads_front_share(self, v: float, ax_state: tuple[float, float], dt: float) -> float:
+        """Front share of the axle loads: static split less the longitudinal weight transfer.
+
+        ``ax_state`` is (forward speed at the last step, filtered acceleration);
+        the new pair is kept in ``self._ax_new`` for the discrete state.
+        """
+        v_prev, ax = ax_state
+        if dt > 0.0:
+            alpha = dt / (AX_FILTER_TAU_S + dt)
+            ax += alpha * ((v - v_prev) / dt - ax)
+        else:
+            ax = 0.0
+        self._ax_new = (v, ax)
+        geo = self._geo
+        share = geo.static_front_share - ax * geo.cg_height_m / (9.80665 * geo.wheelbase_m)
+        return min(1.0, max(0.0, share))
 
     def compute(self, x: np.ndarray, throttle: float, brake_N: float, steering_wheel_rad: float,
-                tv_integral: float, tc_integral: tuple[float, float],
-                dt: float) -> tuple[list[float], float, tuple[float, float]]:
+                tv_integral: float, tc_integral: tuple[float, ...],
+                dt: float, ax_state: tuple[float, float] = (0.0, 0.0)) -> tuple[list[float], float, tuple[float, ...]]:
         """One controller step (no Drake): returns (outputs + channels, new integrals).
 
-        ``dt`` is the time the integrators advance (0 at initialisation).
+        ``dt`` is the time the integrators advance (0 at initialisation);
+        ``tc_integral`` has one entry per driven wheel; ``ax_state`` is the
+        acceleration estimate's state (forward speed at the last step, filtered
+        acceleration), used by a four-wheel-drive car's load split.
         """
         pt, geo = self._pt, self._geo
         motor, gb = pt.motor, pt.gearbox
         n, eta_g = gb.ratio, gb.efficiency
+        corners = self._corners
         ch = read_chassis(x, self._chassis)
         v = ch.forward_speed
         yaw = ch.yaw_rate
-        w_wheel = (float(x[self._iv[0]]), float(x[self._iv[1]]))
-        w_mot = (w_wheel[0] * n, w_wheel[1] * n)
-        t_max = (motor_torque_limit(w_mot[0], motor), motor_torque_limit(w_mot[1], motor))
+        w_wheel = [float(x[i]) for i in self._iv]
+        w_mot = [w * n for w in w_wheel]
+        t_max = [motor_torque_limit(w, motor) for w in w_mot]
 
-        # Driver request: a fraction of what the slower-limited motor can give,
+        # Driver request: a fraction of what the slowest-limited motor can give,
         # so an equal split is equal torque (an open electronic differential).
         frac = throttle_fraction(throttle, self._map_x, self._map_y)
-        mean = frac * min(t_max)
+        base = frac * min(t_max)
+        # Per-axle mean motor torque. With both axles driven and the load split,
+        # the total request -- first cut to what the accumulator's power limit
+        # allows at the motors' speed, so that the cut does not undo the split --
+        # goes to the axles in proportion to their estimated loads, and what one
+        # axle's motors cannot give goes to the other (full throttle at low speed
+        # is every motor's full torque; traction control trims each wheel to its
+        # grip). The power cap below then only trims what is left over.
+        axles = [a for a, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))) if pair[0] in corners]
+        mean = {a: base for a in axles}
+        share_f = self._axle_loads_front_share(v, ax_state, dt)
+        if len(axles) == 2 and pt.axle_split == "load":
+            cap = min(t_max)
+            half = 2.0 * base  # half the four motors' total: the two axles' means summed
+            w_mean = sum(w_mot) / len(w_mot)
+            if w_mean > 0.0:
+                half = min(half, 0.5 * pt.accumulator.power_limit_W * motor.efficiency / w_mean)
+            want_f = min(cap, half * share_f)
+            want_r = min(cap, half - want_f)
+            mean = {"front": min(cap, half - want_r), "rear": want_r}
 
-        # Torque vectoring: yaw moment from a PI on the yaw-rate error.
+        # Torque vectoring: yaw moment from a PI on the yaw-rate error, shared
+        # by the driven axles in proportion to their torque.
         r_ref, m_yaw = 0.0, 0.0
-        diff = 0.0
+        diff = {a: 0.0 for a in axles}
+        total_mean = sum(mean.values())
         if pt.torque_split == "torque_vectoring":
             tv = pt.torque_vectoring
-            if abs(v) >= tv.min_speed_mps and mean > 0.0:
+            if abs(v) >= tv.min_speed_mps and total_mean > 0.0:
                 r_ref = reference_yaw_rate(v, steering_wheel_rad / geo.steering_ratio, geo.wheelbase_m,
                                            tv.target_understeer_gradient_rad_per_mps2,
                                            tv.max_lateral_accel_mps2)
@@ -342,20 +432,32 @@ class PowertrainSystem(LeafSystem):
                     tv_integral = max(-lim, min(lim, tv_integral))
                 m_yaw = tv.kp_yaw_moment_Nm_per_radps * err + tv.ki_yaw_moment_Nm_per_rad * tv_integral
                 m_yaw = max(-tv.max_yaw_moment_Nm, min(tv.max_yaw_moment_Nm, m_yaw))
-                # Mz = (Fx_right - Fx_left) * track / 2, Fx = T_wheel / r.
-                diff = m_yaw * 2.0 * geo.wheel_radius_m / geo.rear_track_m / (n * eta_g)
+                for a in axles:
+                    track = geo.rear_track_m if a == "rear" else geo.front_track_m
+                    m_a = m_yaw if len(axles) == 1 else m_yaw * mean[a] / total_mean
+                    # Mz = (Fx_right - Fx_left) * track / 2, Fx = T_wheel / r.
+                    diff[a] = m_a * 2.0 * geo.wheel_radius_m / track / (n * eta_g)
             else:
                 tv_integral = 0.0
-        t_l, t_r = split_torque(mean, diff, t_max[0], t_max[1])
+        t_mot = [0.0] * len(corners)
+        for a in axles:
+            il, ir = corners.index("fl" if a == "front" else "rl"), corners.index("fr" if a == "front" else "rr")
+            t_mot[il], t_mot[ir] = split_torque(mean[a], diff[a], t_max[il], t_max[ir])
 
         # Traction control: cut each wheel's torque while it spins above the
-        # slip target; the integral only ever cuts (clamped at >= 0).
-        slip = [0.0, 0.0]
+        # slip target; the integral only ever cuts (clamped at >= 0). A front
+        # wheel's speed over the ground is taken along its steered heading.
+        slip = [0.0] * len(corners)
         tc_new = list(tc_integral)
         tc = pt.traction_control
-        half_track = 0.5 * geo.rear_track_m
-        for i, y_side in enumerate((half_track, -half_track)):
+        delta = steering_wheel_rad / geo.steering_ratio
+        for i, c in enumerate(corners):
+            half_track = 0.5 * (geo.rear_track_m if c[0] == "r" else geo.front_track_m)
+            y_side = half_track if c[1] == "l" else -half_track
             v_wheel = v - yaw * y_side  # wheel-centre speed along x: v + (w x p)_x
+            if c[0] == "f" and delta != 0.0:
+                v_lat = ch.to_chassis(ch.v)[1] + yaw * geo.front_axle_x_m
+                v_wheel = v_wheel * math.cos(delta) + v_lat * math.sin(delta)
             slip[i] = (w_wheel[i] * geo.wheel_radius_m - v_wheel) / max(abs(v_wheel), tc.slip_speed_floor_mps)
             if not tc.enabled:
                 continue
@@ -365,43 +467,38 @@ class PowertrainSystem(LeafSystem):
             if tc.ki_Nm_per_rad > 0.0:
                 tc_new[i] = min(tc_new[i], motor.peak_torque_Nm * n / tc.ki_Nm_per_rad)
             cut_wheel = max(0.0, tc.kp_Nm_per_radps * err + tc.ki_Nm_per_rad * tc_new[i])
-            cut_motor = cut_wheel / (n * eta_g)
-            if i == 0:
-                t_l = max(0.0, t_l - cut_motor)
-            else:
-                t_r = max(0.0, t_r - cut_motor)
+            t_mot[i] = max(0.0, t_mot[i] - cut_wheel / (n * eta_g))
 
         # Regeneration on the brake pedal overrides the throttle (as the FS
-        # brake/throttle plausibility rule would cut drive anyway).
+        # brake/throttle plausibility rule would cut drive anyway), on every
+        # driven wheel.
         rg = pt.regen
         if rg.enabled and brake_N > 0.0:
             fade = min(1.0, max(0.0, abs(v) / rg.min_speed_mps - 1.0))
             req = rg.max_motor_torque_Nm * min(1.0, brake_N / rg.pedal_force_for_max_N) * fade
             # Generator torque opposes the rotation of each motor.
-            t_l = -math.copysign(min(req, t_max[0]), w_mot[0]) if w_mot[0] != 0.0 else 0.0
-            t_r = -math.copysign(min(req, t_max[1]), w_mot[1]) if w_mot[1] != 0.0 else 0.0
+            t_mot = [-math.copysign(min(req, tm), w) if w != 0.0 else 0.0 for tm, w in zip(t_max, w_mot)]
 
         acc = pt.accumulator
-        t_l, t_r, p_batt, scale = apply_power_cap(t_l, t_r, w_mot[0], w_mot[1], motor.efficiency,
-                                                  acc.power_limit_W, acc.regen_power_limit_W)
-        tw_l = wheel_torque(t_l, w_mot[0], n, eta_g)
-        tw_r = wheel_torque(t_r, w_mot[1], n, eta_g)
+        t_mot, p_batt, scale = apply_power_cap_n(t_mot, w_mot, motor.efficiency, acc.power_limit_W,
+                                                 acc.regen_power_limit_W)
+        t_wheel = [wheel_torque(t, w, n, eta_g) for t, w in zip(t_mot, w_mot)]
         to_rpm = 1.0 / RPM_TO_RADPS
-        out = [tw_l, tw_r,
-               w_mot[0] * to_rpm, w_mot[1] * to_rpm, t_l, t_r, p_batt, tw_l, tw_r, scale,
-               r_ref, m_yaw, slip[0], slip[1]]
-        return out, tv_integral, (tc_new[0], tc_new[1])
+        out = (t_wheel + [w * to_rpm for w in w_mot] + t_mot + [p_batt] + t_wheel
+               + [scale, r_ref, m_yaw] + slip)
+        return out, tv_integral, tuple(tc_new)
 
 
 def make_powertrain_system(car: "CarModel") -> "PowertrainSystem | None":
     """The car's powertrain from ``car.vehicle.powertrain`` (None if the car has none).
 
-    Also puts the motors' rotor inertia and gear ratio on the rear wheel
+    Also puts the motors' rotor inertia and gear ratio on the driven wheels'
     actuators (``{corner}_motor`` in the car's model instance) as their
     defaults, so every context made afterwards has the reflected inertia.
     Geometry: wheel radius = the rear wheel centre's design height (the
-    loaded radius), wheelbase and rear track from the wheel centres, and the
-    overall steering ratio estimated from the steering geometry.
+    loaded radius), wheelbase and tracks from the wheel centres, the overall
+    steering ratio estimated from the steering geometry, and the static
+    weight split and CG height from the car's masses.
     """
     v = car.vehicle
     if v.powertrain is None:
@@ -411,11 +508,16 @@ def make_powertrain_system(car: "CarModel") -> "PowertrainSystem | None":
     from fst_drake.plant.geometry import steering_ratio_estimate
 
     front, rear = v.front.hardpoints.wheel_center, v.rear.hardpoints.wheel_center
-    geometry = DriveGeometry(wheel_radius_m=float(rear[2]), wheelbase_m=float(front[0] - rear[0]),
-                             rear_track_m=2.0 * abs(float(rear[1])), steering_ratio=steering_ratio_estimate(v))
+    wheelbase = float(front[0] - rear[0])
+    mass, cg = v.mass_and_cg()
+    geometry = DriveGeometry(wheel_radius_m=float(rear[2]), wheelbase_m=wheelbase,
+                             rear_track_m=2.0 * abs(float(rear[1])), steering_ratio=steering_ratio_estimate(v),
+                             front_track_m=2.0 * abs(float(front[1])),
+                             static_front_share=float((cg[0] - rear[0]) / wheelbase),
+                             cg_height_m=float(cg[2]), front_axle_x_m=float(front[0]))
     system = PowertrainSystem(car.layout, v.powertrain, geometry, car.time_step)
     system.set_name("powertrain")
-    for c in REAR_CORNERS:
+    for c in system.driven_corners:
         actuator = car.plant.GetJointActuatorByName(f"{c}_motor", car.car_instance)
         actuator.set_default_rotor_inertia(system.rotor_inertia)
         actuator.set_default_gear_ratio(system.gear_ratio)

@@ -1,4 +1,4 @@
-"""Coilovers (spring, damper curve, bump stop, top-out) and anti-roll bars.
+"""Coilovers (spring, damper curve, bump stop, top-out), anti-roll bars and heave springs.
 
 They act on the rocker angles as generalized forces through the plant's
 applied-generalized-force port. Drake evaluates that port explicitly (at the
@@ -8,7 +8,8 @@ difference between the damper curve and that slope is applied here.
 
 Sign conventions: coilover force positive in compression (pushing its ends
 apart); coilover velocity positive when extending; ARB torque positive when the
-left side is in bump relative to the right.
+left side is in bump relative to the right; heave travel positive in
+compression (both corners in bump).
 """
 
 from __future__ import annotations
@@ -88,12 +89,20 @@ class SuspensionForces(LeafSystem):
                 CoiloverModel(axle.coilover, ci.rocker_kin.design_length), ci.rocker_damping,
             ))
         self._arb = [(car.arb_rates["front"], 0, 1), (car.arb_rates["rear"], 2, 3)]
+        # Heave springs: (spring, left index, right index) for each axle that has one.
+        self._heave = []
+        for axle_name, il, ir in (("front", 0, 1), ("rear", 2, 3)):
+            axle = getattr(car.vehicle, axle_name)
+            if axle.has_heave_spring:
+                self._heave.append((axle_name, axle.heave_spring, il, ir))
         self._tau = np.zeros(self._nv)
         self._names = []
         for c in CORNERS:
             self._names += [f"{c}_coilover_length_m", f"{c}_coilover_velocity_mps", f"{c}_spring_N",
                             f"{c}_damper_N", f"{c}_bumpstop_N", f"{c}_rocker_rad"]
         self._names += ["front_arb_torque_Nm", "rear_arb_torque_Nm"]
+        for axle_name, *_ in self._heave:
+            self._names += [f"{axle_name}_heave_travel_m", f"{axle_name}_heave_spring_N", f"{axle_name}_heave_damper_N"]
         self._state_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
         self.DeclareVectorOutputPort("generalized_force", self._nv, self._calc_force)
         self.DeclareVectorOutputPort("channels", len(self._names), self._calc_channels)
@@ -107,6 +116,7 @@ class SuspensionForces(LeafSystem):
         tau = self._tau
         ch = []
         thetas = []
+        moves = []  # (compression from design, its rate, d length / d theta) per corner
         for qi, vi, vdof, rk, co, c_joint in self._corners:
             theta, omega = x[qi], x[vi]
             length, dl = rk.coilover_length(theta)
@@ -118,6 +128,7 @@ class SuspensionForces(LeafSystem):
             tau[vdof] = (fs + fd + fb) * dl + c_joint * omega
             ch += [length, vel, fs, fd, fb, theta]
             thetas.append((theta, vdof, rk.arb_ratio))
+            moves.append((co.design_length - length, -vel, dl))
         for k_bar, il, ir in self._arb:
             tl, dl_, rl = thetas[il]
             tr, dr_, rr = thetas[ir]
@@ -126,6 +137,19 @@ class SuspensionForces(LeafSystem):
             tau[dr_] += torque * rr
             # Reported positive for left-side bump: the arm angle falls with bump.
             ch.append(-torque if rl < 0 else torque)
+        for _, hs, il, ir in self._heave:
+            # Travel = ratio x mean compression: x_h = r (d_l + d_r) / 2, so the
+            # force F (compression) does work F dx_h and puts F r / 2 dl on each rocker
+            # (as a coilover's force F puts F dl on its own).
+            r = hs.motion_ratio
+            x_h = r * 0.5 * (moves[il][0] + moves[ir][0])
+            v_h = r * 0.5 * (moves[il][1] + moves[ir][1])
+            f_spring = max(0.0, hs.preload + hs.rate * x_h)
+            f_damper = hs.damping * v_h
+            f = f_spring + f_damper
+            tau[thetas[il][1]] += f * r * 0.5 * moves[il][2]
+            tau[thetas[ir][1]] += f * r * 0.5 * moves[ir][2]
+            ch += [x_h, f_spring, f_damper]
         return tau, ch
 
     def _calc_force(self, context, output: BasicVector) -> None:

@@ -102,19 +102,7 @@ def _mean(values) -> float:
 
 def car_cg(vehicle) -> tuple[float, np.ndarray]:
     """Total mass and CG (vehicle coordinates) of the whole car as the plant carries it."""
-    parts = [(vehicle.chassis.sprung.mass, vehicle.chassis.sprung.cg),
-             (vehicle.chassis.driver.mass, vehicle.chassis.driver.cg)]
-    for axle in (vehicle.front, vehicle.rear):
-        hp = axle.hardpoints
-        for side in (1.0, -1.0):
-            wc = np.array(hp.wheel_center) * [1.0, side, 1.0]
-            parts.append((axle.unsprung.upright_mass + axle.unsprung.wheel_mass, wc))
-            parts.append((axle.rocker.mass, np.array(hp.rocker_pivot) * [1.0, side, 1.0]))
-    rack = np.array(vehicle.front.hardpoints.steer_inboard) * [1.0, 0.0, 1.0]
-    parts.append((vehicle.steering.rack_mass, rack))
-    m = sum(p[0] for p in parts)
-    cg = sum(p[0] * np.asarray(p[1], float) for p in parts) / m
-    return float(m), cg
+    return vehicle.mass_and_cg()
 
 
 def brake_front_share(vehicle) -> tuple[float, str]:

@@ -88,8 +88,7 @@ class QuasiStaticCar:
         self.drive_reaction = drive_reaction
 
     def unsprung_mass(self, corner: str) -> float:
-        u = self.vehicle.axle(corner).unsprung
-        return u.upright_mass + u.wheel_mass
+        return self.vehicle.unsprung_mass(corner)
 
     def corner_loads(self, corner: str, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
                      accel: np.ndarray, az_g: float = 1.0, drive_torque: float = 0.0,
@@ -313,7 +312,7 @@ class SteadyTurnModel:
             self.tires[c] = t.variant(mount_side=corner_side(c, t.mount_side))
         self.mass = transfer.mass
         u = {c: vehicle.axle(c).unsprung for c in CORNERS}
-        self.m_u = {c: u[c].upright_mass + u[c].wheel_mass for c in CORNERS}
+        self.m_u = {c: vehicle.unsprung_mass(c) for c in CORNERS}
         self.i_spin = {c: u[c].wheel_inertia[1] for c in CORNERS}
         self._pose_key = None
         self._at_pose = {}

@@ -91,7 +91,7 @@ class StaticsCheck:
         # Where the plant reacts the motor torque: into the chassis through the
         # driveshafts (inboard motors), or into the upright (hub motors).
         pt = run.vehicle.powertrain
-        self.mount = pt.motor_mount if pt is not None else "upright"
+        self.mount = {"inboard": "chassis", "hub": "upright"}[pt.mount] if pt is not None else "upright"
         self.qs = QuasiStaticCar(run.vehicle, front_roll_share=front_roll_share, drive_reaction=self.mount,
                                  method="design")
         self.turn_qs = QuasiStaticCar(run.vehicle, front_roll_share=front_roll_share, drive_reaction="chassis",
@@ -152,7 +152,7 @@ class StaticsCheck:
             u = run.vehicle.axle(c).unsprung
             H = u.wheel_inertia[1] * row[f"{c}_wheel_speed_radps"] * p.spin_axis
             dH = np.cross(omega, H)
-            m_u = u.upright_mass + u.wheel_mass
+            m_u = run.vehicle.unsprung_mass(c)
             # Chassis-mounted motors: the driveshaft's torque on the wheel is a load on the free body.
             T = row.get(f"{c}_drive_torque_Nm", 0.0) if self.mount == "chassis" else 0.0
             W = corner_wrench(p.lines, p.tire_force, p.contact_point, p.tire_moment, m_u, ch.gravity_C, a_u,

@@ -59,7 +59,7 @@ def mass_properties(vehicle) -> MassProperties:
     for c in CORNERS:
         axle = vehicle.axle(c)
         g = geo[c]
-        parts.append((axle.unsprung.upright_mass + axle.unsprung.wheel_mass, np.asarray(g.wheel_center, float)))
+        parts.append((vehicle.unsprung_mass(c), np.asarray(g.wheel_center, float)))
         parts.append((axle.rocker.mass, np.asarray(g.points["rocker_pivot"], float)))
     rack = 0.5 * (geo["fl"].points["steer_inboard"] + geo["fr"].points["steer_inboard"])
     parts.append((vehicle.steering.rack_mass, rack))

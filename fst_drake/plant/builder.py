@@ -11,9 +11,13 @@ Topology (chosen for honest link loads; see ``shared/notes/drake-facts.md``):
   (:mod:`fst_drake.structures.link_stiffness`); "rigid" links use SAP's
   near-rigid regularisation. SAP treats both implicitly, so they are stable at
   the plant step;
-- each wheel turns on a revolute (spin) joint in its upright; the rear ones carry
-  the motor actuators, whose rotor inertia reflected through the gear is
-  implicit in SAP;
+- each wheel turns on a revolute (spin) joint in its upright; the driven ones
+  (``powertrain.driven_wheels``, the rear pair without a powertrain) carry the
+  motor actuators, whose rotor inertia reflected through the gear is implicit
+  in SAP. An actuator on the spin joint reacts on the upright, which is right
+  for a hub motor (its stator, gear and their mass are on the upright); an
+  inboard motor's reaction is moved to the chassis by
+  :mod:`fst_drake.forces.drive_reaction`;
 - each rocker turns on a revolute joint in the chassis; the coilover and the
   anti-roll bar act on the rocker angles as generalized forces
   (:mod:`fst_drake.forces.suspension`), with the damper's low-speed slope as
@@ -52,7 +56,7 @@ from fst_drake.plant.geometry import (
     link_label,
     rocker_kinematics,
 )
-from fst_drake.plant.layout import CORNERS, CarLayout
+from fst_drake.plant.layout import CORNERS, REAR_CORNERS, CarLayout
 from fst_drake.structures.link_stiffness import LinkStiffness, link_stiffness, shaft_torsional_stiffness
 from fst_drake.vehicle.vehicle import Vehicle, arb_rate
 
@@ -117,6 +121,8 @@ class CarModel:
     layout: CarLayout
     car_instance: object
     steering_instance: object
+    # Wheels with a motor actuator, in corner order (= the actuation port's order).
+    driven_corners: tuple[str, ...] = REAR_CORNERS
 
     def links(self) -> list[LinkInfo]:
         return [l for c in CORNERS for l in self.corners[c].links.values()]
@@ -149,6 +155,8 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     car = plant.AddModelInstance("car")
     steering_inst = plant.AddModelInstance("steering")
     geo = all_corners(vehicle)
+    pt = vehicle.powertrain
+    driven = pt.driven_corners if pt is not None else REAR_CORNERS
 
     # --- chassis and driver --------------------------------------------------
     s = vehicle.chassis.sprung
@@ -189,8 +197,9 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
         g = geo[c]
         axle = vehicle.axle(c)
         u = axle.unsprung
-        upright = plant.AddRigidBody(f"{c}_upright", car,
-                                     _spatial_inertia(u.upright_mass, [0, 0, 0], u.upright_inertia))
+        # A hub motor's stator, housing and gear ride on the upright (unsprung).
+        upright = plant.AddRigidBody(f"{c}_upright", car, _spatial_inertia(
+            vehicle.upright_mass(c), [0, 0, 0], vehicle.upright_inertia(c)))
         wheel = plant.AddRigidBody(f"{c}_wheel", car,
                                    _spatial_inertia(u.wheel_mass, [0, 0, 0], u.wheel_inertia))
         # Upright frame: vehicle-aligned at design, origin at the wheel centre.
@@ -198,7 +207,7 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
         wheel_joint = plant.AddJoint(RevoluteJoint(
             f"{c}_spin", _frame(plant, upright, f"{c}_hub", X=X_UW), wheel.body_frame(),
             [0.0, 1.0, 0.0]))
-        if c[0] == "r":
+        if c in driven:
             # Motor actuators; the powertrain sets rotor inertia and gear ratio.
             plant.AddJointActuator(f"{c}_motor", wheel_joint)
 
@@ -229,7 +238,7 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
             ks = link_stiffness(ldef, vehicle.materials[ldef.material], length)
             if compliant:
                 k = ks.total
-                m_eff = u.upright_mass + u.wheel_mass
+                m_eff = vehicle.unsprung_mass(c)
                 damping = LINK_DAMPING_RATIO * 2.0 * math.sqrt(k * m_eff)
             else:
                 k, damping = math.inf, 0.0
@@ -260,7 +269,8 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     return CarModel(vehicle=vehicle, plant=plant, scene_graph=scene_graph, time_step=time_step,
                     compliant=compliant, chassis=chassis, corners=corners, rack_joint=rack_joint,
                     pinion_joint=pinion_joint, rack_ratio=rack_ratio, column_stiffness=k_column,
-                    arb_rates=arb_rates, layout=layout, car_instance=car, steering_instance=steering_inst)
+                    arb_rates=arb_rates, layout=layout, car_instance=car, steering_instance=steering_inst,
+                    driven_corners=tuple(driven))
 
 
 def _layout(plant, chassis, corners, rack_joint, pinion_joint) -> CarLayout:
@@ -299,6 +309,7 @@ _METAL = np.array([0.7, 0.7, 0.72, 1.0])
 _HELMET = np.array([0.95, 0.85, 0.10, 1.0])
 _SUIT = np.array([0.10, 0.15, 0.35, 1.0])
 _WHITE = np.array([0.95, 0.95, 0.95, 1.0])
+_HUB_MOTOR = np.array([0.15, 0.45, 0.75, 1.0])
 
 # Tire size drawn (the built-in 10" tire: 0.26 m unloaded radius, 7 in wide).
 # Looks only: the tire model takes its size from the .tir file.
@@ -398,6 +409,10 @@ def _add_visuals(plant, vehicle, chassis, driver, rack, corners) -> None:
         rod(ci.upright, rel["lower_outboard"], rel["upper_outboard"], 0.015, f"{c}_upright", _METAL)
         rod(ci.upright, [0, 0, 0], rel["steer_outboard"], 0.010, f"{c}_steering_arm", _METAL)
         rod(ci.upright, [0, 0, 0], rel["pushrod_outboard"] + [0, 0, 1e-3], 0.008, f"{c}_pushrod_mount", _METAL)
+        if vehicle.hub_motor_mass(c) > 0.0:
+            # A hub motor with its planetary gear: a drum inside the rim, on the spin axis.
+            axis = g.R_wheel[:, 1] * (1.0 if g.left else -1.0)  # outboard
+            rod(ci.upright, -0.045 * axis, 0.025 * axis, 0.075, f"{c}_hub_motor", _HUB_MOTOR)
 
         # Wheel: the cylinder's axis is z; the wheel's spin axis is its y.
         X_spin = RigidTransform(RotationMatrix.MakeXRotation(math.pi / 2), [0, 0, 0])

@@ -51,7 +51,7 @@ class CarDiagram:
     state_logger: Any
     channel_loggers: list[Any]
     tire_logger: Any = None
-    drive_logger: Any = None  # rear wheel torques every step, when the motors are chassis-mounted
+    drive_logger: Any = None  # driven wheel torques every step, when the motors are inboard
 
     @property
     def plant(self):
@@ -130,7 +130,7 @@ def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, 
         channels.append(ChannelSource(brakes, brakes.GetOutputPort("channels"), brakes.channel_names()))
         systems["brakes"] = brakes
 
-    # --- actuation: rear motors ----------------------------------------------------
+    # --- actuation: the driven wheels' motors ----------------------------------------------------
     drive_reaction = None
     powertrain = make_powertrain_system(car)
     if powertrain is not None:
@@ -140,7 +140,7 @@ def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, 
             if _has_input(powertrain, name):
                 builder.Connect(driver.GetOutputPort(name), powertrain.GetInputPort(name))
         builder.Connect(powertrain.GetOutputPort("wheel_torques"), plant.get_actuation_input_port(car.car_instance))
-        if car.vehicle.powertrain.motor_mount == "chassis":
+        if car.vehicle.powertrain.mount == "inboard":  # hub motors react on the upright by themselves
             from fst_drake.forces.drive_reaction import DriveshaftReaction
 
             reaction = builder.AddSystem(DriveshaftReaction(car))

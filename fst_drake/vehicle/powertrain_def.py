@@ -1,9 +1,14 @@
 """The electric powertrain's description (``powertrain.yaml``) and its checks.
 
-One motor with its own single-ratio gearbox per rear wheel. The file gives the
-motor's torque-speed envelope, the gearbox, the accumulator's power limit, the
-throttle pedal map, the torque split (equal or yaw-rate torque vectoring), and
-the optional traction control and regenerative braking. Units are SI except
+One motor with its own single-ratio gearbox per driven wheel (the rear pair by
+default, or all four). Each motor is ``inboard`` (on the chassis, driving the
+wheel through a driveshaft: the reaction goes into the chassis) or ``hub``
+(on the upright with its planetary gear: its mass and inertia are unsprung
+and its reaction goes into the upright). The file gives the motor's
+torque-speed envelope, the gearbox, the accumulator's power limit, the
+throttle pedal map, the left/right torque split (equal or yaw-rate torque
+vectoring), the front/rear split of a four-wheel-drive car, and the optional
+traction control and regenerative braking (on every driven wheel). Units are SI except
 motor speeds, which are in rpm as on every motor data sheet.
 
 :func:`validate` rejects physically meaningless values with an
@@ -22,6 +27,13 @@ from fst_drake.vehicle.yaml_io import nonnegative, number, optional, positive, t
 
 RPM_TO_RADPS = 2.0 * math.pi / 60.0
 TORQUE_SPLITS = ("equal", "torque_vectoring")
+AXLE_SPLITS = ("load", "equal")
+# The corner order used everywhere (fst_drake.plant.layout.CORNERS; the
+# description layer sits below the plant and cannot import it).
+CORNER_ORDER = ("fl", "fr", "rl", "rr")
+# Accepted names of the two mounts; "chassis" and "upright" are the older
+# spellings of "inboard" and "hub" and mean the same.
+MOUNTS = {"inboard": "inboard", "chassis": "inboard", "hub": "hub", "upright": "hub"}
 
 
 @dataclass
@@ -96,12 +108,39 @@ class PowertrainDef:
     # [pedal travel 0..1, fraction of the torque available at the current speed 0..1]
     throttle_map: list[list[float]] = table("1", "pedal -> fraction of available torque")
     torque_split: str = "equal"
-    # "chassis": inboard motors driving the wheels through driveshafts (the
-    # reaction goes into the chassis); "upright": hub motors (into the upright).
+    # "inboard" (or "chassis"): motors on the chassis driving the wheels through
+    # driveshafts (the reaction goes into the chassis); "hub" (or "upright"):
+    # motors in the wheels with their planetary gears (into the upright).
     motor_mount: str = optional("chassis")
+    # Which wheels have a motor: left/right pairs, the rear pair by default.
+    driven_wheels: list[str] = optional(lambda: ["rl", "rr"])
+    # Front/rear split of a four-wheel-drive car: "load" (torque in proportion
+    # to the axle loads the controller estimates from its static weight split
+    # and the longitudinal weight transfer) or "equal" (every motor alike).
+    axle_split: str = optional("load")
+    # A hub motor with its planetary gear, per wheel: stator, housing and gear
+    # mass and inertia carried by the upright (the rotor's spin inertia is
+    # motor.rotor_inertia_kgm2, reflected through the ratio). Ignored inboard.
+    hub_motor_mass_kg: float = optional(0.0, unit="kg", nonnegative=True)
+    hub_motor_inertia_kgm2: list[float] = optional(lambda: [0.0, 0.0, 0.0], length=3, unit="kg m^2",
+                                                   what="[Ixx, Iyy, Izz]", nonnegative=True)
     torque_vectoring: TorqueVectoringDef = optional(TorqueVectoringDef)
     traction_control: TractionControlDef = optional(TractionControlDef)
     regen: RegenDef = optional(RegenDef)
+
+    @property
+    def mount(self) -> str:
+        """``inboard`` or ``hub`` (whichever spelling the file used)."""
+        return MOUNTS[self.motor_mount]
+
+    @property
+    def driven_corners(self) -> tuple[str, ...]:
+        """The driven corners in the plant's corner order (fl, fr, rl, rr)."""
+        return tuple(c for c in CORNER_ORDER if c in self.driven_wheels)
+
+    def hub_mass_on(self, corner: str) -> float:
+        """Mass (kg) a hub motor adds to this corner's upright (0 inboard or undriven)."""
+        return self.hub_motor_mass_kg if self.mount == "hub" and corner in self.driven_wheels else 0.0
 
     @property
     def reflected_rotor_inertia_kgm2(self) -> float:
@@ -117,9 +156,22 @@ def validate(d: PowertrainDef, file: str) -> None:
         if not 0.0 < value <= 1.0:
             raise InputError(file, key, f"expected an efficiency in (0, 1], got {value!r}")
 
-    if d.motor_mount not in ("chassis", "upright"):
-        raise InputError(file, "motor_mount", f"expected 'chassis' (inboard, driveshafts) or 'upright' (hub motors), "
-                                              f"got {d.motor_mount!r}")
+    if d.motor_mount not in MOUNTS:
+        raise InputError(file, "motor_mount", f"expected 'inboard' (or 'chassis': driveshafts) or 'hub' "
+                                              f"(or 'upright': hub motors), got {d.motor_mount!r}")
+    bad = [c for c in d.driven_wheels if c not in CORNER_ORDER]
+    if bad or not d.driven_wheels or len(set(d.driven_wheels)) != len(d.driven_wheels):
+        raise InputError(file, "driven_wheels", f"expected distinct corners from fl, fr, rl, rr, got {list(d.driven_wheels)!r}")
+    for axle, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
+        if (pair[0] in d.driven_wheels) != (pair[1] in d.driven_wheels):
+            # One description per axle (the right corner mirrors the left).
+            raise InputError(file, "driven_wheels", f"expected both {axle} wheels or neither (left/right pairs), "
+                                                    f"got {list(d.driven_wheels)!r}")
+    if d.axle_split not in AXLE_SPLITS:
+        raise InputError(file, "axle_split", f"expected one of {', '.join(AXLE_SPLITS)}, got {d.axle_split!r}")
+    if d.mount == "hub" and d.hub_motor_mass_kg > 40.0:
+        raise InputError(file, "hub_motor_mass_kg",
+                         f"expected kg per wheel (an FS hub motor with its gear is ~3-6 kg), got {d.hub_motor_mass_kg!r}")
     fraction("motor.efficiency", m.efficiency)
     fraction("gearbox.efficiency", g.efficiency)
     if m.base_speed_rpm >= m.max_speed_rpm:

@@ -7,7 +7,13 @@ double-wishbone convention.
 
 The corner is modelled as six two-force links between the chassis (or rocker, or
 rack) and the upright: four wishbone legs, the tie rod (front) or toe rod (rear),
-and the pushrod, which acts on the upright. That is the idealisation the
+and the rocker's rod, which acts on the upright: a pushrod (from low on the
+upright up to a rocker high on the chassis, in compression) or a pullrod (from
+high on the upright down to a low rocker, in tension), ``rod`` says which; the
+link is called ``pushrod`` in the files and channels either way. A rod that
+ends on a wishbone near its ball joint is idealised as ending on the upright.
+An optional heave (third) spring and damper acts on the two rockers' common
+motion. That is the idealisation the
 quasi-static design-load method uses, so the dynamic and quasi-static link loads
 are directly comparable.
 """
@@ -162,6 +168,27 @@ class UnsprungDef:
     wheel_inertia: list[float] = vector(3, "kg m^2", "[Ixx, Iyy (spin), Izz]")
 
 
+ROD_KINDS = ("pushrod", "pullrod")
+
+
+@dc.dataclass
+class HeaveSpringDef:
+    """A heave (third) spring and damper between the axle's two rockers.
+
+    It sees only their common motion: its travel is ``motion_ratio`` times the
+    mean of the two coilovers' compressions from design, so it stiffens the
+    axle in heave (and pitch) and does nothing in pure roll, where the two
+    compressions cancel. Force at design is ``preload`` (compression); the
+    spring unseats (no pull) below zero force; the damper is linear.
+    """
+
+    enabled: bool = optional(True)
+    rate: float = positive(unit="N/m", doc="at the heave spring's own travel")
+    motion_ratio: float = positive(1.0, "", "heave-spring travel per metre of mean coilover compression", optional=True)
+    preload: float = nonnegative(0.0, "N", "compression force at design ride height", optional=True)
+    damping: float = nonnegative(0.0, "N s/m", "linear heave damper at the spring's travel", optional=True)
+
+
 @dc.dataclass
 class AxleDef:
     """One axle: left-corner geometry and parts, the right mirrored."""
@@ -176,3 +203,10 @@ class AxleDef:
     anti_roll_bar: AntiRollBarDef = dc.field(default_factory=AntiRollBarDef)
     unsprung: UnsprungDef = dc.field(default_factory=UnsprungDef)
     tire_file: str = ""
+    # "pushrod" (today's default) or "pullrod": which way the rocker's rod runs.
+    rod: str = optional("pushrod")
+    heave_spring: Optional[HeaveSpringDef] = optional(None)
+
+    @property
+    def has_heave_spring(self) -> bool:
+        return self.heave_spring is not None and self.heave_spring.enabled

@@ -81,11 +81,47 @@ class Vehicle:
         a = self.front if axle == "front" else self.rear
         return (self.folder / a.tire_file).resolve()
 
+    def hub_motor_mass(self, corner: str) -> float:
+        """Mass (kg) of the hub motor with its gear on this corner's upright (0 without one)."""
+        return self.powertrain.hub_mass_on(corner) if self.powertrain is not None else 0.0
+
+    def upright_mass(self, corner: str) -> float:
+        """Mass (kg) the upright body carries: the upright itself and any hub motor."""
+        return self.axle(corner).unsprung.upright_mass + self.hub_motor_mass(corner)
+
+    def upright_inertia(self, corner: str) -> list[float]:
+        """Central inertia [Ixx, Iyy, Izz] (kg m^2) of the upright with any hub motor
+        (both centred on the wheel centre: the motor sits on the spin axis)."""
+        inertia = list(self.axle(corner).unsprung.upright_inertia)
+        if self.hub_motor_mass(corner) > 0.0:
+            inertia = [a + b for a, b in zip(inertia, self.powertrain.hub_motor_inertia_kgm2)]
+        return inertia
+
+    def unsprung_mass(self, corner: str) -> float:
+        """Mass (kg) moving with one wheel: upright, any hub motor and the wheel."""
+        return self.upright_mass(corner) + self.axle(corner).unsprung.wheel_mass
+
+    def mass_and_cg(self) -> tuple[float, np.ndarray]:
+        """Total mass (kg) and CG (vehicle coordinates, m) of the car as the plant carries it."""
+        parts = [(self.chassis.sprung.mass, self.chassis.sprung.cg),
+                 (self.chassis.driver.mass, self.chassis.driver.cg)]
+        for axle, corners in ((self.front, ("fl", "fr")), (self.rear, ("rl", "rr"))):
+            hp = axle.hardpoints
+            for c, side in zip(corners, (1.0, -1.0)):
+                wc = np.array(hp.wheel_center) * [1.0, side, 1.0]
+                parts.append((self.unsprung_mass(c), wc))
+                parts.append((axle.rocker.mass, np.array(hp.rocker_pivot) * [1.0, side, 1.0]))
+        rack = np.array(self.front.hardpoints.steer_inboard) * [1.0, 0.0, 1.0]
+        parts.append((self.steering.rack_mass, rack))
+        m = sum(p[0] for p in parts)
+        cg = sum(p[0] * np.asarray(p[1], float) for p in parts) / m
+        return float(m), cg
+
     @property
     def total_mass(self) -> float:
         m = self.chassis.sprung.mass + self.chassis.driver.mass
-        for a in (self.front, self.rear):
-            m += 2 * (a.unsprung.upright_mass + a.unsprung.wheel_mass)
+        for a, (cl, cr) in ((self.front, ("fl", "fr")), (self.rear, ("rl", "rr"))):
+            m += self.unsprung_mass(cl) + self.unsprung_mass(cr)
             m += 2 * a.rocker.mass
         m += self.steering.rack_mass
         return m
@@ -145,6 +181,9 @@ def load_vehicle(folder: "Path | str | None" = None, overrides: "list[str] | Non
         validate(obj, vehicle.file_of(name))
         setattr(vehicle, name, obj)
     validate_vehicle(vehicle)
+    if vehicle.aero is not None:
+        aero_def.validate_map(vehicle.aero, vehicle.file_of("aero"), float(front.hardpoints.wheel_center[0]),
+                              float(rear.hardpoints.wheel_center[0]))
     return vehicle
 
 
@@ -161,6 +200,7 @@ def validate_vehicle(v: Vehicle) -> None:
         _check_links(axle, v.materials, file, v.file_of("materials"))
         _check_coilover(axle, file)
         _check_arb(axle, file)
+        _check_rod(axle, file)
         tire = (v.folder / axle.tire_file)
         if not axle.tire_file or not tire.is_file():
             raise InputError(file, "tire_file", f"expected a .tir file next to the vehicle files, got {axle.tire_file!r}")
@@ -261,6 +301,23 @@ def _check_coilover(axle: AxleDef, file: str) -> None:
             raise InputError(file, f"coilover.damper.{key}", "expected at least two [speed m/s, force N] points starting at [0, 0]")
         if any(p[1] < 0 for p in curve) or any(b[1] < a[1] for a, b in zip(curve, curve[1:])):
             raise InputError(file, f"coilover.damper.{key}", "expected forces >= 0 that do not fall with speed")
+
+
+def _check_rod(axle: AxleDef, file: str) -> None:
+    """A pushrod runs up from the upright to its rocker, a pullrod down."""
+    from fst_drake.vehicle.suspension_def import ROD_KINDS
+
+    if axle.rod not in ROD_KINDS:
+        raise InputError(file, "rod", f"expected one of {', '.join(ROD_KINDS)}, got {axle.rod!r}")
+    hp = axle.hardpoints
+    rise = hp.pushrod_inboard[2] - hp.pushrod_outboard[2]
+    if axle.rod == "pushrod" and rise <= 0.0:
+        raise InputError(file, "hardpoints.pushrod_inboard",
+                         f"expected a pushrod's rocker end above its upright end (rod: pushrod), got {rise:+.3f} m; "
+                         "set rod: pullrod for a rod that runs down to the rocker")
+    if axle.rod == "pullrod" and rise >= 0.0:
+        raise InputError(file, "hardpoints.pushrod_inboard",
+                         f"expected a pullrod's rocker end below its upright end (rod: pullrod), got {rise:+.3f} m")
 
 
 def _check_arb(axle: AxleDef, file: str) -> None:
