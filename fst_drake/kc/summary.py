@@ -151,6 +151,16 @@ def kinematic_summary(rows: list[dict], extras: dict, vehicle) -> tuple[dict, di
         out[f"static_camber_{axle}_deg"] = _mean(d("camber_deg"))
         out[f"static_toe_{axle}_deg"] = _mean(d("toe_deg"))
         out[f"corner_load_{axle}_N"] = _mean(d("pad_fz_N"))
+        # The layout's choices as the rig sees them: what moves with each wheel
+        # (a hub motor rides on the upright) and the heave spring's share of the
+        # wheel rate (its rate at the wheel in parallel bump, k r^2 MR^2 / 2).
+        a = getattr(vehicle, axle)
+        out[f"unsprung_mass_{axle}_kg"] = vehicle.unsprung_mass(cl)
+        out[f"hub_motor_mass_{axle}_kg"] = vehicle.hub_motor_mass(cl)
+        if a.has_heave_spring:
+            hs = a.heave_spring
+            out[f"heave_spring_wheel_rate_{axle}_N_per_mm"] = (
+                hs.rate * (hs.motion_ratio * out[f"motion_ratio_{axle}"]) ** 2 / 2.0 / 1000.0)
 
     # Steering: each wheel's steer against the steering wheel, from the sweep.
     sw = s["steering_wheel_deg"]
@@ -192,16 +202,33 @@ def kinematic_summary(rows: list[dict], extras: dict, vehicle) -> tuple[dict, di
     assumptions = {
         "cg_height_m": h, "cg_x_m": float(cg[0]), "total_mass_kg": m, "wheelbase_m": L,
         "brake_front_share": share, "brake_front_share_source": share_source,
-        "drive_rear_share": 1.0,
+        "drive_rear_share": _drive_rear_share(vehicle),
         "brakes": "outboard front and rear: braking force at the contact patch, the upright reacts the torque",
-        "drive": "rear only, inboard chassis-mounted motors with driveshafts: tractive force at the wheel "
-                 "centre, the chassis reacts the torque",
+        "drive": _drive_text(vehicle),
+        "rods": {axle: getattr(vehicle, axle).rod for axle in AXLES},
         "roll_centre_method": "geometric: the front-view force lines from each contact patch square to its "
                               "motion (through the front-view instant centres), crossed",
         "loaded_radius_front_m": float(vehicle.front.hardpoints.wheel_center[2]),
         "loaded_radius_rear_m": float(vehicle.rear.hardpoints.wheel_center[2]),
     }
     return out, assumptions
+
+
+def _drive_rear_share(vehicle) -> float:
+    pt = vehicle.powertrain
+    if pt is None or set(pt.driven_corners) == {"rl", "rr"}:
+        return 1.0
+    return 0.0 if set(pt.driven_corners) == {"fl", "fr"} else 0.5
+
+
+def _drive_text(vehicle) -> str:
+    pt = vehicle.powertrain
+    wheels = "rear only" if pt is None or set(pt.driven_corners) == {"rl", "rr"} else ", ".join(pt.driven_corners)
+    if pt is not None and pt.mount == "hub":
+        return (f"{wheels}, hub motors with planetary gears on the uprights: the motor's mass is unsprung "
+                "and the upright reacts its torque")
+    return f"{wheels}, inboard chassis-mounted motors with driveshafts: tractive force at the wheel " \
+           "centre, the chassis reacts the torque"
 
 
 def compliance_summary(rows: list[dict]) -> dict:

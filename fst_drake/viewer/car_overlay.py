@@ -16,6 +16,8 @@ the run saved) and places one Meshcat object per part:
 - the tire force at each contact patch as an arrow (ISO-W components from the
   run's channels, turned into world axes by :mod:`fst_drake.tires.axes`),
   standing just outboard of the tire so the wheel does not hide it;
+- each heave (third) spring as a spring between the two rockers' coilover
+  eyes of its axle (a shuttle between the rockers, as most are built);
 - the whole car's centre of mass as a marker.
 
 Rods keep their design length: the links are constraints held to within
@@ -148,7 +150,20 @@ class CarOverlay:
                 mc.SetTransform(f"{a}/shaft/rod", RigidTransform([0, 0, 0.5]))
                 h, rh = ARROW_HEAD
                 mc.SetObject(f"{a}/head", MeshcatCone(h, rh, rh), colors.TIRE_FORCE)
+        for axle, (cl, cr) in self.heave_axles().items():
+            L = self._heave_ends_design_length(cl, cr)
+            mc.SetObject(f"{p}/heave/{axle}/spring", Cylinder(SPRING[1], L), colors.SPRING)
         mc.SetObject(self.cg_path, Sphere(0.045), colors.CG_MARKER)
+
+    def heave_axles(self) -> dict[str, tuple[str, str]]:
+        """The axles that have a heave spring, with their (left, right) corners."""
+        v = self.car.vehicle
+        return {a: pair for a, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr")))
+                if getattr(v, a).has_heave_spring}
+
+    def _heave_ends_design_length(self, cl: str, cr: str) -> float:
+        gl, gr = self.car.corners[cl].geometry.points, self.car.corners[cr].geometry.points
+        return float(np.linalg.norm(gl["coilover_rocker"] - gr["coilover_rocker"]))
 
     # --- where things are ------------------------------------------------------------
     # Every ``ctx`` below is the plant's own context, its positions set to a state.
@@ -194,6 +209,13 @@ class CarOverlay:
                 end_bar = X_WC.multiply(X_CA.multiply(g["arb_droplink_bar"] - g["arb_bar_pivot"]))
                 end_rocker = X_WR.multiply(g["arb_droplink_rocker"] - pivot)
                 out[f"{p}/arb/{c}/drop_link"] = rod_transform(end_rocker, end_bar)
+        for axle, (cl, cr) in self.heave_axles().items():
+            ends = []
+            for c in (cl, cr):
+                ci = self.car.corners[c]
+                g = ci.geometry.points
+                ends.append(self._pose(ctx, ci.rocker).multiply(g["coilover_rocker"] - g["rocker_pivot"]))
+            out[f"{p}/heave/{axle}/spring"] = rod_transform(*ends)
         out[self.cg_path] = RigidTransform(self.plant.CalcCenterOfMassPositionInWorld(ctx))
         return out
 
