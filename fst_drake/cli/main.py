@@ -21,6 +21,9 @@ _COMMANDS = [
     "fst_drake.cli.loads_cmd",
     "fst_drake.cli.kc_cmd",
     "fst_drake.cli.sweep_cmd",
+    "fst_drake.cli.check_cmd",
+    "fst_drake.cli.new_car_cmd",
+    "fst_drake.cli.import_hardpoints_cmd",
 ]
 
 
