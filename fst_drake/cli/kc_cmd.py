@@ -8,7 +8,8 @@ from pathlib import Path
 # Figures echoed to the terminal (all of them are in kc.json).
 _ECHO = ("camber_gain_{a}_deg_per_mm", "bump_steer_{a}_deg_per_mm", "roll_centre_height_{a}_m",
          "roll_stiffness_{a}_Nm_per_deg", "roll_stiffness_{a}_no_arb_Nm_per_deg", "motion_ratio_{a}",
-         "wheel_rate_{a}_N_per_mm", "compliance_steer_{a}_deg_per_kN")
+         "wheel_rate_{a}_N_per_mm", "heave_spring_wheel_rate_{a}_N_per_mm", "unsprung_mass_{a}_kg",
+         "hub_motor_mass_{a}_kg", "compliance_steer_{a}_deg_per_kN")
 
 
 def register(sub) -> None:

@@ -85,3 +85,23 @@ def test_the_heave_spring_leaves_the_roll_stiffness_alone(both):
     assert change == pytest.approx(preload_term, rel=0.15)
     assert abs(change) < 0.01 * w["front_roll_stiffness"]
     assert w["rear_roll_stiffness"] == pytest.approx(wo["rear_roll_stiffness"], rel=1e-9)
+
+
+def test_the_rig_summary_shows_the_hub_motors_and_the_heave_spring():
+    from fst_drake.kc.check import CHECK_PROGRAMME
+    from fst_drake.kc.kinematic_tests import run_kinematics
+    from fst_drake.kc.summary import kinematic_summary
+
+    v = load_vehicle(EV4WD)
+    rows, extras = run_kinematics(rigid_car(v), CHECK_PROGRAMME)
+    s, assumptions = kinematic_summary(rows, extras, v)
+    for axle in ("front", "rear"):
+        # upright 2.5 + hub motor and gear 4.6 + wheel 4.5 (suspension and powertrain files)
+        assert s[f"unsprung_mass_{axle}_kg"] == pytest.approx(11.6)
+        assert s[f"hub_motor_mass_{axle}_kg"] == pytest.approx(4.6)
+    hs = v.front.heave_spring
+    assert s["heave_spring_wheel_rate_front_N_per_mm"] == pytest.approx(
+        hs.rate * (hs.motion_ratio * s["motion_ratio_front"]) ** 2 / 2.0 / 1000.0)
+    assert "heave_spring_wheel_rate_rear_N_per_mm" not in s
+    assert assumptions["rods"] == {"front": "pushrod", "rear": "pullrod"}
+    assert "hub motors" in assumptions["drive"]
