@@ -207,22 +207,16 @@ class DriveGeometry:
             self.front_track_m = self.rear_track_m
 
 
-# The ``channels`` output, per driven wheel in corner order (the rear pair
-# shown): motor shaft speed and torque; electrical power drawn from the
-# accumulator by all inverters (negative = regenerating); the torque each
-# motor puts on its wheel (= the ``wheel_torques`` output); the power cap's
-# scale on motoring torque (1 = not limiting); torque vectoring's target yaw
-# rate and yaw moment (0 when off); each driven wheel's slip ratio as the
+# The ``channels`` output, per driven wheel in corner order (see
+# :func:`channel_names_for`; for the rear pair: rl/rr_motor_speed_rpm,
+# rl/rr_motor_torque_Nm, battery_power_W, rl/rr_drive_torque_Nm,
+# power_limit_factor_frac, tv_yaw_rate_target_radps, tv_yaw_moment_Nm,
+# rl/rr_slip_ratio_nd): motor shaft speed and torque; electrical power drawn
+# from the accumulator by all inverters (negative = regenerating); the torque
+# each motor puts on its wheel (= the ``wheel_torques`` output); the power
+# cap's scale on motoring torque (1 = not limiting); torque vectoring's target
+# yaw rate and yaw moment (0 when off); each driven wheel's slip ratio as the
 # traction control sees it.
-CHANNELS = (
-    "rl_motor_speed_rpm", "rr_motor_speed_rpm",
-    "rl_motor_torque_Nm", "rr_motor_torque_Nm",
-    "battery_power_W",
-    "rl_drive_torque_Nm", "rr_drive_torque_Nm",
-    "power_limit_factor_frac",
-    "tv_yaw_rate_target_radps", "tv_yaw_moment_Nm",
-    "rl_slip_ratio_nd", "rr_slip_ratio_nd",
-)
 # Time constant (s) of the longitudinal-acceleration estimate behind a
 # four-wheel-drive car's load split: long against the 2-5 ms wheel-slip
 # oscillations, short against the 0.2-0.5 s of a launch (engineering choice).

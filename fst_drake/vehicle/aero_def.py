@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from fst_drake.errors import InputError
+from fst_drake.vehicle.aero_map import map_coefficients
 from fst_drake.vehicle.yaml_io import number, optional, point, positive
 
 
@@ -109,8 +110,6 @@ def validate_map(d: AeroDef, file: str, front_axle_x_m: float, rear_axle_x_m: fl
     if not (m.front_ride_height_m[0] <= hf <= m.front_ride_height_m[-1]
             and m.rear_ride_height_m[0] <= hr <= m.rear_ride_height_m[-1]):
         raise InputError(file, "map.design_ride_height_m", f"expected inside the map's ride-height ranges, got {[hf, hr]}")
-    from fst_drake.vehicle.aero_map import map_coefficients
-
     cla, cda, share = map_coefficients(m, hf, hr)
     want = design_front_share(d, front_axle_x_m, rear_axle_x_m)
     for key, got, ref, tol in (("cla_m2", cla, d.cla_m2, 0.01 * abs(d.cla_m2) + 1e-6),
