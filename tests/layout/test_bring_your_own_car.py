@@ -101,6 +101,7 @@ def test_new_car_copies_every_comment_and_refuses_to_overwrite(tmp_path, capsys)
     assert "already exists" in capsys.readouterr().err
 
 
+@pytest.mark.slow  # the K&C rig's kinematic programme on a whole car
 def test_check_prints_the_first_figures_and_flags_a_bad_value(tmp_path, capsys):
     car = tmp_path / "car"
     shutil.copytree(CAR, car)

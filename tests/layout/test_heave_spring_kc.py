@@ -87,6 +87,7 @@ def test_the_heave_spring_leaves_the_roll_stiffness_alone(both):
     assert w["rear_roll_stiffness"] == pytest.approx(wo["rear_roll_stiffness"], rel=1e-9)
 
 
+@pytest.mark.slow  # the K&C rig's kinematic programme on a whole car
 def test_the_rig_summary_shows_the_hub_motors_and_the_heave_spring():
     from fst_drake.kc.check import CHECK_PROGRAMME
     from fst_drake.kc.kinematic_tests import run_kinematics
