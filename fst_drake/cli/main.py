@@ -10,7 +10,13 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+import time
+
+# The command's clock starts here, unless the process can say when it started
+# (process_started_at): the interpreter's start-up and the package import count too.
+_IMPORTED_AT = time.perf_counter()
 
 # Sub-command modules, in the order ``--help`` lists them (imported when the
 # parser is built; each imports Drake only when its command runs).
@@ -25,6 +31,22 @@ _COMMANDS = [
     "fst_drake.cli.new_car_cmd",
     "fst_drake.cli.import_hardpoints_cmd",
 ]
+
+
+def process_started_at() -> float:
+    """The ``time.perf_counter()`` reading at which this process started (Linux: from
+    /proc, to the clock tick), or at which this module was imported elsewhere."""
+    try:
+        with open("/proc/self/stat") as f:
+            ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22: start time since boot
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        age = uptime - ticks / os.sysconf("SC_CLK_TCK")
+        if 0.0 <= age < time.perf_counter() - _IMPORTED_AT + 60.0:  # a sane reading only
+            return time.perf_counter() - age
+    except (OSError, ValueError, IndexError):
+        pass
+    return _IMPORTED_AT
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -42,8 +64,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from fst_drake.errors import InputError
 
+    # The command's clock: from the process's start when this is the command
+    # line itself, from here when called from Python with arguments (tests).
+    started_at = process_started_at() if argv is None else time.perf_counter()
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.started_at = started_at
     try:
         status = args.func(args)
     except InputError as exc:

@@ -33,17 +33,20 @@ def _view(args) -> int:
     if not args.fps > 0:
         raise InputError("--fps", str(args.fps), "expected a positive number of frames per second")
     if args.html is not None:
+        from fst_drake.cli.outputs import check_writable
         from fst_drake.viewer.html_export import export_html
+
+        check_writable(args.html, "--html")
 
         size, replay = export_html(args.run_folder, args.html, fps=args.fps, follow=not args.fixed_camera)
         print(f"wrote {args.html} ({size / 1e6:.1f} MB, {replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps)")
         return 0
 
     from fst_drake.viewer.replay import record_replay
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
     from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, web_url
 
-    run = load_run_folder(args.run_folder)
+    run = RunFolder(args.run_folder)
     meshcat = start_meshcat(args.host, args.port, quiet=True)  # the URL is printed below
     replay = record_replay(meshcat, run, fps=args.fps, follow=not args.fixed_camera)
     print(f"replay of {args.run_folder} ({replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps): "

@@ -5,14 +5,16 @@ the upright, so on their own they push the reaction torque into the upright:
 right for a hub motor, which needs nothing more. Inboard motors (the FST
 05e's) sit in the chassis and drive the wheels through driveshafts, so the
 upright carries no drive torque: this system adds the torque about the spin
-axis back onto the upright and takes it off the chassis. Net: wheel +T, upright 0, chassis -T about the wheel's spin axis
-(the driveshaft's angle to the spin axis is neglected).
+axis back onto the upright and takes it off the chassis. Net: wheel +T,
+upright 0, chassis -T about the wheel's spin axis (the driveshaft's angle to
+the spin axis is neglected).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
+
 
 def _rotate(q: np.ndarray, v: np.ndarray) -> tuple[float, float, float]:
     """v rotated by the unit quaternion q = [w, x, y, z] (plain floats: this runs every step)."""
@@ -33,6 +35,21 @@ def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
         q0 = lay.upright_q[c]
         axis_U = car.corners[c].geometry.R_wheel[:, 1]
         out[c] = float(T) * np.array(_rotate(x[q0:q0 + 4], axis_U))
+    return out
+
+
+def reaction_moments_many(car, states: np.ndarray, wheel_torques: np.ndarray) -> dict:
+    """:func:`reaction_moments` at every row of ``states`` (n, nx) with ``wheel_torques``
+    (n, driven wheels, ``car.driven_corners`` order): ``{corner: (n, 3)}``."""
+    lay = car.layout
+    out = {}
+    for j, c in enumerate(car.driven_corners):
+        q0 = lay.upright_q[c]
+        q = states[:, q0:q0 + 4]
+        w, u = q[:, :1], q[:, 1:]
+        v = np.broadcast_to(car.corners[c].geometry.R_wheel[:, 1], u.shape)
+        t = 2.0 * np.cross(u, v)  # v rotated by q: v + w t + u x t (as _rotate)
+        out[c] = np.asarray(wheel_torques[:, j], float)[:, None] * (v + w * t + np.cross(u, t))
     return out
 
 

@@ -33,7 +33,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
+from fst_drake.constants import G
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.plant.layout import CarLayout
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS, MotorDef, PowertrainDef
 
@@ -359,7 +360,7 @@ class PowertrainSystem(LeafSystem):
             ax = 0.0
         self._ax_new = (v, ax)
         geo = self._geo
-        share = geo.static_front_share - ax * geo.cg_height_m / (9.80665 * geo.wheelbase_m)
+        share = geo.static_front_share - ax * geo.cg_height_m / (G * geo.wheelbase_m)
         return min(1.0, max(0.0, share))
 
     def compute(self, x: np.ndarray, throttle: float, brake_N: float, steering_wheel_rad: float,

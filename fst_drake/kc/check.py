@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses as dc
 import math
 
+from fst_drake.constants import G
 from fst_drake.kc.kinematic_tests import KinematicProgramme, run_kinematics
 from fst_drake.kc.run import rigid_car
 from fst_drake.kc.summary import kinematic_summary
@@ -24,7 +25,6 @@ from fst_drake.tires.tir_file import read_tir
 from fst_drake.vehicle.suspension_def import LINK_NAMES
 from fst_drake.vehicle.vehicle import Vehicle
 
-G = 9.80665
 
 # A short programme: the figures need only the slopes at design.
 CHECK_PROGRAMME = KinematicProgramme(bump_m=(-0.005, -0.0025, 0.0, 0.0025, 0.005),

@@ -1,7 +1,7 @@
 """The K&C summary figures, computed from the rig's rows (the numbers in ``kc.csv``).
 
 Every figure is an axle value: the mean of the left and right wheels, each in
-its own mirror-symmetric sign convention (see :mod:`fst_drake.kc.measures`),
+its own mirror-symmetric sign convention (see :mod:`fst_drake.plant.wheel_measures`),
 so a symmetric car gives the same number on both sides. Gradients at design
 are either the exact instantaneous rates the kinematic solve gives (camber
 gain, bump steer, motion ratio, roll centre, anti-geometry) or least-squares

@@ -36,6 +36,7 @@ import math
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
+from fst_drake.constants import G
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
@@ -53,6 +54,7 @@ from fst_drake.plant.geometry import (
     CornerGeometry,
     RockerKinematics,
     all_corners,
+    check_ball_joints_in_wheel,
     link_label,
     rocker_kinematics,
 )
@@ -146,12 +148,16 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     ``fixed_chassis`` welds the chassis to the world at its design pose (the
     K&C rig and the suspension tests hold it there).
     """
+    check_ball_joints_in_wheel(vehicle)
     # Unsampled output ports: the plant's outputs are computed from its state
     # on demand rather than stored after each step, which saves a copy per step
     # (about 10 % of a step here); the force systems work in either mode.
     plant, scene_graph = AddMultibodyPlant(
         MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
                              use_sampled_output_ports=False), builder)
+    # Standard gravity, the number every hand model and every result in g uses
+    # (Drake's default is 9.81).
+    plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -G])
     car = plant.AddModelInstance("car")
     steering_inst = plant.AddModelInstance("steering")
     geo = all_corners(vehicle)

@@ -8,31 +8,18 @@ halved.
 from __future__ import annotations
 
 import json
+import math
 
+import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.events.runner import event_module, simulate
-from fst_drake.events.scenario import load_scenario
-from fst_drake.vehicle.vehicle import load_vehicle
+from fst_drake.constants import G
 from tests.conftest import SCENARIOS
+from tests.events.conftest import event_run
 
 
-def _run(event: str, *overrides: str):
-    sc = load_scenario(SCENARIOS / f"{event}.yaml", list(overrides))
-    run = simulate(sc, load_vehicle())
-    run.results = event_module(event).results(run)
-    return run
-
-
-@pytest.fixture(scope="module")
-def acceleration():
-    return _run("acceleration")
-
-
-@pytest.fixture(scope="module")
-def skidpad():
-    return _run("skidpad")
+_run = event_run
 
 
 def test_acceleration_is_plausible(acceleration):
@@ -40,26 +27,33 @@ def test_acceleration_is_plausible(acceleration):
     assert acceleration.status == "ok"
     assert 3.6 <= r["time_s"] <= 4.6
     # The peak acceleration is above the mean between the lines, (v_finish - v_start) / t.
-    import numpy as np
-
     ch = acceleration.channels
     v_start = float(np.interp(r["start_line_time_s"], ch["time_s"], ch["speed_mps"]))
-    mean_ax = (r["speed_at_finish_kmh"] / 3.6 - v_start) / r["time_s"] / 9.81
+    mean_ax = (r["speed_at_finish_kmh"] / 3.6 - v_start) / r["time_s"] / G
     assert r["peak_ax_g"] > mean_ax > 0.5
     assert r["time_0_100_kmh_s"] < r["time_s"]
     assert r["speed_at_finish_kmh"] > 100.0
     assert r["max_lateral_offset_m"] < 0.5
 
 
-def test_skidpad_is_plausible_and_in_the_lane(skidpad):
+def test_skidpad_is_plausible_and_judged_by_its_tires(skidpad):
     r = skidpad.results
     assert skidpad.status == "ok", skidpad.reason
     assert 4.6 <= r["mean_lap_s"] <= 5.8
-    assert r["in_lane"] and r["max_offset_m"] <= 1.5
-    # The rule-book lateral acceleration from the lap time, and the speed it implies.
-    assert r["lateral_g"] == pytest.approx(2.012 * 17.10 / r["mean_lap_s"] ** 2, rel=1e-9)
+    assert r["max_offset_m"] <= 1.5
+    # The lane is judged from the contact patches, which run wider than the vehicle origin;
+    # each cone the outline touches costs 0.125 s.
+    assert r["max_patch_offset_m"] > r["max_offset_m"]
+    assert r["in_lane"] == (r["max_patch_offset_m"] <= 1.5)
+    assert r["penalised_mean_lap_s"] == pytest.approx(r["mean_lap_s"] + 0.125 * r["cones_hit"], abs=1e-12)
+    # The rule book's lateral acceleration is the centripetal acceleration of a circle of
+    # diameter D = 17.10 m lapped in the mean time: (2 pi / t)^2 (D / 2) / g (its 2.012 is 2 pi^2 / g).
+    t = r["mean_lap_s"]
+    assert r["rule_book_lateral_g"] == pytest.approx((2 * math.pi / t) ** 2 * (17.10 / 2) / G, rel=2e-3)
+    # The measured one near v^2 / R of the timed speed on the lane's centre line.
+    assert r["measured_lateral_g"] == pytest.approx(r["timed_speed_mps"] ** 2 / 9.125 / G, rel=0.1)
     # The lap is a circle of 9.125 m: the mean speed over the timed laps gives the lap time.
-    assert r["mean_lap_s"] == pytest.approx(2 * 3.14159265 * 9.125 / r["timed_speed_mps"], rel=0.05)
+    assert t == pytest.approx(2 * math.pi * 9.125 / r["timed_speed_mps"], rel=0.05)
 
 
 def test_braking_from_100_without_a_locked_wheel():
@@ -69,7 +63,7 @@ def test_braking_from_100_without_a_locked_wheel():
     assert r["wheel_lock"] is None
     v0 = r["speed_at_brake_on_kmh"] / 3.6
     # Stopping distance and time agree with the mean deceleration: s = v0^2 / (2 a), t = v0 / a.
-    a = r["mean_decel_g"] * 9.81
+    a = r["mean_decel_g"] * G
     assert r["stopping_distance_m"] == pytest.approx(v0**2 / (2 * a), rel=0.08)
     assert 1.0 < r["mean_decel_g"] < 1.8
 

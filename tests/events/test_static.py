@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
-from fst_drake.loads.link_forces import LinkForces
-from fst_drake.loads.tire_wrench import tire_wrenches
+from fst_drake.plant.link_forces import LinkForces
+from fst_drake.plant.tire_wrench import tire_wrenches
 from fst_drake.plant.geometry import LINK_NAMES
 from tests.conftest import SCENARIOS
 
@@ -100,14 +100,15 @@ def test_rigid_car_static_link_forces_match_the_compliant_car(static_run):
     vertical load path (pushrod) must agree closely; the wishbone legs also carry
     the lateral force each tire holds from the settle (the two cars' track
     changes differ by the links' stretch), which differs by some newtons."""
-    from fst_drake.events.runner import event_module, simulate
+    from fst_drake.events.registry import get_event
+    from fst_drake.events.runner import simulate
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
 
     _, compliant = static_run
     sc = load_scenario(SCENARIOS / "static.yaml", ["compliant_links=false"])
     rigid = simulate(sc, load_vehicle())
-    rigid.results = event_module("static").results(rigid)
+    rigid.results = get_event("static").results(rigid)
     a = compliant.results["link_forces_N"]
     b = rigid.results["link_forces_N"]
     for name, fa in a.items():
@@ -115,3 +116,23 @@ def test_rigid_car_static_link_forces_match_the_compliant_car(static_run):
             assert b[name] == pytest.approx(fa, rel=0.01, abs=3.0), name
         else:
             assert b[name] == pytest.approx(fa, abs=25.0), name
+
+
+def test_a_settle_still_moving_at_the_end_is_diverged_not_ok():
+    """Issue 13 item 8: status ``ok`` with ``settled: false`` was a settle that did not settle."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from fst_drake.events import static
+    from fst_drake.events.static import StaticDef
+
+    sc = SimpleNamespace(static=StaticDef(settle_speed_tol=1e-3, min_time=1.5), duration=4.0)
+    layout = SimpleNamespace(nq=3, nv=3, wheel_spin_v={"fl": 5})
+    stop = static.make_stop_condition(sc, SimpleNamespace(car=SimpleNamespace(layout=layout)))
+    moving = np.array([0, 0, 0, 0.02, 0.0, 50.0])  # a body still at 0.02 m/s; the wheel's spin is ignored
+    rest = np.array([0, 0, 0, 1e-4, 0.0, 50.0])
+    assert stop(2.0, moving, None) is None
+    status, reason = stop(4.0, moving, None)
+    assert status == "diverged" and "did not settle within 4 s" in reason and "0.02" in reason
+    assert stop(2.0, rest, None)[0] == "ok"

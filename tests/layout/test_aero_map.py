@@ -48,7 +48,7 @@ def test_the_map_at_design_ride_height_gives_the_constant_coefficients(car):
 
 
 def _chassis(x):
-    from fst_drake.driver.chassis_state import ChassisIndex, read_chassis
+    from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 
     return read_chassis(x, ChassisIndex.from_layout(car_layout()))
 

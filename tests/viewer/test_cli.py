@@ -80,7 +80,8 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     monkeypatch.setattr(live, "serve_until_interrupted", lambda meshcat: served.append(meshcat.web_url()))
     out = tmp_path / "static"
     status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(out), "--quiet", "--view",
-                   "--set", "duration=0.3", "--set", "static.min_time=0.2"])
+                   "--set", "duration=0.3", "--set", "static.min_time=0.2",
+                   "--set", "static.settle_speed_tol=1000"])  # a short run, not a settle (issue 13 item 8)
     said = capsys.readouterr().out
     assert status == 0, said
     assert said.startswith("meshcat: http://localhost:")
@@ -91,13 +92,13 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     assert main(["view", str(out), "--html", str(html)]) == 0
     anim = animation(meshcat_commands(html.read_text(encoding="utf-8")))
     from fst_drake.viewer.replay import CHASSIS_PATH
-    from fst_drake.viewer.run_folder import load_run_folder
+    from fst_drake.events.run_folder import RunFolder
 
-    run = load_run_folder(out)
+    run = RunFolder(out)
     last = max(anim.tracks[CHASSIS_PATH][".position"])
     from fst_drake.viewer.replay import plan_frames
 
-    i = plan_frames(run.times).sample_index[last]
+    i = plan_frames(run.time).sample_index[last]
     np.testing.assert_allclose(anim.value(CHASSIS_PATH, ".position", last),
                                [run.channels[k][i] for k in ("x_m", "y_m", "z_m")], atol=1e-6)
 
