@@ -13,9 +13,11 @@ def register(sub) -> None:
                     "docs/your-car.md lists) and write its points into the axle's suspension file of the vehicle "
                     "folder, keeping every comment. The car must still load with the new points, or nothing is "
                     "written. A right-corner table (every y <= 0) is mirrored to the left.")
-    p.add_argument("table", type=Path, metavar="TABLE.csv")
+    p.add_argument("table", type=Path, metavar="TABLE.csv",
+                   help="hardpoint table: name, x, y, z per row, the unit in the header (x_mm or x [m])")
     p.add_argument("--vehicle", type=Path, required=True, help="vehicle folder to write into")
-    p.add_argument("--axle", choices=("front", "rear"), required=True)
+    p.add_argument("--axle", choices=("front", "rear"), required=True,
+                   help="which axle's suspension file the table's points go into")
     p.set_defaults(func=_run)
 
 
