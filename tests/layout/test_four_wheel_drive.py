@@ -95,6 +95,6 @@ def test_a_4wd_launch_puts_the_torque_split_where_the_axle_loads_are(part_thrott
     assert np.mean(load_share) < 0.42
     assert np.max(np.abs(torque_share - load_share)) < 0.02
     # Neither axle's motors at their limit, no wheel held back by traction control.
-    assert np.max(ch["power_limit_factor_frac"][window]) == pytest.approx(1.0)
+    assert np.min(ch["power_limit_factor_frac"][window]) == pytest.approx(1.0)
     for c in CORNERS:
         assert np.max(ch[f"{c}_slip_ratio_nd"][window]) < 0.10
