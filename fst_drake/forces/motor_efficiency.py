@@ -89,14 +89,26 @@ def _scale_for(power_of_scale: Callable[[float], float], target: float) -> float
 def apply_power_cap_mapped(t_left: float, t_right: float, w_left: float, w_right: float,
                            eta: Callable[[float, float], float], limit_W: float,
                            regen_limit_W: float) -> tuple[float, float, float, float]:
-    """:func:`~fst_drake.forces.powertrain.apply_power_cap` for an efficiency map.
+    """:func:`~fst_drake.forces.powertrain.apply_power_cap` for an efficiency map (two motors).
+
+    Returns ``(t_left, t_right, battery_power_W, scale)``; see :func:`apply_power_cap_mapped_n`.
+    """
+    (t_l, t_r), p, scale = apply_power_cap_mapped_n([t_left, t_right], [w_left, w_right], eta, limit_W,
+                                                    regen_limit_W)
+    return t_l, t_r, p, scale
+
+
+def apply_power_cap_mapped_n(torques: list[float], speeds: list[float], eta: Callable[[float, float], float],
+                             limit_W: float, regen_limit_W: float) -> tuple[list[float], float, float]:
+    """:func:`~fst_drake.forces.powertrain.apply_power_cap_n` for an efficiency map, any number of motors.
 
     The same rule: motoring torques share one scale so the net draw meets
     ``limit_W``; generating torques share one scale so the net feed meets
-    ``regen_limit_W``. Returns ``(t_left, t_right, battery_power_W, scale)``.
+    ``regen_limit_W``. Returns ``(torques, battery_power_W, scale)``.
     """
-    torques = [t_left, t_right]
-    speeds = (w_left, w_right)
+    torques = list(torques)
+    speeds = list(speeds)
+    n = len(torques)
     powers = [electrical_power_mapped(t, w, eta) for t, w in zip(torques, speeds)]
     motoring = [p > 0.0 for p in powers]
     generating = [p < 0.0 for p in powers]
@@ -109,15 +121,15 @@ def apply_power_cap_mapped(t_left: float, t_right: float, w_left: float, w_right
     scale = 1.0
     if p_draw + p_feed > limit_W and p_draw > 0.0:
         scale = _scale_for(lambda s: scaled(motoring, s), limit_W - p_feed)
-        for i in range(2):
+        for i in range(n):
             if motoring[i]:
                 torques[i] *= scale
                 powers[i] = electrical_power_mapped(torques[i], speeds[i], eta)
         p_draw = scaled(motoring, 1.0)
     if p_draw + p_feed < -regen_limit_W and p_feed < 0.0:
         s_regen = _scale_for(lambda s: -scaled(generating, s), regen_limit_W + p_draw)
-        for i in range(2):
+        for i in range(n):
             if generating[i]:
                 torques[i] *= s_regen
                 powers[i] = electrical_power_mapped(torques[i], speeds[i], eta)
-    return torques[0], torques[1], powers[0] + powers[1], scale
+    return torques, sum(powers), scale

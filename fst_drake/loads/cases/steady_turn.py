@@ -104,7 +104,7 @@ class SteadyTurnModel:
             self.tires[c] = t.variant(mount_side=corner_side(c, t.mount_side))
         self.mass = transfer.mass
         u = {c: vehicle.axle(c).unsprung for c in CORNERS}
-        self.m_u = {c: u[c].mass for c in CORNERS}
+        self.m_u = {c: vehicle.unsprung_mass(c) for c in CORNERS}
         self.i_spin = {c: u[c].wheel_inertia[1] for c in CORNERS}
         self._pose_key = None
         self._at_pose = {}
