@@ -174,7 +174,7 @@ def test_the_uprights_balance_on_whole_arrays_closes_on_the_constraint_law(drop_
                            res.steps, res.from_constraints)
     assert np.abs(hand).max() < 2.0
     # One row at a time (the single-sample method) gives the same numbers as the batch.
-    from fst_drake.loads.tire_wrench import tire_wrenches
+    from fst_drake.plant.tire_wrench import tire_wrenches
 
     lf = LinkForces(car)
     for i, k in enumerate(res.steps[::10]):
