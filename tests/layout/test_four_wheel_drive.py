@@ -18,7 +18,7 @@ import pytest
 from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
 from fst_drake.forces.drive_reaction import reaction_moments
-from fst_drake.loads.mechanics.free_body import upright_closure
+from fst_drake.mechanics.free_body import upright_closure
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import REPO, SCENARIOS
 
