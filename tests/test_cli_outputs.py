@@ -55,9 +55,11 @@ COMMANDS = {
 @pytest.mark.parametrize("command", list(COMMANDS))
 def test_an_unwritable_out_is_one_line_and_exit_2_before_the_work(command, read_only, capsys):
     out = read_only / "result"
-    t0 = time.perf_counter()
+    # Refused before any simulation, rig or solve: the command's own CPU time (not wall time, which
+    # the machine's load stretches) stays at what reading its inputs costs, far under the work's.
+    cpu0 = time.process_time()
     assert main(COMMANDS[command](out)) == 2
-    assert time.perf_counter() - t0 < 5.0  # refused before any simulation, rig or solve
+    assert time.process_time() - cpu0 < 5.0
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and err.startswith("fst-drake: ")
     assert str(out) in err and "expected a location that can be written" in err

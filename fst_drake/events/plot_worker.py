@@ -56,7 +56,8 @@ class PlotWorker:
         return worker
 
     def submit(self, event: str, run, folder: Path) -> None:
-        """Hand the helper the event's plots of ``run`` (its channels, scenario and vehicle).
+        """Hand the helper the event's plots of ``run`` (what the plots read of it: its channels,
+        results, status, scenario and vehicle).
 
         The job goes through a temporary file and only its name through the pipe,
         so the command never waits here for a helper still importing matplotlib.
@@ -64,8 +65,10 @@ class PlotWorker:
         fd, path = tempfile.mkstemp(prefix="fst-drake-plots-", suffix=".pickle")
         self._job_file = Path(path)
         with os.fdopen(fd, "wb") as f:
-            pickle.dump((event, SimpleNamespace(channels=run.channels, scenario=run.scenario, vehicle=run.vehicle),
-                         Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
+            seen = SimpleNamespace(channels=run.channels, results=run.results, status=run.status, reason=run.reason,
+                                   times=run.times, end_time=run.end_time, scenario=run.scenario,
+                                   vehicle=run.vehicle)
+            pickle.dump((event, seen, Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
         fd, self._job_w = self._job_w, None  # the file object owns the descriptor from here
         with os.fdopen(fd, "wb") as f:
             f.write(path.encode())
