@@ -1,14 +1,20 @@
-"""Sweep throughput: points per minute on a local Dask cluster against the same points run one after another.
+"""Sweep throughput: the same points on N workers against 1 worker, for any scenario.
 
     python benchmarks/bench_sweep.py [--scenario scenarios/skidpad.yaml] [--points 4] [--workers 2]
-                                     [--vary KEY=START:STOP] [--set KEY=VALUE ...]
+                                     [--vary KEY=START:STOP] [--set KEY=VALUE ...] [--serial]
 
 The points are a grid of ``--points`` values over one key (default
-``road.friction_scale=0.9:1.0``). The one-after-another baseline runs them in
-this process with everything already imported (the best a serial loop can do);
-the sweep's time includes starting the cluster and the workers' imports (what
-a user waits for). ``--set duration=2`` makes a quick run while the skid pad is
-slow; the figures that matter are the skid pad's full runs.
+``road.friction_scale=0.9:1.0``, which every event reads). Both runs go through
+the same sweep machinery (``fst_drake.sweep.run.run_sweep`` on a local Dask
+cluster), so both walls include starting the cluster and the workers' imports:
+the throughput ratio (1-worker wall / N-worker wall) is what N workers buy. Each
+worker process is held to one thread (``fst_drake.sweep.cluster.THREAD_LIMITS``).
+``--serial`` adds the points run one after another in this process, imports
+done (the best a plain loop can do). The results of both sweeps must be
+identical (same code, same inputs, one thread each). ``--set duration=2`` makes
+a quick run; the figures that matter are full runs. On a machine shared with
+other work the ratio is bounded by the cores actually free: the load average
+before and after is printed.
 """
 
 from __future__ import annotations
@@ -48,6 +54,7 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--vary", default="road.friction_scale=0.9:1.0", metavar="KEY=START:STOP")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--serial", action="store_true", help="also run the points one after another in this process")
     args = ap.parse_args()
 
     definition = SweepDefinition.build(args.scenario, None, [f"{args.vary}:{args.points}"], None, 0,
@@ -59,49 +66,53 @@ def main() -> int:
     print(f"cores available: {len(os.sched_getaffinity(0))}, load average before: "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     code_before = tree_hash()
+    walls: dict[str, float] = {}
+    tables: dict[str, dict] = {}
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
-        # One after another, in this process, imports done.
-        import fst_drake.events.runner  # noqa: F401
+        if args.serial:
+            import fst_drake.events.runner  # noqa: F401  imports done before the clock starts
 
-        serial_rows = {}
-        t0 = time.perf_counter()
-        for i, params in enumerate(pts):
-            name = point_name(i, len(pts))
-            row = run_point(definition.scenario, definition.vehicle, str(Path(tmp) / "serial" / name),
-                            definition.overrides + point_overrides(params), name, params)
-            serial_rows[name] = row
-        serial = time.perf_counter() - t0
-        bad = [r for r in serial_rows.values() if r["status"] == "failed"]
-        if bad:  # bad input: no point timing a sweep of it
-            print(f"bench_sweep: {bad[0]['point']} failed: {bad[0]['reason']}", file=sys.stderr)
-            return 2
-
-        t0 = time.perf_counter()
-        outcome = run_sweep(definition, Path(tmp) / "sweep", workers=args.workers, plots=False, progress=False)
-        swept = time.perf_counter() - t0
-        sweep_rows = SweepTable(Path(tmp) / "sweep" / "sweep.csv", definition.keys).read()
+            t0 = time.perf_counter()
+            rows = {}
+            for i, params in enumerate(pts):
+                name = point_name(i, len(pts))
+                rows[name] = run_point(definition.scenario, definition.vehicle, str(Path(tmp) / "serial" / name),
+                                       definition.overrides + point_overrides(params), name, params)
+            walls["one after another, this process"] = time.perf_counter() - t0
+            bad = [r for r in rows.values() if r["status"] == "failed"]
+            if bad:  # bad input: no point timing a sweep of it
+                print(f"bench_sweep: {bad[0]['point']} failed: {bad[0]['reason']}", file=sys.stderr)
+                return 2
+        for n in (1, args.workers):
+            label = f"sweep, {n} worker{'s' if n > 1 else ''}"
+            t0 = time.perf_counter()
+            outcome = run_sweep(definition, Path(tmp) / f"sweep{n}", workers=n, plots=False, progress=False)
+            walls[label] = time.perf_counter() - t0
+            tables[label] = SweepTable(Path(tmp) / f"sweep{n}" / "sweep.csv", definition.keys).read()
+            if outcome.total != len(pts):
+                print(f"bench_sweep: {label}: {outcome.total} of {len(pts)} points finished", file=sys.stderr)
+                return 1
 
     if tree_hash() != code_before:
-        print("WARNING: fst_drake/, models/ or scenarios/ changed during the benchmark: the serial and the "
-              "swept points ran different code; run it again")
-    statuses = sorted({r["status"] for r in serial_rows.values()})
-    differ = [(p, k, serial_rows[p].get(k), v) for p, row in sweep_rows.items() for k, v in row.items()
-              if k not in ("point", "wall_time_s", "worker")
-              and not (str(serial_rows[p].get(k)) == v or (serial_rows[p].get(k) is None and v == ""))]
-    same = not differ
+        print("WARNING: fst_drake/, models/ or scenarios/ changed during the benchmark: the runs used "
+              "different code; run it again")
+    (one, one_rows), (many, many_rows) = list(tables.items())
+    differ = [(p, k, one_rows[p].get(k), v) for p, row in many_rows.items() for k, v in row.items()
+              if k not in ("point", "wall_time_s", "worker") and one_rows[p].get(k) != v]
     for p, k, a, b in differ[:5]:
-        print(f"  differs: {p} {k}: serial {a!r}, sweep {b!r}")
-    mean_serial = sum(r["wall_time_s"] for r in serial_rows.values()) / len(pts)
-    mean_sweep = sum(float(r["wall_time_s"]) for r in sweep_rows.values()) / len(pts)
-    print(f"statuses: {', '.join(statuses)}; sweep results identical to serial: {'yes' if same else 'NO'}")
-    print(f"{'':<28} {'wall [s]':>9} {'points/min':>11} {'per point [s]':>14}")
-    print(f"{'one after another':<28} {serial:9.1f} {60 * len(pts) / serial:11.2f} {mean_serial:14.2f}")
-    print(f"{f'sweep, {args.workers} workers':<28} {swept:9.1f} {60 * len(pts) / swept:11.2f} {mean_sweep:14.2f}")
-    print(f"speed-up (serial wall / sweep wall): {serial / swept:.2f}x  "
-          f"(ideal {min(args.workers, len(pts))}x; a point takes {mean_sweep / mean_serial:.2f}x as long "
-          f"in a worker, both cores busy)")
+        print(f"  differs: {p} {k}: 1 worker {a!r}, {args.workers} workers {b!r}")
+    statuses = sorted({r["status"] for r in one_rows.values()})
+    print(f"statuses: {', '.join(statuses)}; results on {args.workers} workers identical to 1 worker: "
+          f"{'yes' if not differ else 'NO'}")
+    print(f"{'':<34} {'wall [s]':>9} {'points/min':>11} {'per point [s]':>14}")
+    for label, wall in walls.items():
+        rows = tables.get(label)
+        per_point = (sum(float(r["wall_time_s"]) for r in rows.values()) / len(pts)) if rows else wall / len(pts)
+        print(f"{label:<34} {wall:9.1f} {60 * len(pts) / wall:11.2f} {per_point:14.2f}")
+    print(f"throughput, {args.workers} workers / 1 worker: {walls[one] / walls[many]:.2f}x "
+          f"(ideal {min(args.workers, len(pts))}x)")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    return 0 if outcome.total == len(pts) else 1
+    return 0
 
 
 if __name__ == "__main__":  # the local cluster's worker processes import this file: keep main guarded

@@ -6,6 +6,12 @@ processes, not threads, are what run points side by side. Everything it opens
 listens on 127.0.0.1 only; the scheduler's HTTP endpoint (and the dashboard,
 when asked for and bokeh is installed) takes a free port on 127.0.0.1 rather
 than all interfaces' 8787.
+
+Threads: each worker is one process on one core, so every library that would
+start a thread pool of its own (OpenMP, OpenBLAS, MKL, Drake's parallel
+algorithms, numba) is held to one thread in the workers, set in their
+environment before they import anything (``THREAD_LIMITS``); two workers on two
+cores then do not fight over them.
 """
 
 from __future__ import annotations
@@ -20,6 +26,10 @@ from fst_drake.errors import InputError
 LOCALHOST = "127.0.0.1"
 # How long to wait for an existing cluster to have a worker before giving up.
 WORKER_WAIT_S = 60.0
+# Set in each local worker's environment before it starts (Dask's nanny sets the
+# first three by default too; the rest it does not know about).
+THREAD_LIMITS = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+                 "DRAKE_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
 
 
 def default_workers() -> int:
@@ -72,6 +82,7 @@ def dask_client(workers: int | None = None, scheduler: str | None = None, dashbo
         # Worker restarts after a crash are expected in a sweep; the table
         # records what happened to each point, so keep the log quiet.
         silence_logs=logging.ERROR,
+        env=dict(THREAD_LIMITS),  # the nanny's environment for the worker process it spawns
     )
     with cluster, Client(cluster) as client:
         if dashboard and log:
