@@ -70,26 +70,28 @@ def load_tire_models(vehicle, friction_scale: float = 1.0) -> dict:
     return tires
 
 
-def _tire_system(car: CarModel, friction_scale: float):
-    """The Magic Formula tire system for the four wheels (fst_drake.tires)."""
+def _tire_system(car: CarModel, friction_scale: float, road=None):
+    """The Magic Formula tire system for the four wheels (fst_drake.tires), on ``road`` (default flat)."""
     from fst_drake.tires.road import FlatRoad
     from fst_drake.tires.tire_system import TireSystem
 
     tires = load_tire_models(car.vehicle, friction_scale)
     wheels = {c: car.corners[c].wheel for c in CORNERS}
-    return TireSystem(car.plant, wheels, tires, FlatRoad(), time_step=car.time_step)
+    return TireSystem(car.plant, wheels, tires, road if road is not None else FlatRoad(), time_step=car.time_step)
 
 
 def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, friction_scale: float = 1.0,
                       driver=None, sample_period: float = 0.01, meshcat=None,
-                      extra: Any = None, full_rate_loads: bool = False) -> CarDiagram:
+                      extra: Any = None, full_rate_loads: bool = False, road: Any = None) -> CarDiagram:
     """Build the car's diagram.
 
     ``driver`` is a system with output ports ``steering_wheel_rad``, ``throttle``
     and ``brake_pedal_N`` (and optionally an input ``plant_state``), or a
     function of the built car returning one; None holds the wheel straight with
     no pedals. ``extra(builder, car)`` may add systems
-    (e.g. a test rig's forces) and return a list of ChannelSource.
+    (e.g. a test rig's forces) and return a list of ChannelSource. ``road`` is
+    the :class:`~fst_drake.tires.road.Road` under the tires (default flat);
+    it is kept as ``systems["road"]``.
     """
     builder = DiagramBuilder()
     car = build_car(builder, vehicle, time_step=time_step, compliant=compliant, visuals=meshcat is not None)
@@ -167,7 +169,8 @@ def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, 
 
     # --- spatial forces: tires + aero ---------------------------------------------
     spatial = []
-    tires = _tire_system(car, friction_scale)
+    tires = _tire_system(car, friction_scale, road)
+    systems["road"] = road
     builder.AddSystem(tires)
     tires.set_name("tires")
     builder.Connect(plant.get_body_poses_output_port(), tires.GetInputPort("body_poses"))

@@ -24,7 +24,7 @@ from pydrake.systems.analysis import Simulator
 
 from fst_drake.assembly.car_diagram import CarDiagram, build_car_diagram
 from fst_drake.errors import InputError, SimulationDiverged
-from fst_drake.events import run_folder
+from fst_drake.events import road_setup, run_folder
 from fst_drake.events.channels import chassis_channels, chassis_rotation, link_channels, wheel_channels
 from fst_drake.events.registry import get_event
 from fst_drake.events.scenario import Scenario, load_scenario, time_step_warnings
@@ -106,7 +106,8 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
                            friction_scale=scenario.road.friction_scale,
                            driver=lambda car: ev.make_driver(scenario, vehicle, car),
                            sample_period=sample_period, meshcat=meshcat, extra=extra,
-                           full_rate_loads=scenario.output.full_rate_loads)
+                           full_rate_loads=scenario.output.full_rate_loads,
+                           road=road_setup.scenario_road(ev, scenario, vehicle))  # issue 15: the road
     run = RunData(scenario=scenario, vehicle=vehicle, cd=cd, warnings=time_step_warnings(scenario))
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
@@ -260,6 +261,7 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
     run.timings["plots"] = t_write - t_plots
     run_folder.write_data(partial, run.scenario, run.vehicle, run.times, run.channels, run.sample_states(),
                           run.cd.car.layout.nq, run.cd.car.layout.nv)
+    road_setup.write_profile(partial, run)  # issue 15: road_profile.csv for a non-flat road
     run.timings["writing"] = time.perf_counter() - t_write
     run_folder.write_summary(partial, _summary(run, scenario_path, overrides, time.perf_counter() - t0))
     return run_folder.finish(partial, out, run.status), run

@@ -20,7 +20,7 @@ from fst_drake.driver.config import validate as validate_driver
 from fst_drake.errors import InputError
 from fst_drake.events.base import Event
 from fst_drake.events.registry import UnknownEvent, get_event
-from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, optional, positive, read_yaml
+from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, number, optional, positive, read_yaml
 
 # The plant step each event's results were shown converged at (README); a run
 # with a coarser step is flagged (summary.json "warnings").
@@ -28,9 +28,47 @@ CONVERGED_TIME_STEP_S = 0.002
 
 
 @dc.dataclass
+class SurfaceDef:
+    # flat | iso8608 (a generated ISO 8608 profile) | crg (an OpenCRG file).
+    type: str = optional("flat")
+    # ISO 8608 roughness class A-H (the file's key is `class`; `road_class` is read too).
+    road_class: str = optional("C")
+    # Random seed of the generated profile (the same seed gives the same road).
+    seed: int = optional(1)
+    # Length of the generated profile from x = 0, m (the car starts at x = 0).
+    length_m: float = positive(500.0, unit="m", optional=True)
+    # How the left and right tracks relate: correlated (isotropic road), independent, identical.
+    left_right: str = optional("correlated")
+    # The .crg file (relative to the scenario file); its reference line is laid along +x from x = 0.
+    file: str = optional("")
+
+
+@dc.dataclass
+class ObstacleDef:
+    # bump | kerb | pothole | step (fst_drake.tires.obstacles).
+    type: str = "bump"
+    x_m: float = number(0.0, unit="m")
+    height_m: float = positive(0.03, unit="m")
+    length_m: float = positive(0.5, unit="m", optional=True)
+    side: str = optional("both")  # both | left (y > 0) | right (y < 0)
+
+
+@dc.dataclass
+class FrictionZoneDef:
+    x_m: list[float] = dc.field(default_factory=lambda: [0.0, 0.0],
+                                metadata={"length": 2, "unit": "m", "what": "[x_start, x_end]"})
+    side: str = optional("both")
+    scale: float = positive(1.0)
+
+
+@dc.dataclass
 class RoadDef:
     # Scale on the tires' friction (LMUX, LMUY): 1 dry, about 0.6-0.7 on a wet pad.
     friction_scale: float = positive(1.0, optional=True)
+    surface: SurfaceDef = optional(SurfaceDef)
+    obstacles: list[ObstacleDef] = optional(list)
+    # Patches of other friction (split mu), on top of friction_scale.
+    friction_zones: list[FrictionZoneDef] = optional(list)
 
 
 @dc.dataclass
@@ -97,13 +135,76 @@ def parse_scenario(data: Any, file: str) -> Scenario:
         event = get_event(data["event"])
     except UnknownEvent as exc:
         raise InputError(file, "event", str(exc)) from None
+    _road_class_key(data, file)
     scenario = load_typed(Path(file), scenario_class(event), data=data, display=file)
+    check_road(scenario.road, file)
     if scenario.output.sample_rate_hz * scenario.time_step > 1.0 + 1e-9:
         raise InputError(file, "output.sample_rate_hz", "expected no more than one row per plant step")
     event.check_settings(scenario.settings, file)
     if scenario.driver is not None:
         validate_driver(scenario.driver, file)
     return scenario
+
+
+def _road_class_key(data: dict, file: str) -> None:
+    """Read the surface's ``class`` key (a Python keyword, so the field is ``road_class``)."""
+    surface = (data.get("road") or {}).get("surface") if isinstance(data.get("road"), dict) else None
+    if isinstance(surface, dict) and "class" in surface:
+        if "road_class" in surface:
+            raise InputError(file, "road.surface.class", "expected class or road_class, not both")
+        surface["road_class"] = surface.pop("class")
+
+
+def check_road(road: RoadDef, file: str) -> None:
+    """Refuse a road that cannot be built: unknown surface, class or side, a missing .crg, obstacles off it.
+
+    A relative ``.crg`` path is made absolute (from the scenario file's folder)
+    so the run folder's copy of the scenario still finds it.
+    """
+    from fst_drake.tires.iso8608 import CLASS_LEVELS_M3
+    from fst_drake.tires.obstacles import OBSTACLE_TYPES, SIDES
+
+    s = road.surface
+    if s.type not in ("flat", "iso8608", "crg"):
+        raise InputError(file, "road.surface.type", f"expected flat, iso8608 or crg, got {s.type!r}")
+    if s.type == "iso8608":
+        if s.road_class not in CLASS_LEVELS_M3:
+            raise InputError(file, "road.surface.class", f"expected an ISO 8608 class A-H, got {s.road_class!r}")
+        if s.left_right not in ("correlated", "independent", "identical"):
+            raise InputError(file, "road.surface.left_right",
+                             f"expected correlated, independent or identical, got {s.left_right!r}")
+        if s.length_m > 20000.0:
+            raise InputError(file, "road.surface.length_m", f"expected at most 20000 m, got {s.length_m:g}")
+    if s.type == "crg":
+        if not s.file:
+            raise InputError(file, "road.surface.file", "expected the path of a .crg file, got nothing")
+        path = Path(s.file)
+        if not path.is_absolute():
+            path = (Path(file).parent / path).resolve()
+        if not path.is_file():
+            raise InputError(file, "road.surface.file", f"expected a .crg file, got {s.file!r} (not found)")
+        s.file = str(path)
+    x_end = s.length_m if s.type == "iso8608" else None
+    for i, ob in enumerate(road.obstacles):
+        key = f"road.obstacles[{i}]"
+        if ob.type not in OBSTACLE_TYPES:
+            raise InputError(file, f"{key}.type", f"expected one of {', '.join(OBSTACLE_TYPES)}, got {ob.type!r}")
+        if ob.side not in SIDES:
+            raise InputError(file, f"{key}.side", f"expected one of {', '.join(SIDES)}, got {ob.side!r}")
+        if ob.height_m > 0.3:
+            raise InputError(file, f"{key}.height_m", f"expected at most 0.3 m, got {ob.height_m:g}")
+        end = ob.x_m + (0.0 if ob.type == "step" else ob.length_m)
+        if x_end is not None and (ob.x_m < 0.0 or end > x_end):
+            raise InputError(file, f"{key}.x_m", f"expected the obstacle on the road (0 to {x_end:g} m), "
+                             f"got {ob.x_m:g} to {end:g} m")
+        if x_end is None and abs(ob.x_m) > 20000.0:
+            raise InputError(file, f"{key}.x_m", f"expected within 20000 m of the start, got {ob.x_m:g}")
+    for i, z in enumerate(road.friction_zones):
+        key = f"road.friction_zones[{i}]"
+        if not z.x_m[1] > z.x_m[0]:
+            raise InputError(file, f"{key}.x_m", f"expected [x_start, x_end] with x_end > x_start, got {z.x_m}")
+        if z.side not in SIDES:
+            raise InputError(file, f"{key}.side", f"expected one of {', '.join(SIDES)}, got {z.side!r}")
 
 
 def time_step_warnings(scenario: Scenario) -> list[str]:

@@ -88,6 +88,15 @@ class _Wheel:
         self.m = -1.0 if tire.mirrored else 1.0  # file-side inclination for load_properties
         self.load_properties = specialize(load_properties, tire.c, SCALAR_OPS)
         self.free_radius = self.vertical.free_radius(0.0)
+        self._by_friction: dict[float, tuple] = {1.0: (tire, tire.c, self.load_properties)}
+
+    def at_friction(self, scale: float) -> tuple:
+        """(tire model, coefficients, load_properties) on a road patch of friction ``scale`` (cached)."""
+        got = self._by_friction.get(scale)
+        if got is None:
+            t = self.tire.variant(friction_scale=self.tire.friction_scale * scale)
+            got = self._by_friction[scale] = (t, t.c, specialize(load_properties, t.c, SCALAR_OPS))
+        return got
 
 
 class TireSystem(LeafSystem):
@@ -239,6 +248,10 @@ class TireSystem(LeafSystem):
         poses = self._poses_port.Eval(context)
         velocities = self._velocities_port.Eval(context)
         road = self._road
+        if road.time_varying:
+            # The state these inputs show is that of the step's end with sampled plant outputs.
+            road.set_time(context.get_time() + (self._time_step if self._sampled else 0.0))
+        zoned = road.has_friction_zones
         forces: list = []
         channels: list[float] = []
         next_state: list[float] = []
@@ -260,15 +273,18 @@ class TireSystem(LeafSystem):
                 next_state.extend((0.0, 0.0, 0.0, 0.0))
                 forces.append(None)
                 continue
-            c = wheel.c
+            if zoned:
+                tire, c, props = wheel.at_friction(road.friction_scale(frame.point[0], frame.point[1]))
+            else:
+                tire, c, props = wheel.tire, wheel.c, wheel.load_properties
             omega = frame.spin
             gamma = frame.inclination
             vx = frame.vx
             vsx = vx - omega * re
             vsy = frame.vy
-            kxk, kya, mux, muy = wheel.load_properties(c, fz, gamma * wheel.m, wheel.pressure)
+            kxk, kya, mux, muy = props(c, fz, gamma * wheel.m, wheel.pressure)
             u, v, kappa_mf, alpha_mf, w = wheel.slip.step(u, v, vx, vsx, vsy, fz, kxk, kya, mux, muy, gamma)
-            Fx, Fy, Mz, Mx, My = wheel.tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w,
+            Fx, Fy, Mz, Mx, My = tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w,
                                                     omega * re)[:5]
             r = frame.r_wc
             r0, r1, r2 = X

@@ -1,0 +1,39 @@
+"""The road a run drives on: built from the scenario's ``road:`` section (or by the event), and recorded.
+
+The runner asks :func:`scenario_road` for the road before it builds the car's
+diagram and :func:`write_profile` for the run folder's ``road_profile.csv``
+once the run is done. An event that makes its own road (the four-post rig's
+moving pads) defines ``make_road(scenario, vehicle) -> Road``; every other
+event drives on the scenario's road, with its obstacles and friction zones.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fst_drake.tires.road import Road
+from fst_drake.tires.road_build import build_road, tire_envelope_lengths, write_road_profile
+
+__all__ = ["scenario_road", "write_profile"]
+
+
+def _front_track(vehicle) -> float:
+    """The front wheel centres' distance across, m (the wheel tracks of road_profile.csv)."""
+    return 2.0 * abs(float(vehicle.front.hardpoints.wheel_center[1]))
+
+
+def scenario_road(event, scenario, vehicle, file: str = "scenario") -> Road:
+    """The road of this run: the event's own (``event.make_road``), else the scenario's."""
+    make = getattr(event, "make_road", None)
+    if make is not None:
+        return make(scenario, vehicle)
+    s = scenario.road
+    if s.surface.type == "flat" and not s.obstacles:
+        return build_road(s, file=file)  # no tire data needed for a level road
+    radius, half = tire_envelope_lengths(vehicle)
+    return build_road(s, track_m=_front_track(vehicle), tire_radius_m=radius, half_contact_m=half, file=file)
+
+
+def write_profile(folder: Path, run) -> Path | None:
+    """``road_profile.csv`` in the run folder for a generated or measured road (nothing for a flat one)."""
+    return write_road_profile(folder, run.cd.systems.get("road"), _front_track(run.vehicle))
