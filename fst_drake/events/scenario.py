@@ -184,6 +184,9 @@ def check_road(road: RoadDef, file: str) -> None:
         if not path.is_file():
             raise InputError(file, "road.surface.file", f"expected a .crg file, got {s.file!r} (not found)")
         s.file = str(path)
+        from fst_drake.tires.road_build import read_crg
+
+        read_crg(s.file, file)  # a malformed file is refused before any run folder is begun
     x_end = s.length_m if s.type == "iso8608" else None
     for i, ob in enumerate(road.obstacles):
         key = f"road.obstacles[{i}]"

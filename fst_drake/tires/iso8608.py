@@ -39,7 +39,7 @@ def psd(n: np.ndarray, road_class: str) -> np.ndarray:
 def _bessel_k1(x: np.ndarray) -> np.ndarray:
     """K1(x) for x > 0 from its integral K1(x) = int_0^inf exp(-x cosh t) cosh t dt (no scipy here)."""
     x = np.atleast_1d(np.asarray(x, float))
-    t = np.linspace(0.0, 12.0, 601)  # the integrand is smooth: the trapezoid rule converges fast
+    t = np.linspace(0.0, 20.0, 1001)  # smooth integrand: the trapezoid rule converges fast; 20 reaches x ~ 1e-7
     ch = np.cosh(t)
     out = np.empty_like(x)
     for i0 in range(0, len(x), 2048):  # chunks keep the (n, t) table small
@@ -54,7 +54,11 @@ def isotropic_coherence(n: np.ndarray, track_m: float) -> np.ndarray:
     out = np.ones_like(z)
     out[z > 40.0] = 0.0  # z K1(z) ~ sqrt(pi z / 2) exp(-z): nothing left
     mid = (z > 1e-9) & (z <= 40.0)
-    out[mid] = z[mid] * _bessel_k1(z[mid])  # -> 1 as z -> 0
+    if np.count_nonzero(mid) > 400:  # smooth in log z: a table of 400 points, interpolated
+        zt = np.geomspace(z[mid].min(), z[mid].max(), 400)
+        out[mid] = np.interp(np.log(z[mid]), np.log(zt), zt * _bessel_k1(zt))
+    else:
+        out[mid] = z[mid] * _bessel_k1(z[mid])  # -> 1 as z -> 0
     return np.clip(out, 0.0, 1.0)
 
 
@@ -66,7 +70,7 @@ def two_track_profile(road_class: str, length_m: float, dx_m: float, seed: int, 
     ``independent`` or ``identical``.
     """
     n_pts = int(round(length_m / dx_m)) + 1
-    n_fft = n_pts  # one period covers the road: no repeat inside it
+    n_fft = 1 << (n_pts - 1).bit_length()  # a power of two (fast), longer than the road: no repeat on it
     rng = np.random.default_rng(seed)
     k = np.arange(n_fft // 2 + 1)
     n = k / (n_fft * dx_m)

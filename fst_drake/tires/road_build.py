@@ -91,6 +91,27 @@ def build_road(road: Any, track_m: float = 1.2, tire_radius_m: float = 0.26, hal
     return GridRoad(float(x[0]), DX_M, [-TRACK_GAP_M, TRACK_GAP_M], eff, raw=raw, zones=zones)
 
 
+def read_crg(path: str, file: str = "scenario"):
+    """The OpenCRG file at ``path`` read by pyopencrg (which checks it); a bad file is an InputError."""
+    try:
+        import pyopencrg
+    except ImportError:  # the package pins it; a bare checkout may lack it
+        raise InputError(file, "road.surface.file", "expected the pyopencrg package to read .crg files "
+                         "(pip install pyopencrg==0.2.2)") from None
+    import warnings
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # minor problems: the file is still usable
+            return pyopencrg.read(path)
+    except Exception as exc:  # the reader's own check error, a truncated or unreadable file
+        lines = [l.strip() for l in str(exc).splitlines() if l.strip()]
+        reasons = [l.lstrip("- ") for l in lines if l.startswith("-")]  # pyopencrg lists its findings so
+        first = reasons[0] if reasons else (lines[0] if lines else type(exc).__name__)
+        raise InputError(path, None, f"expected a valid OpenCRG file, got one that cannot be read ({first})") \
+            from None
+
+
 def _crg_road(path: str, obstacles: list[Obstacle], zones: list[FrictionZone], radius: float, half: float,
               file: str) -> GridRoad:
     """An OpenCRG file (read by pyopencrg) as a grid: u along +x from x = 0, v along y.
@@ -99,17 +120,7 @@ def _crg_road(path: str, obstacles: list[Obstacle], zones: list[FrictionZone], r
     what a ride test over a measured road needs; a curved CRG's plan shape is
     not used.
     """
-    try:
-        import pyopencrg
-    except ImportError:  # the package pins it; a bare checkout may lack it
-        raise InputError(file, "road.surface.file", "expected the pyopencrg package to read .crg files "
-                         "(pip install pyopencrg==0.2.2)") from None
-    try:
-        crg = pyopencrg.read(path)
-    except Exception as exc:  # the reader's own check error, a truncated or unreadable file
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise InputError(path, None, f"expected a valid OpenCRG file, got one that cannot be read ({first})") \
-            from None
+    crg = read_crg(path, file)
     u = np.asarray(crg.u, float)
     v = np.asarray(crg.v, float)
     uu = u[0] + DX_M * np.arange(int(math.floor((u[-1] - u[0]) / DX_M)) + 1)
@@ -137,11 +148,14 @@ def write_road_profile(folder: Path, road: Road | None, track_m: float) -> Path 
     tracks at y = +-track/2) for a grid road; nothing for a flat one."""
     if not isinstance(road, GridRoad):
         return None
-    from fst_drake.output import write_columns
-
-    x = np.array(road.grid_x())
-    zl = np.array(road.raw_track(0.5 * track_m))
-    zr = np.array(road.raw_track(-0.5 * track_m))
+    x = road.grid_x()
+    zl = road.raw_track(0.5 * track_m)
+    zr = road.raw_track(-0.5 * track_m)
     path = Path(folder) / PROFILE_FILE
-    write_columns(path, {"x_m": x, "z_left_m": zl, "z_right_m": zr})
+    # The package's CSV format (9 significant digits), written row by row: numpy's text formatting
+    # is several times slower for the 10^5 rows of a long road.
+    with path.open("w", newline="") as f:
+        f.write("x_m,z_left_m,z_right_m\n")
+        f.write("\n".join(f"{a:.9g},{b:.9g},{c:.9g}" for a, b, c in zip(x, zl, zr)))
+        f.write("\n")
     return path
