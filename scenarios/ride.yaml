@@ -15,7 +15,7 @@ road:
     length_m: 250.0
     left_right: correlated
 output:
-  sample_rate_hz: 500.0
+  sample_rate_hz: 200.0
 ride:
   speed_kmh: 60.0
   measure_from_m: 10.0

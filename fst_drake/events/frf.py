@@ -1,0 +1,87 @@
+"""Frequency-response estimates from sampled input and output, and the peaks read off them.
+
+:func:`frf_h1` is the H1 estimate ``G_xy / G_xx`` averaged over segments
+(Welch, Hann window, half overlap) with the ordinary coherence; one segment
+with no window suits a sine sweep that starts and ends at rest inside the
+record. :func:`peak` finds the largest magnitude in a band and refines its
+frequency by a parabola through the three samples around it (on |H|);
+:func:`half_power_damping` reads a damping ratio off the peak's half-power
+bandwidth, zeta = (f2 - f1) / (2 f_n), which is exact in the limit of light
+damping of a single mode.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["frf_h1", "peak", "half_power_damping"]
+
+
+def frf_h1(x: np.ndarray, y: np.ndarray, dt_s: float, segment_s: float | None = None
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(f_hz, H, coherence) of output ``y`` over input ``x``, both sampled every ``dt_s``.
+
+    ``segment_s`` None: the whole record as one segment, no window (a sweep).
+    """
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    n = len(x)
+    if segment_s is None:
+        seg, step, w = n, n, np.ones(n)
+    else:
+        seg = min(n, int(round(segment_s / dt_s)))
+        step, w = max(1, seg // 2), np.hanning(seg)
+    gxx = gyy = gxy = 0.0
+    count = 0
+    for i in range(0, n - seg + 1, step):
+        xs = x[i:i + seg]
+        ys = y[i:i + seg]
+        fx = np.fft.rfft((xs - xs.mean()) * w)
+        fy = np.fft.rfft((ys - ys.mean()) * w)
+        gxx = gxx + np.abs(fx) ** 2
+        gyy = gyy + np.abs(fy) ** 2
+        gxy = gxy + np.conj(fx) * fy
+        count += 1
+    f = np.fft.rfftfreq(seg, dt_s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = gxy / gxx
+        coh = np.abs(gxy) ** 2 / (gxx * gyy)
+    return f, h, coh
+
+
+def peak(f: np.ndarray, h: np.ndarray, band: tuple[float, float]) -> tuple[float, float]:
+    """(frequency, |H|) of the largest |H| with ``band[0] <= f <= band[1]``, refined by a parabola."""
+    m = np.abs(h)
+    idx = np.flatnonzero((f >= band[0]) & (f <= band[1]) & np.isfinite(m))
+    if not len(idx):
+        return float("nan"), float("nan")
+    i = int(idx[np.argmax(m[idx])])
+    if 0 < i < len(f) - 1:
+        a, b, c = m[i - 1], m[i], m[i + 1]
+        den = a - 2 * b + c
+        d = 0.5 * (a - c) / den if den != 0 else 0.0
+        d = float(np.clip(d, -0.5, 0.5))
+        return float(f[i] + d * (f[i + 1] - f[i])), float(b - 0.25 * (a - c) * d)
+    return float(f[i]), float(m[i])
+
+
+def half_power_damping(f: np.ndarray, h: np.ndarray, band: tuple[float, float]) -> float:
+    """zeta = (f2 - f1) / (2 f_n) from where |H| falls to peak / sqrt(2) either side of the band's peak."""
+    fn, hp = peak(f, h, band)
+    if not np.isfinite(fn):
+        return float("nan")
+    m = np.abs(h)
+    level = hp / np.sqrt(2.0)
+    i = int(np.argmin(np.abs(f - fn)))
+    lo = i
+    while lo > 0 and m[lo] > level:
+        lo -= 1
+    hi = i
+    while hi < len(f) - 1 and m[hi] > level:
+        hi += 1
+    if lo == 0 or hi == len(f) - 1:
+        return float("nan")
+    # Linear interpolation of the crossings.
+    f1 = f[lo] + (level - m[lo]) * (f[lo + 1] - f[lo]) / (m[lo + 1] - m[lo])
+    f2 = f[hi - 1] + (level - m[hi - 1]) * (f[hi] - f[hi - 1]) / (m[hi] - m[hi - 1])
+    return float((f2 - f1) / (2.0 * fn))
