@@ -105,7 +105,7 @@ def wheel_channels(car, states: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_rows=None,
-                  drive_torques=None) -> dict[str, np.ndarray]:
+                  drive_torques=None, road=None) -> dict[str, np.ndarray]:
     """Link tensions at the full-rate rows ``sample_index`` (each >= 1).
 
     The force acting during the step into row k is rebuilt from q of row k-1 and
@@ -125,7 +125,7 @@ def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_r
         k = min(max(int(k), 1), len(full_states) - 1)
         if rigid and tire_rows is not None and k - 1 < len(tire_rows[0]):
             row = dict(zip(tire_rows[1], tire_rows[0][k - 1]))
-            w = tire_wrenches(car, full_states[k - 1], row)
+            w = tire_wrenches(car, full_states[k - 1], row, road)
             m = None
             if drive_torques is not None and k - 1 < len(drive_torques):
                 m = reaction_moments(car, full_states[k - 1], drive_torques[k - 1])

@@ -22,9 +22,13 @@ over the wheelbase, nose down positive as ISO 8855's pitch), roll in radians
 (left minus right over the track, right side down positive).
 
 Results: ``front_ride_frequency_hz`` and ``rear_ride_frequency_hz`` (peaks
-of the body's displacement above each axle in heave, 0.5-8 Hz),
-``front_wheel_hop_frequency_hz`` and ``rear_wheel_hop_frequency_hz`` (peaks
-of the wheel centres' displacement in heave, 8-30 Hz),
+of the body's displacement above each axle over the pads in heave, 0.5-8 Hz:
+the damped resonance a rig shows, which for a car damped near critical, as
+FS cars are, lies well above the undamped sqrt(ride rate / mass)),
+``front_wheel_hop_frequency_hz`` and ``rear_wheel_hop_frequency_hz`` (where
+the wheel centres' displacement lags the pads by 90 deg in heave, 8-30 Hz:
+a wheel hop damped too much to show a peak still shows that phase at its
+natural frequency),
 ``heave_damping_ratio`` (half-power bandwidth of the CG's heave response),
 ``pitch_frequency_hz`` and ``roll_frequency_hz`` (peaks of body pitch and roll
 over the pads' pitch and roll).
@@ -39,7 +43,7 @@ import numpy as np
 from fst_drake.errors import InputError
 from fst_drake.events.base import Event, GroundLayout
 from fst_drake.events.common import ch_at
-from fst_drake.events.frf import frf_h1, half_power_damping, peak
+from fst_drake.events.frf import frf_h1, half_power_damping, peak, quadrature_frequency
 from fst_drake.events.initial import start_settled
 from fst_drake.plant.geometry import wheelbase
 from fst_drake.plant.layout import CORNERS
@@ -248,8 +252,9 @@ def results(run) -> dict:
         f = r["f_hz"]
         out["front_ride_frequency_hz"] = peak(f, r["z_front"], RIDE_BAND_HZ)[0]
         out["rear_ride_frequency_hz"] = peak(f, r["z_rear"], RIDE_BAND_HZ)[0]
-        out["front_wheel_hop_frequency_hz"] = peak(f, 0.5 * (r["fl_wheel"] + r["fr_wheel"]), HOP_BAND_HZ)[0]
-        out["rear_wheel_hop_frequency_hz"] = peak(f, 0.5 * (r["rl_wheel"] + r["rr_wheel"]), HOP_BAND_HZ)[0]
+        hop = (HOP_BAND_HZ[0], min(HOP_BAND_HZ[1], 0.9 * run.scenario.four_post.f_max_hz))
+        out["front_wheel_hop_frequency_hz"] = quadrature_frequency(f, 0.5 * (r["fl_wheel"] + r["fr_wheel"]), hop)
+        out["rear_wheel_hop_frequency_hz"] = quadrature_frequency(f, 0.5 * (r["rl_wheel"] + r["rr_wheel"]), hop)
         out["heave_frequency_hz"], out["heave_transmissibility_peak"] = peak(f, r["body"], RIDE_BAND_HZ)
         out["heave_damping_ratio"] = half_power_damping(f, r["body"], RIDE_BAND_HZ)
     if "pitch" in resp:

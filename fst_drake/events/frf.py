@@ -85,3 +85,22 @@ def half_power_damping(f: np.ndarray, h: np.ndarray, band: tuple[float, float]) 
     f1 = f[lo] + (level - m[lo]) * (f[lo + 1] - f[lo]) / (m[lo + 1] - m[lo])
     f2 = f[hi - 1] + (level - m[hi - 1]) * (f[hi] - f[hi - 1]) / (m[hi] - m[hi - 1])
     return float((f2 - f1) / (2.0 * fn))
+
+
+def quadrature_frequency(f: np.ndarray, h: np.ndarray, band: tuple[float, float], smooth_hz: float = 1.0) -> float:
+    """The first frequency in ``band`` where the response lags the input by 90 deg (Re H falls through 0
+    with Im H < 0), from H smoothed over ``smooth_hz``.
+
+    For a mass on a spring driven through that spring (a wheel on its tire with the body still) the lag is
+    90 deg at the undamped natural frequency whatever the damping: the figure for a wheel hop too damped
+    to show a peak.
+    """
+    df = float(f[1] - f[0]) if len(f) > 1 else 1.0
+    w = max(1, int(round(smooth_hz / df)) | 1)
+    hs = np.convolve(np.nan_to_num(h), np.ones(w) / w, mode="same") if w > 1 else h
+    idx = np.flatnonzero((f >= band[0]) & (f <= band[1]))
+    for i in idx[:-1]:
+        a, b = hs[i].real, hs[i + 1].real
+        if a > 0.0 >= b and hs[i].imag < 0.0:
+            return float(f[i] + a / (a - b) * (f[i + 1] - f[i]))
+    return float("nan")

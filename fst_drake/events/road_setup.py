@@ -14,7 +14,7 @@ from pathlib import Path
 from fst_drake.tires.road import Road
 from fst_drake.tires.road_build import build_road, tire_envelope_lengths, write_road_profile
 
-__all__ = ["scenario_road", "write_profile"]
+__all__ = ["scenario_road", "write_profile", "run_folder_road"]
 
 
 def _front_track(vehicle) -> float:
@@ -37,3 +37,14 @@ def scenario_road(event, scenario, vehicle, file: str = "scenario") -> Road:
 def write_profile(folder: Path, run) -> Path | None:
     """``road_profile.csv`` in the run folder for a generated or measured road (nothing for a flat one)."""
     return write_road_profile(folder, run.cd.systems.get("road"), _front_track(run.vehicle))
+
+
+def run_folder_road(run) -> Road | None:
+    """The road a finished run drove on, rebuilt from its folder's scenario and car (None if flat):
+    the tire channels are in axes on that road's normal."""
+    from fst_drake.events.registry import get_event
+
+    sc = run.scenario
+    if sc.road.surface.type == "flat" and not sc.road.obstacles and not hasattr(get_event(run.event), "make_road"):
+        return None
+    return scenario_road(get_event(run.event), sc, run.vehicle)

@@ -214,7 +214,8 @@ def _collect(run: RunData, context) -> None:
     if len(states):
         ch.update(wheel_channels(cd.car, states))
         tire_rows = (run.full_tire_rows, run.tire_channel_names) if cd.tire_logger is not None else None
-        ch.update(link_channels(cd.car, run.full_states, np.maximum(idx, 1), tire_rows, run.full_drive_torques))
+        ch.update(link_channels(cd.car, run.full_states, np.maximum(idx, 1), tire_rows, run.full_drive_torques,
+                                road=cd.systems.get("road")))
     run.channels = ch
 
 

@@ -49,11 +49,12 @@ class ClosureResult:
 
 
 def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_rows: np.ndarray,
-                    tire_names: list[str], steps, drive_torques=None) -> ClosureResult:
+                    tire_names: list[str], steps, drive_torques=None, road=None) -> ClosureResult:
     """Both link-force reconstructions at full-rate steps ``steps`` (each >= 1).
 
     ``tire_rows[k]`` are the tire channels logged with ``full_states[k]``: the
-    tire wrench applied during the step from ``k`` to ``k + 1``.
+    tire wrench applied during the step from ``k`` to ``k + 1``; ``road`` is the
+    surface the run drove on (default flat), whose normal the tire axes follow.
     """
     lf = LinkForces(car)
     nq = car.layout.nq
@@ -62,7 +63,7 @@ def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_r
     b = np.empty_like(a)
     for i, k in enumerate(steps):
         a[i] = lf.from_constraints(full_states[k - 1, :nq], full_states[k, nq:])
-        w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])))
+        w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])), road)
         m = None if drive_torques is None else reaction_moments(car, full_states[k - 1], drive_torques[k - 1])
         b[i] = lf.from_upright_balance(full_states[k - 1], full_states[k], w, m)
     return ClosureResult(steps=steps, times=np.asarray(full_times)[steps], names=list(lf.names),
@@ -70,7 +71,7 @@ def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_r
 
 
 def force_residuals(car, full_states: np.ndarray, tire_rows: np.ndarray, tire_names: list[str], steps,
-                    tensions: np.ndarray) -> np.ndarray:
+                    tensions: np.ndarray, road=None) -> np.ndarray:
     """Newton's second law for each upright + wheel, by hand: (n, 4, 3) residuals in N.
 
     The upright's and the wheel's mass centres both sit at the upright's origin
@@ -91,7 +92,7 @@ def force_residuals(car, full_states: np.ndarray, tire_rows: np.ndarray, tire_na
     out = np.empty((len(steps), 4, 3))
     for i, k in enumerate(steps):
         dirs = lf.directions(full_states[k - 1, :nq])
-        w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])))
+        w = tire_wrenches(car, full_states[k - 1], dict(zip(tire_names, tire_rows[k - 1])), road)
         for j, c in enumerate(CORNERS):
             ci = car.corners[c]
             u = ci.upright

@@ -65,8 +65,9 @@ class ChassisPose:
 class PoseReader:
     """Poses a run's car (a :class:`~fst_drake.plant.builder.CarModel`) at its states."""
 
-    def __init__(self, car):
+    def __init__(self, car, road=None):
         self.car = car
+        self.road = road  # the surface the run drove on (None: flat), for the tires' axes
         self.plant = car.plant
         self.context = self.plant.CreateDefaultContext()
         self.gravity_W = np.asarray(self.plant.gravity_field().gravity_vector(), float)
@@ -89,7 +90,7 @@ class PoseReader:
         car, plant, lay = self.car, self.plant, self.car.layout
         ch = self.chassis(x)
         plant.SetPositionsAndVelocities(self.context, x)
-        tires = tire_wrenches(car, x, row)
+        tires = tire_wrenches(car, x, row, self.road)
         out = {}
         for c in CORNERS:
             ci = car.corners[c]

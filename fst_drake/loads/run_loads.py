@@ -35,6 +35,7 @@ from fst_drake.loads.envelopes import (
 )
 from fst_drake.loads.plots import envelope_plot
 from fst_drake.loads.pose import PoseReader
+from fst_drake.events.road_setup import run_folder_road
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.geometry import link_columns
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
@@ -88,7 +89,7 @@ def analyse_runs(runs: list[RunFolder], out: Path, cover: float = 0.95, min_forc
     for gc in cases:
         run = runs[gc.run]
         if gc.run not in readers:
-            readers[gc.run] = PoseReader(run.car)
+            readers[gc.run] = PoseReader(run.car, run_folder_road(run))
         cl = instant_case(run, readers[gc.run], gc.sample, gc.name)
         write_csv(out / f"case_{gc.name}.csv", hardpoint_rows(cl))
         d = deformation_rows(run.vehicle, cl)
