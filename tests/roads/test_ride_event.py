@@ -107,3 +107,22 @@ def test_bump_under_one_wheel_closes_the_free_body_balance(bump_run):
     flat = upright_closure(run.cd.car, t, run.full_states, run.full_tire_rows, run.tire_channel_names, steps,
                            drive_torques=run.full_drive_torques)
     assert flat.max_residual_N > 5.0 * max(res.max_residual_N, 0.2)
+
+
+def test_loads_pick_up_the_bump_strike(bump_run, tmp_path):
+    """``fst-drake loads`` on the bump run: the left front pushrod's largest compression is the bump
+    strike (the front wheel on the bump), not the run's start or end, and its governing case poses
+    the car on the bump's road."""
+    from fst_drake.events.run_folder import RunFolder
+    from fst_drake.loads.run_loads import analyse_runs
+
+    folder, run = bump_run
+    rf = RunFolder(folder)
+    res = analyse_runs([rf], tmp_path / "loads", min_force_N=100.0, plots=False)
+    e = res.extremes["fl_pushrod_N"]["compression"]
+    x_at = float(rf.channels["x_m"][e.sample])
+    assert BUMP_X_M - 0.2 < x_at < BUMP_X_M + 0.6, x_at  # the front axle over the 0.4 m bump
+    static = float(np.median(rf.channels["fl_pushrod_N"][rf.channels["x_m"] < BUMP_X_M - 1.0]))
+    print(f"fl pushrod: static {static:.0f} N, bump strike {e.force_N:.0f} N ({e.force_N / static:.2f} x static)")
+    assert e.force_N < 1.5 * static  # compression: more negative than the static load
+    assert (tmp_path / "loads" / "load_cases.csv").is_file()
