@@ -252,3 +252,29 @@ def test_bad_road_input(road_yaml, expected, tmp_path, capsys):
     assert len(lines) == 1, err
     assert expected in lines[0], lines[0]
     assert not out.exists() and not any(tmp_path.glob("run*"))
+
+
+def test_tires_feel_a_friction_zone():
+    """A one-wheel rig sliding at 0.15 rad on a patch of half friction: the steady lateral force is the
+    tire model's own at friction_scale 0.5 (LMUX, LMUY halved), not the dry one."""
+    from fst_drake.tires.magic_formula import TireModel
+    from fst_drake.tires.rig import build_single_wheel_rig, static_height
+    from fst_drake.tires.vertical import VerticalModel
+    from tests.tires.conftest import FST_TIRE
+
+    tire = TireModel(FST_TIRE)
+    carrier, wheel, alpha, speed = 60.0, 10.0, 0.15, 10.0
+    road = FlatRoad(zones=[FrictionZone(-1e3, 1e3, "both", 0.5)])
+    rig = build_single_wheel_rig(tire, carrier_mass=carrier, wheel_mass=wheel, spin_inertia=1e4, sled_mass=1e6,
+                                 slip_angle_rad=alpha, road=road)
+    weight = (carrier + wheel) * 9.81
+    re = VerticalModel(tire.c, tire.tir).effective_radius(weight)
+    t, data, _ = rig.simulate(0.5, speed=speed, spin_rate=speed * math.cos(alpha) / re,
+                              height=static_height(tire, weight))
+    names = rig.tires.channel_names()
+    fy = data[-1, names.index("fl_Fy_N")]
+    fz = data[-1, names.index("fl_Fz_N")]
+    wet = float(TireModel(FST_TIRE, friction_scale=0.5).evaluate(fz, 0.0, alpha, 0.0, speed * math.cos(alpha)).Fy)
+    dry = float(TireModel(FST_TIRE).evaluate(fz, 0.0, alpha, 0.0, speed * math.cos(alpha)).Fy)
+    assert abs(wet) < 0.8 * abs(dry)  # the slip is past the wet peak: the zone matters
+    assert fy == pytest.approx(wet, rel=0.02)
