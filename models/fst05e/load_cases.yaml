@@ -17,7 +17,7 @@ cases:
   # 40 km/h over a 30 mm x 0.5 m (1 - cos) bump across the road; fst-drake loads RUN_FOLDER), measured
   # on the representative car, pydrake 1.51.1, 2 ms step: the strike's peak front tire load is 2546 N,
   # 3.6 x the 706 N static corner load; its pushrod compressions are 2331 N front and 2478 N rear,
-  # against this case's 2366 N and 2801 N (1.5 % and 12 % above the strike); the lower wishbone legs
+  # against this case's 2366 N and 2801 N (1.5 % and 13 % above the strike); the lower wishbone legs
   # 1242 N (strike, front rear leg) against 1283 N. The strike also puts 160 N of tension into the
   # pushrods as the wheels rebound, which no quasi-static case has. So the 3 g case covers a strike of
   # that size with little margin at the front: a harder strike (a kerb, a pothole) needs its own run.
