@@ -15,7 +15,9 @@ What an event provides, in the order the runner asks for it:
    :meth:`Event.check_settings` refuses values that do not fit together.
 2. :meth:`Event.adjust_vehicle`: a change to the car the event itself implies
    (the acceleration event's launch control).
-3. :meth:`Event.make_driver`: the driver system (a :class:`~fst_drake.driver.system.DriverSystem`),
+3. :meth:`Event.make_road` (optional): a road of the event's own making (the
+   four-post rig's pads); by default the car drives on the scenario's ``road:``.
+   :meth:`Event.make_driver`: the driver system (a :class:`~fst_drake.driver.system.DriverSystem`),
    or None for no driver (the static settle).
 4. :meth:`Event.initialize`: the initial state in the simulator's context
    (the settled car placed on the track and brought to speed).
@@ -122,6 +124,11 @@ class Event:
     def adjust_vehicle(self, scenario: Scenario, vehicle: Vehicle) -> Vehicle:
         """The car as the event runs it (default: as described)."""
         return vehicle
+
+    def make_road(self, scenario: Scenario, vehicle: Vehicle) -> Any:
+        """The road the car drives on when the event makes its own (the four-post rig's moving pads,
+        a :class:`~fst_drake.tires.road.Road`); None (default): the scenario's ``road:`` section."""
+        return None
 
     def make_driver(self, scenario: Scenario, vehicle: Vehicle, car) -> Any:
         """The driver system for ``car`` (a :class:`~fst_drake.plant.builder.CarModel`), or None."""

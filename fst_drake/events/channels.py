@@ -121,7 +121,7 @@ def wheel_channels(car, states: np.ndarray) -> dict[str, np.ndarray]:
 
 
 def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_rows=None,
-                  drive_torques=None) -> dict[str, np.ndarray]:
+                  drive_torques=None, road=None) -> dict[str, np.ndarray]:
     """Link tensions at the full-rate rows ``sample_index`` (each >= 1).
 
     The force acting during the step into row k is rebuilt from q of row k-1 and
@@ -144,7 +144,7 @@ def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_r
     out = np.full((len(ks), len(lf.names)), np.nan)
     has = ks - 1 < len(tire_rows[0])
     kb = ks[has]
-    w = tire_wrenches_many(car, full_states[kb - 1], tire_rows[0][kb - 1], tire_rows[1])
+    w = tire_wrenches_many(car, full_states[kb - 1], tire_rows[0][kb - 1], tire_rows[1], road)
     m = None
     if drive_torques is not None:
         # A step without its logged torques (the last one) counts as torque-free, as before.

@@ -25,7 +25,7 @@ from pydrake.systems.analysis import Simulator
 
 from fst_drake.assembly.car_diagram import CarDiagram, build_car_diagram
 from fst_drake.errors import InputError, SimulationDiverged
-from fst_drake.events import run_folder
+from fst_drake.events import road_setup, run_folder
 from fst_drake.events.initial import take_settle_info
 from fst_drake.events.channels import chassis_channels, chassis_rotation, link_channels, wheel_channels
 from fst_drake.events.registry import get_event
@@ -114,7 +114,8 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
                            friction_scale=scenario.road.friction_scale,
                            driver=lambda car: ev.make_driver(scenario, vehicle, car),
                            sample_period=sample_period, meshcat=meshcat, extra=extra,
-                           full_rate_loads=scenario.output.full_rate_loads)
+                           full_rate_loads=scenario.output.full_rate_loads,
+                           road=road_setup.scenario_road(ev, scenario, vehicle))  # issue 15: the road
     run = RunData(scenario=scenario, vehicle=vehicle, cd=cd, warnings=time_step_warnings(scenario))
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
@@ -223,7 +224,8 @@ def _collect(run: RunData, context) -> None:
     if len(states):
         ch.update(wheel_channels(cd.car, states))
         tire_rows = (run.full_tire_rows, run.tire_channel_names) if cd.tire_logger is not None else None
-        ch.update(link_channels(cd.car, run.full_states, np.maximum(idx, 1), tire_rows, run.full_drive_torques))
+        ch.update(link_channels(cd.car, run.full_states, np.maximum(idx, 1), tire_rows, run.full_drive_torques,
+                                road=cd.systems.get("road")))
     run.channels = ch
 
 
@@ -301,6 +303,7 @@ def _simulate_and_write(scenario_path, scenario, vehicle, out, partial, override
         waited = time.perf_counter() - t_wait
         run.timings["plots"] += waited
         t_write += waited
+    road_setup.write_profile(partial, run)  # road_profile.csv for a non-flat road
     now = time.perf_counter()
     run.timings["writing"] = now - t_write
     run.command_time = now - started_at
