@@ -67,8 +67,8 @@ def frozen_inputs(vehicle, time_step: float, compliant: bool, speed_mps: float):
     from pydrake.multibody.math import SpatialForce
     from pydrake.systems.analysis import Simulator
 
-    from fst_drake.events.initial import place, settled_state
     from fst_drake.assembly.car_diagram import build_car_diagram
+    from fst_drake.events.initial import place, settled_state
 
     cd = build_car_diagram(vehicle, time_step=time_step, compliant=compliant)
     x = place(settled_state(vehicle, compliant, time_step), cd.car, speed=speed_mps)
@@ -96,8 +96,14 @@ def frozen_inputs(vehicle, time_step: float, compliant: bool, speed_mps: float):
     return x, gen, act, desired, spatial
 
 
-def run_bare(vehicle=None, time_step: float = 0.002, duration: float = 5.0, speed_mps: float = 12.0,
-             compliant: bool = True, log_state: bool = False) -> BareResult:
+def run_bare(
+    vehicle=None,
+    time_step: float = 0.002,
+    duration: float = 5.0,
+    speed_mps: float = 12.0,
+    compliant: bool = True,
+    log_state: bool = False,
+) -> BareResult:
     """Simulate the bare plant for ``duration`` s and time it (inputs frozen first, not timed)."""
     from pydrake.common.value import AbstractValue
     from pydrake.systems.analysis import Simulator
@@ -112,9 +118,11 @@ def run_bare(vehicle=None, time_step: float = 0.002, duration: float = 5.0, spee
     builder = DiagramBuilder()
     car = build_car(builder, vehicle, time_step=time_step, compliant=compliant, visuals=False)
     plant = car.plant
-    for value, port in ((gen, plant.get_applied_generalized_force_input_port()),
-                        (act, plant.get_actuation_input_port(car.car_instance)),
-                        (desired, plant.get_desired_state_input_port(car.steering_instance))):
+    for value, port in (
+        (gen, plant.get_applied_generalized_force_input_port()),
+        (act, plant.get_actuation_input_port(car.car_instance)),
+        (desired, plant.get_desired_state_input_port(car.steering_instance)),
+    ):
         builder.Connect(builder.AddSystem(ConstantVectorSource(value)).get_output_port(), port)
     if spatial:
         forces = builder.AddSystem(ConstantValueSource(AbstractValue.Make(spatial)))
@@ -149,8 +157,10 @@ def main() -> int:
     ap.add_argument("--rigid", action="store_true", help="rigid links instead of compliant ones")
     args = ap.parse_args()
     r = run_bare(time_step=args.time_step, duration=args.duration, speed_mps=args.speed, compliant=not args.rigid)
-    print(f"bare plant, dt {r.time_step * 1e3:g} ms: {r.sim_time:.1f} s simulated in {r.wall_time:.2f} s "
-          f"({r.cpu_time:.2f} s CPU): RTF {r.rtf:.2f} wall, {r.cpu_rtf:.2f} CPU; {r.step_cost_s * 1e3:.3f} ms CPU per step")
+    print(
+        f"bare plant, dt {r.time_step * 1e3:g} ms: {r.sim_time:.1f} s simulated in {r.wall_time:.2f} s "
+        f"({r.cpu_time:.2f} s CPU): RTF {r.rtf:.2f} wall, {r.cpu_rtf:.2f} CPU; {r.step_cost_s * 1e3:.3f} ms CPU per step"
+    )
     return 0
 
 

@@ -41,8 +41,10 @@ def machine() -> str:
             cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
     except (OSError, StopIteration):
         pass
-    return f"{platform.node()}: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, " \
-           f"Python {platform.python_version()}"
+    return (
+        f"{platform.node()}: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, "
+        f"Python {platform.python_version()}"
+    )
 
 
 def load() -> str:
@@ -66,13 +68,15 @@ def _run(cmd: list[str], env: dict, cwd: Path) -> tuple[float, float, subprocess
 def settle(repo: Path, env: dict, event: str, overrides: list[str]) -> float:
     """Put the event's settled car in the cache, as its run starts it (the event's own
     vehicle adjustments, time step, links, friction); the wall time of that (a process of its own)."""
-    code = ("import sys; from fst_drake.events.initial import settled_state; "
-            "from fst_drake.events.runner import event_module; from fst_drake.events.scenario import load_scenario; "
-            "from fst_drake.vehicle.vehicle import load_vehicle; "
-            "sc = load_scenario(sys.argv[1], sys.argv[2:]); "
-            "v = load_vehicle(None, [o for o in sys.argv[2:] if o.startswith('vehicle.')]); ev = event_module(sc.event); "
-            "v = ev.adjust_vehicle(sc, v) if hasattr(ev, 'adjust_vehicle') else v; "
-            "settled_state(v, sc.compliant_links, sc.time_step, sc.road.friction_scale)")
+    code = (
+        "import sys; from fst_drake.events.initial import settled_state; "
+        "from fst_drake.events.runner import event_module; from fst_drake.events.scenario import load_scenario; "
+        "from fst_drake.vehicle.vehicle import load_vehicle; "
+        "sc = load_scenario(sys.argv[1], sys.argv[2:]); "
+        "v = load_vehicle(None, [o for o in sys.argv[2:] if o.startswith('vehicle.')]); ev = event_module(sc.event); "
+        "v = ev.adjust_vehicle(sc, v) if hasattr(ev, 'adjust_vehicle') else v; "
+        "settled_state(v, sc.compliant_links, sc.time_step, sc.road.friction_scale)"
+    )
     wall, _, res = _run([sys.executable, "-c", code, str(repo / "scenarios" / f"{event}.yaml"), *overrides], env, repo)
     if res.returncode:
         raise SystemExit(res.stderr)
@@ -84,8 +88,12 @@ def main() -> int:
     ap.add_argument("--events", nargs="*", default=EVENTS)
     ap.add_argument("--repo", type=Path, default=REPO, help="checkout to run (default: this one)")
     ap.add_argument("--cold", action="store_true", help="an empty settle cache for every event")
-    ap.add_argument("--cache", type=Path, default=None,
-                    help="settle cache folder to use and keep (default: a scratch one, removed at the end)")
+    ap.add_argument(
+        "--cache",
+        type=Path,
+        default=None,
+        help="settle cache folder to use and keep (default: a scratch one, removed at the end)",
+    )
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     args = ap.parse_args()
     repo = args.repo.resolve()
@@ -94,8 +102,11 @@ def main() -> int:
     env = {**os.environ, "PYTHONPATH": str(repo), "FST_DRAKE_CACHE_DIR": str(cache), "OMP_NUM_THREADS": "1"}
     print(machine())
     print(f"checkout {repo}; {load()}")
-    head = f"{'event':<16} {'sim [s]':>8} {'command [s]':>12} {'cmd/sim':>8} {'target [s]':>11} {'cpu c/s':>8}  " \
-           + "  ".join(f"{p[:8]:>8}" for p in PARTS) + "   (parts: ratio to the simulation)"
+    head = (
+        f"{'event':<16} {'sim [s]':>8} {'command [s]':>12} {'cmd/sim':>8} {'target [s]':>11} {'cpu c/s':>8}  "
+        + "  ".join(f"{p[:8]:>8}" for p in PARTS)
+        + "   (parts: ratio to the simulation)"
+    )
     print(head)
     rows = []
     for ev in args.events:
@@ -104,8 +115,16 @@ def main() -> int:
         elif ev != "static":
             print(f"  ({ev}: its settled car put in the cache first, {settle(repo, env, ev, args.overrides):.1f} s)")
         out = scratch / ev
-        cmd = [sys.executable, "-m", "fst_drake.cli.main", "run", str(repo / "scenarios" / f"{ev}.yaml"), "--quiet",
-               "--out", str(out)] + [a for o in args.overrides for a in ("--set", o)]
+        cmd = [
+            sys.executable,
+            "-m",
+            "fst_drake.cli.main",
+            "run",
+            str(repo / "scenarios" / f"{ev}.yaml"),
+            "--quiet",
+            "--out",
+            str(out),
+        ] + [a for o in args.overrides for a in ("--set", o)]
         wall, cpu, res = _run(cmd, env, repo)
         if not (out / "summary.json").is_file():
             print(f"{ev:<16} failed: {res.stderr.strip().splitlines()[-1] if res.stderr.strip() else res.returncode}")
@@ -117,11 +136,17 @@ def main() -> int:
         parts = "  ".join(f"{split[p] / sim:8.3f}" if p in split else f"{'-':>8}" for p in PARTS)
         # CPU: the command's own process against the simulation's (what the load does not inflate).
         cpu_ratio = s["command_cpu_s"] / s["simulation_cpu_s"] if s.get("simulation_cpu_s") else float("nan")
-        print(f"{ev:<16} {sim:8.2f} {wall:12.2f} {wall / sim:8.2f} {target:11.2f} {cpu_ratio:8.2f}  {parts}"
-              f"   {'meets' if wall <= target else 'MISSES'} the target"
-              + (f"; the run's own clock {s['command_time_s']:.2f} s" if "command_time_s" in s else "")
-              + (f"; CPU: command {s['command_cpu_s']:.2f} s, simulation {s['simulation_cpu_s']:.2f} s, all "
-                 f"processes {cpu:.2f} s" if s.get("simulation_cpu_s") else f"; CPU, all processes {cpu:.2f} s"))
+        print(
+            f"{ev:<16} {sim:8.2f} {wall:12.2f} {wall / sim:8.2f} {target:11.2f} {cpu_ratio:8.2f}  {parts}"
+            f"   {'meets' if wall <= target else 'MISSES'} the target"
+            + (f"; the run's own clock {s['command_time_s']:.2f} s" if "command_time_s" in s else "")
+            + (
+                f"; CPU: command {s['command_cpu_s']:.2f} s, simulation {s['simulation_cpu_s']:.2f} s, all "
+                f"processes {cpu:.2f} s"
+                if s.get("simulation_cpu_s")
+                else f"; CPU, all processes {cpu:.2f} s"
+            )
+        )
         sys.stdout.flush()
         rows.append((ev, sim, wall))
     print(load())

@@ -46,10 +46,13 @@ def bench(vehicle_dir: Path | None) -> dict:
         t_cli = time.perf_counter() - t3
     tm = result.timings_s
     return {
-        "import_s": t_import, "load_vehicle_s": t_load,
-        "kinematics_s": tm["kinematics"], "kinematic_points": n_kin,
+        "import_s": t_import,
+        "load_vehicle_s": t_load,
+        "kinematics_s": tm["kinematics"],
+        "kinematic_points": n_kin,
         "kinematics_ms_per_point": 1000.0 * tm["kinematics"] / max(n_kin, 1),
-        "compliance_s": tm.get("compliance", 0.0), "compliance_points": n_comp,
+        "compliance_s": tm.get("compliance", 0.0),
+        "compliance_points": n_comp,
         "compliance_simulated_s": tm.get("compliance_simulated_s", 0.0),
         "compliance_real_time_factor": tm.get("compliance_simulated_s", 0.0) / max(tm.get("compliance", 1e-9), 1e-9),
         "write_csv_json_plots_s": t_write,

@@ -40,8 +40,13 @@ def main() -> None:
     import pydrake.solvers  # noqa: F401 (import cost out of the timings)
 
     loop = read_track(REPO / "models" / "tracks" / "endurance.yaml")
-    twice = Track("endurance x2", np.vstack([loop.centre, loop.centre + 1e-9]), np.tile(loop.width_left, 2),
-                  np.tile(loop.width_right, 2), closed=False)
+    twice = Track(
+        "endurance x2",
+        np.vstack([loop.centre, loop.centre + 1e-9]),
+        np.tile(loop.width_left, 2),
+        np.tile(loop.width_right, 2),
+        closed=False,
+    )
     vehicle = load_vehicle(DEFAULT_VEHICLE_DIR)
     env, t_env = _best(lambda: car_envelope(vehicle), 1)
     print(f"machine: {platform.machine()} {platform.processor() or ''} python {platform.python_version()}")
@@ -49,8 +54,10 @@ def main() -> None:
     for name, tr, closed in (("loop", loop, True), ("1 km line", twice, False)):
         line, t_line = _best(lambda: minimum_curvature(tr, 1.0))
         prof, t_qss = _best(lambda: solve(line.s, line.curvature, env, closed, lap_length=line.length), 5)
-        print(f"{name}: {line.length:.0f} m, racing line {t_line * 1e3:.0f} ms, QSS passes {t_qss * 1e3:.1f} ms "
-              f"({t_qss / t_line:.3f} of the racing line), lap {prof.lap_time:.2f} s")
+        print(
+            f"{name}: {line.length:.0f} m, racing line {t_line * 1e3:.0f} ms, QSS passes {t_qss * 1e3:.1f} ms "
+            f"({t_qss / t_line:.3f} of the racing line), lap {prof.lap_time:.2f} s"
+        )
 
 
 if __name__ == "__main__":

@@ -35,8 +35,9 @@ def tree_hash() -> str:
     import hashlib
 
     h = hashlib.sha256()
-    for p in sorted([*(REPO / "fst_drake").rglob("*.py"), *(REPO / "models").rglob("*.*"),
-                     *(REPO / "scenarios").glob("*.yaml")]):
+    for p in sorted(
+        [*(REPO / "fst_drake").rglob("*.py"), *(REPO / "models").rglob("*.*"), *(REPO / "scenarios").glob("*.yaml")]
+    ):
         h.update(str(p).encode() + p.read_bytes())
     return h.hexdigest()
 
@@ -57,14 +58,15 @@ def main() -> int:
     ap.add_argument("--serial", action="store_true", help="also run the points one after another in this process")
     args = ap.parse_args()
 
-    definition = SweepDefinition.build(args.scenario, None, [f"{args.vary}:{args.points}"], None, 0,
-                                       args.overrides)
+    definition = SweepDefinition.build(args.scenario, None, [f"{args.vary}:{args.points}"], None, 0, args.overrides)
     from fst_drake.sweep.design import points as design_points
 
     pts = design_points(definition)
     print(f"scenario {args.scenario.name}, {len(pts)} points of {args.vary}, --set {' '.join(args.overrides) or '-'}")
-    print(f"cores available: {len(os.sched_getaffinity(0))}, load average before: "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(
+        f"cores available: {len(os.sched_getaffinity(0))}, load average before: "
+        f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}"
+    )
     code_before = tree_hash()
     walls: dict[str, float] = {}
     tables: dict[str, dict] = {}
@@ -76,8 +78,14 @@ def main() -> int:
             rows = {}
             for i, params in enumerate(pts):
                 name = point_name(i, len(pts))
-                rows[name] = run_point(definition.scenario, definition.vehicle, str(Path(tmp) / "serial" / name),
-                                       definition.overrides + point_overrides(params), name, params)
+                rows[name] = run_point(
+                    definition.scenario,
+                    definition.vehicle,
+                    str(Path(tmp) / "serial" / name),
+                    definition.overrides + point_overrides(params),
+                    name,
+                    params,
+                )
             walls["one after another, this process"] = time.perf_counter() - t0
             bad = [r for r in rows.values() if r["status"] == "failed"]
             if bad:  # bad input: no point timing a sweep of it
@@ -94,23 +102,33 @@ def main() -> int:
                 return 1
 
     if tree_hash() != code_before:
-        print("WARNING: fst_drake/, models/ or scenarios/ changed during the benchmark: the runs used "
-              "different code; run it again")
+        print(
+            "WARNING: fst_drake/, models/ or scenarios/ changed during the benchmark: the runs used "
+            "different code; run it again"
+        )
     (one, one_rows), (many, many_rows) = list(tables.items())
-    differ = [(p, k, one_rows[p].get(k), v) for p, row in many_rows.items() for k, v in row.items()
-              if k not in ("point", "wall_time_s", "worker") and one_rows[p].get(k) != v]
+    differ = [
+        (p, k, one_rows[p].get(k), v)
+        for p, row in many_rows.items()
+        for k, v in row.items()
+        if k not in ("point", "wall_time_s", "worker") and one_rows[p].get(k) != v
+    ]
     for p, k, a, b in differ[:5]:
         print(f"  differs: {p} {k}: 1 worker {a!r}, {args.workers} workers {b!r}")
     statuses = sorted({r["status"] for r in one_rows.values()})
-    print(f"statuses: {', '.join(statuses)}; results on {args.workers} workers identical to 1 worker: "
-          f"{'yes' if not differ else 'NO'}")
+    print(
+        f"statuses: {', '.join(statuses)}; results on {args.workers} workers identical to 1 worker: "
+        f"{'yes' if not differ else 'NO'}"
+    )
     print(f"{'':<34} {'wall [s]':>9} {'points/min':>11} {'per point [s]':>14}")
     for label, wall in walls.items():
         rows = tables.get(label)
         per_point = (sum(float(r["wall_time_s"]) for r in rows.values()) / len(pts)) if rows else wall / len(pts)
         print(f"{label:<34} {wall:9.1f} {60 * len(pts) / wall:11.2f} {per_point:14.2f}")
-    print(f"throughput, {args.workers} workers / 1 worker: {walls[one] / walls[many]:.2f}x "
-          f"(ideal {min(args.workers, len(pts))}x)")
+    print(
+        f"throughput, {args.workers} workers / 1 worker: {walls[one] / walls[many]:.2f}x "
+        f"(ideal {min(args.workers, len(pts))}x)"
+    )
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
 

@@ -80,17 +80,21 @@ def bench_formula(tire: TireModel) -> None:
 def build_car(tire: TireModel | None, sampled: bool = True, time_step: float = 1e-3, extra_bodies: int = 20):
     """A chassis on a floating joint with four wheels on revolute joints, and extra welded bodies."""
     builder = DiagramBuilder()
-    config = MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
-                                  use_sampled_output_ports=sampled)
+    config = MultibodyPlantConfig(
+        time_step=time_step, discrete_contact_approximation="sap", use_sampled_output_ports=sampled
+    )
     plant, _ = AddMultibodyPlant(config, builder)
     chassis = plant.AddRigidBody("chassis", SpatialInertia(250.0, np.zeros(3), UnitInertia(0.4, 1.0, 1.2)))
     for i in range(extra_bodies):
         body = plant.AddRigidBody(f"part{i}", SpatialInertia(0.5, np.zeros(3), UnitInertia(0.01, 0.01, 0.01)))
-        plant.AddJoint(WeldJoint(f"weld{i}", chassis.body_frame(), body.body_frame(),
-                                 RigidTransform([0.05 * i, 0.0, 0.1])))
+        plant.AddJoint(
+            WeldJoint(f"weld{i}", chassis.body_frame(), body.body_frame(), RigidTransform([0.05 * i, 0.0, 0.1]))
+        )
     wheels = {}
     for corner, (x, y) in zip(CORNERS, ((0.0, 0.62), (0.0, -0.62), (-1.55, 0.60), (-1.55, -0.60))):
-        wheel = plant.AddRigidBody(f"wheel_{corner}", SpatialInertia(5.0, np.zeros(3), UnitInertia(0.024, 0.042, 0.024)))
+        wheel = plant.AddRigidBody(
+            f"wheel_{corner}", SpatialInertia(5.0, np.zeros(3), UnitInertia(0.024, 0.042, 0.024))
+        )
         frame = plant.AddFrame(_offset(f"hub_{corner}", chassis, RigidTransform([x, y, 0.0])))
         plant.AddJoint(RevoluteJoint(f"spin_{corner}", frame, wheel.body_frame(), [0.0, 1.0, 0.0]))
         wheels[corner] = wheel
@@ -131,7 +135,8 @@ def bench_system(tire: TireModel) -> None:
         tc = tires.CreateDefaultContext()
         tires.GetInputPort("body_poses").FixValue(tc, plant.get_body_poses_output_port().Eval(pc))
         tires.GetInputPort("body_spatial_velocities").FixValue(
-            tc, plant.get_body_spatial_velocities_output_port().Eval(pc))
+            tc, plant.get_body_spatial_velocities_output_port().Eval(pc)
+        )
         state = tc.get_discrete_state_vector().CopyToVector()
         forces_port = tires.GetOutputPort("spatial_forces")
         flip = [0]
@@ -143,11 +148,13 @@ def bench_system(tire: TireModel) -> None:
             tc.SetDiscreteState(state)
 
         if sampled:
+
             def step():
                 # What the simulator does per step: the update computes, the plant reads the forces.
                 invalidate()
                 tires.EvalUniquePeriodicDiscreteUpdate(tc)
         else:
+
             def step():
                 invalidate()
                 forces_port.Eval(tc)
@@ -174,8 +181,10 @@ def bench_simulation(tire: TireModel, duration: float = 1.0) -> None:
             results[label] = best
         extra = results["with tires"] - results["without tires"]
         mode = "sampled" if sampled else "live   "
-        print(f"simulated 1 ms step ({mode} plant outputs): plant only {results['without tires'] * 1e6:6.1f} us, "
-              f"plant + tires {results['with tires'] * 1e6:6.1f} us: the tires add {extra * 1e6:.1f} us")
+        print(
+            f"simulated 1 ms step ({mode} plant outputs): plant only {results['without tires'] * 1e6:6.1f} us, "
+            f"plant + tires {results['with tires'] * 1e6:6.1f} us: the tires add {extra * 1e6:.1f} us"
+        )
 
 
 def main() -> int:

@@ -59,8 +59,10 @@ def machine() -> str:
                 break
     except OSError:
         pass
-    return f"{platform.system()} {platform.release()} {platform.machine()}, {cpu}, {os.cpu_count()} cores, " \
-           f"Python {platform.python_version()}"
+    return (
+        f"{platform.system()} {platform.release()} {platform.machine()}, {cpu}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}"
+    )
 
 
 def reset_peak_memory() -> bool:
@@ -91,14 +93,13 @@ def main() -> int:
 
     system_timing.instrument()  # before any system is built
     from bare_plant import run_bare
+    from pydrake.systems.analysis import Simulator
 
+    import fst_drake.events.runner as runner_module
     from fst_drake.events.initial import settled_state
     from fst_drake.events.runner import simulate
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
-
-    import fst_drake.events.runner as runner_module
-    from pydrake.systems.analysis import Simulator
 
     class TimedSimulator(Simulator):
         """The runner's simulator, counting the CPU time of its steps (nothing else changes)."""
@@ -123,8 +124,10 @@ def main() -> int:
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     vehicle = load_vehicle()
     names = args.events or default_events()
-    scenarios = {name: load_scenario(REPO / "scenarios" / f"{name}.yaml", SHORTENED.get(name, []) + args.overrides)
-                 for name in names}
+    scenarios = {
+        name: load_scenario(REPO / "scenarios" / f"{name}.yaml", SHORTENED.get(name, []) + args.overrides)
+        for name in names
+    }
 
     bare: dict[tuple, tuple] = {}
     settle_s: dict[tuple, float] = {}
@@ -138,9 +141,11 @@ def main() -> int:
         plain = run_bare(vehicle, sc.time_step, args.bare_duration, compliant=sc.compliant_links)
         logged = run_bare(vehicle, sc.time_step, args.bare_duration, compliant=sc.compliant_links, log_state=True)
         bare[key] = (plain, logged)
-        print(f"bare plant, dt {sc.time_step * 1e3:g} ms, {'compliant' if sc.compliant_links else 'rigid'} links: "
-              f"RTF {plain.rtf:.2f} wall, {plain.cpu_rtf:.2f} CPU ({plain.step_cost_s * 1e3:.3f} ms CPU/step); "
-              f"with the state logged every step {logged.cpu_rtf:.2f} CPU")
+        print(
+            f"bare plant, dt {sc.time_step * 1e3:g} ms, {'compliant' if sc.compliant_links else 'rigid'} links: "
+            f"RTF {plain.rtf:.2f} wall, {plain.cpu_rtf:.2f} CPU ({plain.step_cost_s * 1e3:.3f} ms CPU/step); "
+            f"with the state logged every step {logged.cpu_rtf:.2f} CPU"
+        )
 
     rows = []
     for name, sc in scenarios.items():
@@ -164,29 +169,51 @@ def main() -> int:
         costs["rest"] = per_step - sum(costs.values())
         rtf = run.end_time / run.wall_time
         cpu_rtf = run.end_time / cpu
-        rows.append((name, run, rtf, rtf / plain.rtf, cpu_rtf, cpu_rtf / plain.cpu_rtf, per_step, costs, mem,
-                     getattr(run, "setup_time", float("nan"))))
-        print(f"\n{name}: {run.status}, {run.end_time:.2f} s simulated in {run.wall_time:.2f} s ({cpu:.2f} s CPU): "
-              f"RTF {rtf:.2f} wall = {rtf / plain.rtf:.2f} of the bare plant, {cpu_rtf:.2f} CPU = "
-              f"{cpu_rtf / plain.cpu_rtf:.2f} of the bare plant; peak memory {mem:.0f} MB; "
-              f"build + initialize {getattr(run, 'setup_time', float('nan')):.1f} s, "
-              f"collect {total - run.wall_time - getattr(run, 'setup_time', 0.0):.1f} s")
-        print(f"  CPU per step {per_step * 1e3:.3f} ms: " + ", ".join(
-            f"{k} {v * 1e3:.3f}" for k, v in costs.items() if abs(v) >= 5e-6))
+        rows.append(
+            (
+                name,
+                run,
+                rtf,
+                rtf / plain.rtf,
+                cpu_rtf,
+                cpu_rtf / plain.cpu_rtf,
+                per_step,
+                costs,
+                mem,
+                getattr(run, "setup_time", float("nan")),
+            )
+        )
+        print(
+            f"\n{name}: {run.status}, {run.end_time:.2f} s simulated in {run.wall_time:.2f} s ({cpu:.2f} s CPU): "
+            f"RTF {rtf:.2f} wall = {rtf / plain.rtf:.2f} of the bare plant, {cpu_rtf:.2f} CPU = "
+            f"{cpu_rtf / plain.cpu_rtf:.2f} of the bare plant; peak memory {mem:.0f} MB; "
+            f"build + initialize {getattr(run, 'setup_time', float('nan')):.1f} s, "
+            f"collect {total - run.wall_time - getattr(run, 'setup_time', 0.0):.1f} s"
+        )
+        print(
+            f"  CPU per step {per_step * 1e3:.3f} ms: "
+            + ", ".join(f"{k} {v * 1e3:.3f}" for k, v in costs.items() if abs(v) >= 5e-6)
+        )
         sys.stdout.flush()
 
-    print(f"\n{'event':<16} {'status':<9} {'sim [s]':>8} {'wall [s]':>9} {'RTF':>6} {'/ bare':>7} "
-          f"{'CPU RTF':>8} {'/ bare':>7} {'ms/step':>8} {'plant':>6} {'python':>7} {'peak MB':>8}")
+    print(
+        f"\n{'event':<16} {'status':<9} {'sim [s]':>8} {'wall [s]':>9} {'RTF':>6} {'/ bare':>7} "
+        f"{'CPU RTF':>8} {'/ bare':>7} {'ms/step':>8} {'plant':>6} {'python':>7} {'peak MB':>8}"
+    )
     for name, run, rtf, ratio, cpu_rtf, cpu_ratio, per_step, costs, mem, _ in rows:
         py = sum(v for k, v in costs.items() if k not in ("plant", "state logger", "rest"))
-        print(f"{name:<16} {run.status:<9} {run.end_time:8.2f} {run.wall_time:9.2f} {rtf:6.2f} {ratio:7.2f} "
-              f"{cpu_rtf:8.2f} {cpu_ratio:7.2f} {per_step * 1e3:8.3f} {costs['plant'] * 1e3:6.3f} {py * 1e3:7.3f} "
-              f"{mem:8.0f}")
+        print(
+            f"{name:<16} {run.status:<9} {run.end_time:8.2f} {run.wall_time:9.2f} {rtf:6.2f} {ratio:7.2f} "
+            f"{cpu_rtf:8.2f} {cpu_ratio:7.2f} {per_step * 1e3:8.3f} {costs['plant'] * 1e3:6.3f} {py * 1e3:7.3f} "
+            f"{mem:8.0f}"
+        )
     print("(ms/step, plant, python: CPU milliseconds per plant step)")
-    print(f"\nstart-up: imports {t_imports:.1f} s; settle (once per time step) "
-          + ", ".join(f"{k[0] * 1e3:g} ms {v:.1f} s" for k, v in settle_s.items())
-          + "; build + initialize (to the first step) per event: "
-          + ", ".join(f"{r[0]} {r[9]:.1f} s" for r in rows))
+    print(
+        f"\nstart-up: imports {t_imports:.1f} s; settle (once per time step) "
+        + ", ".join(f"{k[0] * 1e3:g} ms {v:.1f} s" for k, v in settle_s.items())
+        + "; build + initialize (to the first step) per event: "
+        + ", ".join(f"{r[0]} {r[9]:.1f} s" for r in rows)
+    )
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
 

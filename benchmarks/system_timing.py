@@ -22,9 +22,15 @@ _SYSTEMS: dict[int, object] = {}
 _STACK: list[float] = []  # child time accumulated per open frame
 _INSTALLED = False
 
-_METHODS = ("DeclareVectorOutputPort", "DeclareAbstractOutputPort", "DeclarePeriodicDiscreteUpdateEvent",
-            "DeclareInitializationDiscreteUpdateEvent", "DeclarePeriodicUnrestrictedUpdateEvent",
-            "DeclarePeriodicPublishEvent", "DeclareForcedDiscreteUpdateEvent")
+_METHODS = (
+    "DeclareVectorOutputPort",
+    "DeclareAbstractOutputPort",
+    "DeclarePeriodicDiscreteUpdateEvent",
+    "DeclareInitializationDiscreteUpdateEvent",
+    "DeclarePeriodicUnrestrictedUpdateEvent",
+    "DeclarePeriodicPublishEvent",
+    "DeclareForcedDiscreteUpdateEvent",
+)
 
 
 def _timed(system, fn):

@@ -4,4 +4,3 @@
 # is set to it too (plant/builder.py), so every hand model agrees with the
 # simulation and every result quoted in g divides by the same number.
 G = 9.80665
-

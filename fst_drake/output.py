@@ -12,8 +12,9 @@ import csv
 import json
 import math
 import os
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 import numpy as np
 
@@ -118,8 +119,13 @@ def figure(width_in: float, height_in: float, nrows: int = 1, sharex: bool = Fal
     FigureCanvasAgg(fig)
     ax = fig.subplots(nrows, 1, sharex=sharex)
     plot_h = (height_in - _BOTTOM_IN - _TOP_IN - (nrows - 1) * _GAP_IN) / nrows
-    fig.subplots_adjust(left=_LEFT_IN / width_in, right=1.0 - _RIGHT_IN / width_in, bottom=_BOTTOM_IN / height_in,
-                        top=1.0 - _TOP_IN / height_in, hspace=_GAP_IN / plot_h)
+    fig.subplots_adjust(
+        left=_LEFT_IN / width_in,
+        right=1.0 - _RIGHT_IN / width_in,
+        bottom=_BOTTOM_IN / height_in,
+        top=1.0 - _TOP_IN / height_in,
+        hspace=_GAP_IN / plot_h,
+    )
     return fig, ax
 
 

@@ -46,8 +46,14 @@ COMMANDS = {
     "loadcase": lambda out: ["loadcase", "--cases", str(CAR / "load_cases.yaml"), "--out", str(out)],
     "compare": lambda out: ["compare", "no-such-a", "no-such-b", "--out", str(out)],
     "kc": lambda out: ["kc", "--out", str(out)],
-    "sweep": lambda out: ["sweep", str(SCENARIOS / "static.yaml"), "--vary", "time_step=0.001:0.002:2",
-                          "--out", str(out)],
+    "sweep": lambda out: [
+        "sweep",
+        str(SCENARIOS / "static.yaml"),
+        "--vary",
+        "time_step=0.001:0.002:2",
+        "--out",
+        str(out),
+    ],
     "tire plot": lambda out: ["tire", "plot", str(CAR / "tires" / "fst05e_10in.tir"), "--out", str(out)],
 }
 

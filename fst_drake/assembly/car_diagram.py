@@ -81,9 +81,18 @@ def _tire_system(car: CarModel, friction_scale: float, road=None):
     return TireSystem(car.plant, wheels, tires, road if road is not None else FlatRoad(), time_step=car.time_step)
 
 
-def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, friction_scale: float = 1.0,
-                      driver=None, sample_period: float = 0.01, meshcat=None,
-                      extra: Any = None, full_rate_loads: bool = False, road: Any = None) -> CarDiagram:
+def build_car_diagram(
+    vehicle,
+    time_step: float = 1e-3,
+    compliant: bool = True,
+    friction_scale: float = 1.0,
+    driver=None,
+    sample_period: float = 0.01,
+    meshcat=None,
+    extra: Any = None,
+    full_rate_loads: bool = False,
+    road: Any = None,
+) -> CarDiagram:
     """Build the car's diagram.
 
     ``driver`` is a system with output ports ``steering_wheel_rad``, ``throttle``
@@ -221,16 +230,22 @@ def build_car_diagram(vehicle, time_step: float = 1e-3, compliant: bool = True, 
     if full_rate_loads or not compliant:
         tire_logger = LogVectorOutput(tires.GetOutputPort("channels"), builder, publish_period=time_step)
         if drive_reaction is not None:
-            drive_logger = LogVectorOutput(powertrain.GetOutputPort("wheel_torques"), builder,
-                                           publish_period=time_step)
+            drive_logger = LogVectorOutput(powertrain.GetOutputPort("wheel_torques"), builder, publish_period=time_step)
     if meshcat is not None:
         from pydrake.geometry import MeshcatVisualizer
 
         MeshcatVisualizer.AddToBuilder(builder, car.scene_graph, meshcat)
     diagram = builder.Build()
-    return CarDiagram(diagram=diagram, car=car, systems=systems, channel_sources=channels,
-                      state_logger=state_logger, channel_loggers=loggers, tire_logger=tire_logger,
-                      drive_logger=drive_logger)
+    return CarDiagram(
+        diagram=diagram,
+        car=car,
+        systems=systems,
+        channel_sources=channels,
+        state_logger=state_logger,
+        channel_loggers=loggers,
+        tire_logger=tire_logger,
+        drive_logger=drive_logger,
+    )
 
 
 def _has_input(system, name: str) -> bool:
@@ -248,5 +263,6 @@ class _HeldControls(LeafSystem):
         super().__init__()
         self.set_name("held_controls")
         for name in ("steering_wheel_rad", "throttle", "brake_pedal_N"):
-            self.DeclareVectorOutputPort(name, 1, lambda ctx, out: out.SetFromVector([0.0]),
-                                         prerequisites_of_calc={self.nothing_ticket()})
+            self.DeclareVectorOutputPort(
+                name, 1, lambda ctx, out: out.SetFromVector([0.0]), prerequisites_of_calc={self.nothing_ticket()}
+            )

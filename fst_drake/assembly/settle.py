@@ -28,15 +28,23 @@ def is_settled(x: np.ndarray, others: np.ndarray, tol: float) -> bool:
     return bool(np.max(np.abs(x[others])) < tol)
 
 
-def settle(vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0, tol: float = 2e-3,
-           min_time: float = 1.0, max_time: float = 4.0) -> np.ndarray:
+def settle(
+    vehicle,
+    compliant: bool,
+    time_step: float,
+    friction_scale: float = 1.0,
+    tol: float = 2e-3,
+    min_time: float = 1.0,
+    max_time: float = 4.0,
+) -> np.ndarray:
     """The plant state [q, v] of ``vehicle`` settled at rest on flat ground.
 
     Raises :class:`SimulationDiverged` when the car is not at rest by
     ``max_time`` or the simulation fails.
     """
-    cd = build_car_diagram(vehicle, time_step=time_step, compliant=compliant, friction_scale=friction_scale,
-                           sample_period=max_time)
+    cd = build_car_diagram(
+        vehicle, time_step=time_step, compliant=compliant, friction_scale=friction_scale, sample_period=max_time
+    )
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
     simulator.Initialize()
@@ -48,13 +56,15 @@ def settle(vehicle, compliant: bool, time_step: float, friction_scale: float = 1
         try:
             simulator.AdvanceTo(t)
         except RuntimeError as exc:
-            raise SimulationDiverged(t, f"the car could not be settled: the solver failed "
-                                        f"({str(exc).splitlines()[0]})") from None
+            raise SimulationDiverged(
+                t, f"the car could not be settled: the solver failed ({str(exc).splitlines()[0]})"
+            ) from None
         x = cd.plant.GetPositionsAndVelocities(plant_ctx)
         if not np.all(np.isfinite(x)):
             raise SimulationDiverged(t, "the car could not be settled: the state is no longer finite")
         if t >= min_time and is_settled(x, others, tol):
             return x.copy()
     v = float(np.max(np.abs(x[others])))
-    raise SimulationDiverged(t, f"the car did not settle in {max_time:g} s (largest velocity {v:.3g} "
-                                f"against the {tol:g} tolerance)")
+    raise SimulationDiverged(
+        t, f"the car did not settle in {max_time:g} s (largest velocity {v:.3g} against the {tol:g} tolerance)"
+    )

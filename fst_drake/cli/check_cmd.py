@@ -7,12 +7,14 @@ from pathlib import Path
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "check", help="validate a car and print its masses, rates, roll centres, links and warnings",
+        "check",
+        help="validate a car and print its masses, rates, roll centres, links and warnings",
         description="Load a vehicle folder (every file's schema and physical checks) and measure it on a short "
-                    "K&C programme: masses and CG, axle loads, wheel rates and ride frequencies, roll stiffness "
-                    "distribution, roll centres, link stiffnesses and buckling loads, steering ratio. Values "
-                    "outside what FS cars use are listed as warnings. Exit status 0 even with warnings; 2 for a "
-                    "file that cannot be loaded.")
+        "K&C programme: masses and CG, axle loads, wheel rates and ride frequencies, roll stiffness "
+        "distribution, roll centres, link stiffnesses and buckling loads, steering ratio. Values "
+        "outside what FS cars use are listed as warnings. Exit status 0 even with warnings; 2 for a "
+        "file that cannot be loaded.",
+    )
     p.add_argument("--vehicle", type=Path, default=None, help="vehicle folder (default: the built-in FST 05e)")
     p.set_defaults(func=_run)
 

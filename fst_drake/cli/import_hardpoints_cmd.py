@@ -7,17 +7,27 @@ from pathlib import Path
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "import-hardpoints", help="write a hardpoint table (CSV from CAD or a kinematics tool) into a car",
+        "import-hardpoints",
+        help="write a hardpoint table (CSV from CAD or a kinematics tool) into a car",
         description="Read TABLE.csv (one row per point: name, x, y, z; the unit in the header as x_mm / x [mm] "
-                    "or x_m / x [m]; '#' lines ignored; names from CAD and kinematics tools mapped as "
-                    "docs/your-car.md lists) and write its points into the axle's suspension file of the vehicle "
-                    "folder, keeping every comment. The car must still load with the new points, or nothing is "
-                    "written. A right-corner table (every y <= 0) is mirrored to the left.")
-    p.add_argument("table", type=Path, metavar="TABLE.csv",
-                   help="hardpoint table: name, x, y, z per row, the unit in the header (x_mm or x [m])")
+        "or x_m / x [m]; '#' lines ignored; names from CAD and kinematics tools mapped as "
+        "docs/your-car.md lists) and write its points into the axle's suspension file of the vehicle "
+        "folder, keeping every comment. The car must still load with the new points, or nothing is "
+        "written. A right-corner table (every y <= 0) is mirrored to the left.",
+    )
+    p.add_argument(
+        "table",
+        type=Path,
+        metavar="TABLE.csv",
+        help="hardpoint table: name, x, y, z per row, the unit in the header (x_mm or x [m])",
+    )
     p.add_argument("--vehicle", type=Path, required=True, help="vehicle folder to write into")
-    p.add_argument("--axle", choices=("front", "rear"), required=True,
-                   help="which axle's suspension file the table's points go into")
+    p.add_argument(
+        "--axle",
+        choices=("front", "rear"),
+        required=True,
+        help="which axle's suspension file the table's points go into",
+    )
     p.set_defaults(func=_run)
 
 

@@ -6,22 +6,34 @@ import sys
 from pathlib import Path
 
 # Figures echoed to the terminal (all of them are in kc.json).
-_ECHO = ("camber_gain_{a}_deg_per_mm", "bump_steer_{a}_deg_per_mm", "roll_centre_height_{a}_m",
-         "roll_stiffness_{a}_Nm_per_deg", "roll_stiffness_{a}_no_arb_Nm_per_deg", "motion_ratio_{a}",
-         "wheel_rate_{a}_N_per_mm", "heave_spring_wheel_rate_{a}_N_per_mm", "unsprung_mass_{a}_kg",
-         "hub_motor_mass_{a}_kg", "compliance_steer_{a}_deg_per_kN")
+_ECHO = (
+    "camber_gain_{a}_deg_per_mm",
+    "bump_steer_{a}_deg_per_mm",
+    "roll_centre_height_{a}_m",
+    "roll_stiffness_{a}_Nm_per_deg",
+    "roll_stiffness_{a}_no_arb_Nm_per_deg",
+    "motion_ratio_{a}",
+    "wheel_rate_{a}_N_per_mm",
+    "heave_spring_wheel_rate_{a}_N_per_mm",
+    "unsprung_mass_{a}_kg",
+    "hub_motor_mass_{a}_kg",
+    "compliance_steer_{a}_deg_per_kN",
+)
 
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "kc", help="measure the suspension's kinematics and compliance on a virtual K&C rig",
+        "kc",
+        help="measure the suspension's kinematics and compliance on a virtual K&C rig",
         description="Hold the chassis still and drive the wheel pads: parallel bump, opposite (roll) travel "
-                    "and a steering sweep on the rigid car; lateral, longitudinal and aligning loads on the "
-                    "compliant car. Writes kc.csv (every rig point), kc.json (the summary figures) and "
-                    "plots/ to a new folder.")
+        "and a steering sweep on the rigid car; lateral, longitudinal and aligning loads on the "
+        "compliant car. Writes kc.csv (every rig point), kc.json (the summary figures) and "
+        "plots/ to a new folder.",
+    )
     p.add_argument("--vehicle", type=Path, default=None, help="vehicle folder (default: the built-in FST 05e)")
-    p.add_argument("--out", type=Path, default=None,
-                   help="folder to create (default: runs/kc-<vehicle>-<time>); never overwritten")
+    p.add_argument(
+        "--out", type=Path, default=None, help="folder to create (default: runs/kc-<vehicle>-<time>); never overwritten"
+    )
     p.set_defaults(func=_run)
 
 

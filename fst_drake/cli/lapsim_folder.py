@@ -13,8 +13,9 @@ from fst_drake.lapsim.lap import LapPlan, centre_distance
 from fst_drake.output import write_columns, write_json
 
 
-def write_lapsim_folder(plan: LapPlan, out: Path, vehicle, compare: Path | None = None,
-                        timings: dict | None = None) -> Path:
+def write_lapsim_folder(
+    plan: LapPlan, out: Path, vehicle, compare: Path | None = None, timings: dict | None = None
+) -> Path:
     """Write the folder; ``compare`` a multibody run of the same track (its speed against distance on the plot)."""
     other = None
     if compare is not None:
@@ -23,21 +24,35 @@ def write_lapsim_folder(plan: LapPlan, out: Path, vehicle, compare: Path | None 
         if not other.has("track_distance_m"):
             from fst_drake.errors import InputError
 
-            raise InputError(compare, "timeseries.csv", "expected a lap event's run (a track_distance_m channel), "
-                                                        "got none")
+            raise InputError(
+                compare, "timeseries.csv", "expected a lap event's run (a track_distance_m channel), got none"
+            )
     partial = run_folder.begin(Path(out))
     p = plan.profile
     d = centre_distance(plan, p.s)
-    write_columns(partial / "lapsim.csv", {"distance_m": d, "line_s_m": p.s, "speed_mps": p.v, "ax_mps2": p.ax,
-                                           "ay_mps2": p.ay, "time_s": p.t, "corner_limit_mps": p.v_corner})
+    write_columns(
+        partial / "lapsim.csv",
+        {
+            "distance_m": d,
+            "line_s_m": p.s,
+            "speed_mps": p.v,
+            "ax_mps2": p.ax,
+            "ay_mps2": p.ay,
+            "time_s": p.t,
+            "corner_limit_mps": p.v_corner,
+        },
+    )
     results = {
         "lap_time_s": plan.lap_time_s,
         "standing_start": plan.standing_start,
         "track_length_m": plan.track.length,
         "racing_line_length_m": plan.line.length,
         "max_speed_kmh": float(np.max(p.v) * 3.6),
-        "mean_speed_kmh": float((plan.finish_line_s - plan.start_line_s if not plan.track.closed
-                                 else plan.line.length) / plan.lap_time_s * 3.6),
+        "mean_speed_kmh": float(
+            (plan.finish_line_s - plan.start_line_s if not plan.track.closed else plan.line.length)
+            / plan.lap_time_s
+            * 3.6
+        ),
         "max_lateral_g": float(np.max(np.abs(p.ay)) / 9.80665),
     }
     if other is not None:

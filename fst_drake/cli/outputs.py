@@ -42,8 +42,9 @@ def check_writable(path: Path, option: str = "--out") -> Path:
     try:
         fd, probe = tempfile.mkstemp(prefix=".fst-drake-write-check-", dir=base)
     except OSError as exc:
-        raise InputError(path, option, f"expected a location that can be written, got {base} "
-                                       f"({exc.strerror or exc})") from None
+        raise InputError(
+            path, option, f"expected a location that can be written, got {base} ({exc.strerror or exc})"
+        ) from None
     os.close(fd)
     os.unlink(probe)
     return path

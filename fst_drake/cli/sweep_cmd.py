@@ -23,34 +23,77 @@ DIR/sweep.csv has one row per point (parameters, status, flattened results).
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "sweep", help="run a parameter sweep (grid or Latin hypercube) on Dask",
+        "sweep",
+        help="run a parameter sweep (grid or Latin hypercube) on Dask",
         description="Run a scenario over a grid of --vary values (full factorial) or --sample N points\n"
-                    "of a Latin hypercube over their ranges, on a local Dask cluster or an existing one.\n"
-                    "Any key that --set accepts can be varied.",
-        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        "of a Latin hypercube over their ranges, on a local Dask cluster or an existing one.\n"
+        "Any key that --set accepts can be varied.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("scenario", type=Path, help="scenario YAML file, e.g. scenarios/skidpad.yaml")
-    p.add_argument("--vary", action="append", default=[], metavar="KEY=START:STOP:N",
-                   help="a varied key and its range: N values from START to STOP for a grid; with --sample, "
-                        "KEY=START:STOP (repeatable)")
-    p.add_argument("--sample", type=int, default=None, metavar="N",
-                   help="N points of a Latin hypercube over the --vary ranges instead of a grid")
+    p.add_argument(
+        "--vary",
+        action="append",
+        default=[],
+        metavar="KEY=START:STOP:N",
+        help="a varied key and its range: N values from START to STOP for a grid; with --sample, "
+        "KEY=START:STOP (repeatable)",
+    )
+    p.add_argument(
+        "--sample",
+        type=int,
+        default=None,
+        metavar="N",
+        help="N points of a Latin hypercube over the --vary ranges instead of a grid",
+    )
     p.add_argument("--seed", type=int, default=0, help="seed of the Latin hypercube (default 0)")
-    p.add_argument("--out", type=Path, default=None, metavar="DIR",
-                   help="sweep folder (default: runs/sweep-<scenario>-<time>); the same folder continues a sweep")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="sweep folder (default: runs/sweep-<scenario>-<time>); the same folder continues a sweep",
+    )
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, default=None, metavar="N",
-                       help="worker processes of the local cluster (default: one per core)")
-    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="an existing Dask cluster's scheduler, e.g. tcp://127.0.0.1:8786 (its workers need "
-                            "fst-drake installed and the sweep folder at the same path)")
-    p.add_argument("--vehicle", type=Path, default=None, metavar="DIR", help="vehicle folder (default: the built-in FST 05e)")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="a fixed override for every point, as for fst-drake run (repeatable)")
-    p.add_argument("--retries", type=int, default=None, metavar="N",
-                   help="extra attempts for a point whose task raised an error (default 2)")
+    where.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="worker processes of the local cluster (default: one per core)",
+    )
+    where.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="an existing Dask cluster's scheduler, e.g. tcp://127.0.0.1:8786 (its workers need "
+        "fst-drake installed and the sweep folder at the same path)",
+    )
+    p.add_argument(
+        "--vehicle", type=Path, default=None, metavar="DIR", help="vehicle folder (default: the built-in FST 05e)"
+    )
+    p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a fixed override for every point, as for fst-drake run (repeatable)",
+    )
+    p.add_argument(
+        "--retries",
+        type=int,
+        default=None,
+        metavar="N",
+        help="extra attempts for a point whose task raised an error (default 2)",
+    )
     p.add_argument("--no-plots", action="store_true", help="do not draw DIR/plots")
-    p.add_argument("--dashboard", action="store_true",
-                   help="serve the Dask dashboard of the local cluster on 127.0.0.1 (needs bokeh)")
+    p.add_argument(
+        "--dashboard",
+        action="store_true",
+        help="serve the Dask dashboard of the local cluster on 127.0.0.1 (needs bokeh)",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_run)
 
@@ -62,26 +105,32 @@ def _default_out(scenario: Path) -> Path:
 
 
 def _run(args) -> int:
+    from fst_drake.cli.outputs import check_writable
     from fst_drake.errors import InputError
     from fst_drake.sweep.run import DEFAULT_RETRIES, run_sweep
     from fst_drake.sweep.spec import SweepDefinition
-
-    from fst_drake.cli.outputs import check_writable
 
     if args.retries is not None and args.retries < 0:
         raise InputError("--retries", str(args.retries), "expected 0 or more")
     if args.out is not None:
         check_writable(args.out)
-    definition = SweepDefinition.build(args.scenario, args.vehicle, args.vary, args.sample, args.seed,
-                                       args.overrides)
+    definition = SweepDefinition.build(args.scenario, args.vehicle, args.vary, args.sample, args.seed, args.overrides)
     out = check_writable(args.out if args.out is not None else _default_out(args.scenario))
 
     def log(msg: str) -> None:
         print(f"fst-drake sweep: {msg}", file=sys.stderr)
 
-    outcome = run_sweep(definition, out, workers=args.workers, scheduler=args.scheduler,
-                        retries=DEFAULT_RETRIES if args.retries is None else args.retries,
-                        plots=not args.no_plots, progress=not args.quiet, dashboard=args.dashboard, log=log)
+    outcome = run_sweep(
+        definition,
+        out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        retries=DEFAULT_RETRIES if args.retries is None else args.retries,
+        plots=not args.no_plots,
+        progress=not args.quiet,
+        dashboard=args.dashboard,
+        log=log,
+    )
     counts = ", ".join(f"{n} {s}" for s, n in sorted(outcome.statuses.items()))
     print(f"sweep: {outcome.total} points ({counts}); {outcome.ran} run now, {outcome.skipped} already done")
     print(f"sweep folder: {outcome.folder}")

@@ -33,8 +33,11 @@ OUTPUT_COLUMNS = ("Fx_N", "Fy_N", "Mz_Nm", "Mx_Nm", "My_Nm")
 
 def register(subparsers) -> None:
     """Add the ``tire`` sub-command and its ``eval``, ``plot`` and ``info`` actions."""
-    parser = subparsers.add_parser("tire", help="evaluate, plot and summarise .tir tire files",
-                                   description="Magic Formula tire files (.tir): evaluate, plot, summarise.")
+    parser = subparsers.add_parser(
+        "tire",
+        help="evaluate, plot and summarise .tir tire files",
+        description="Magic Formula tire files (.tir): evaluate, plot, summarise.",
+    )
     actions = parser.add_subparsers(dest="tire_action", metavar="ACTION")
     actions.required = True
 
@@ -42,8 +45,11 @@ def register(subparsers) -> None:
     p_eval.add_argument("tir", help=".tir file")
     p_eval.add_argument("--input", required=True, help="CSV with columns " + ", ".join(INPUT_COLUMNS) + " [, P_Pa]")
     p_eval.add_argument("--output", required=True, help="CSV to write")
-    p_eval.add_argument("--tan-alpha", action="store_true",
-                        help="use alpha* = tan(alpha), gamma* = sin(gamma) (use mode 121) instead of alpha, gamma")
+    p_eval.add_argument(
+        "--tan-alpha",
+        action="store_true",
+        help="use alpha* = tan(alpha), gamma* = sin(gamma) (use mode 121) instead of alpha, gamma",
+    )
     p_eval.set_defaults(func=_cmd_eval)
 
     p_plot = actions.add_parser("plot", help="PNG curves of the tire")
@@ -74,9 +80,12 @@ def read_points(path: str | Path) -> dict[str, np.ndarray]:
     header_line, header = numbered[0]
     missing = [c for c in INPUT_COLUMNS if c not in header]
     if missing:
-        raise InputError(name, f"line {header_line}",
-                         f"missing column{'s' if len(missing) > 1 else ''} {', '.join(missing)} "
-                         f"(need {', '.join(INPUT_COLUMNS)} and optionally P_Pa)")
+        raise InputError(
+            name,
+            f"line {header_line}",
+            f"missing column{'s' if len(missing) > 1 else ''} {', '.join(missing)} "
+            f"(need {', '.join(INPUT_COLUMNS)} and optionally P_Pa)",
+        )
     for col in header:
         if header.count(col) > 1:
             raise InputError(name, f"line {header_line}", f"column {col} appears twice")
@@ -93,15 +102,23 @@ def read_points(path: str | Path) -> dict[str, np.ndarray]:
             try:
                 value = float(text)
             except ValueError:
-                raise InputError(name, f"row {row_no} (line {line}), column {col}",
-                                 f"expected a number, got {text!r}") from None
+                raise InputError(
+                    name, f"row {row_no} (line {line}), column {col}", f"expected a number, got {text!r}"
+                ) from None
             if not math.isfinite(value):
-                raise InputError(name, f"row {row_no} (line {line}), column {col}", f"expected a finite number, got {text!r}")
+                raise InputError(
+                    name, f"row {row_no} (line {line}), column {col}", f"expected a finite number, got {text!r}"
+                )
             if col == "Fz_N" and value < 0.0:
-                raise InputError(name, f"row {row_no} (line {line}), column {col}",
-                                 f"expected a load >= 0 (N, compression positive), got {value:g}")
+                raise InputError(
+                    name,
+                    f"row {row_no} (line {line}), column {col}",
+                    f"expected a load >= 0 (N, compression positive), got {value:g}",
+                )
             if col == "P_Pa" and value <= 0.0:
-                raise InputError(name, f"row {row_no} (line {line}), column {col}", f"expected a pressure > 0 Pa, got {value:g}")
+                raise InputError(
+                    name, f"row {row_no} (line {line}), column {col}", f"expected a pressure > 0 Pa, got {value:g}"
+                )
             data[col].append(value)
     return {c: np.array(v) for c, v in data.items()}
 
@@ -127,22 +144,24 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     model = TireModel(args.tir, tan_alpha=args.tan_alpha)
     points = read_points(args.input)
     pressure = points.get("P_Pa", np.full_like(points["Fz_N"], model.pressure_Pa))
-    out = model.evaluate(points["Fz_N"], points["kappa"], points["alpha_rad"], points["gamma_rad"],
-                         points["Vx_mps"], pressure)
+    out = model.evaluate(
+        points["Fz_N"], points["kappa"], points["alpha_rad"], points["gamma_rad"], points["Vx_mps"], pressure
+    )
     columns = {c: points[c] for c in INPUT_COLUMNS}
     columns["P_Pa"] = pressure
     columns.update({"Fx_N": out.Fx, "Fy_N": out.Fy, "Mz_Nm": out.Mz, "Mx_Nm": out.Mx, "My_Nm": out.My})
     write_points(args.output, columns)
-    print(f"wrote {len(pressure)} points to {args.output} ({model.version}, "
-          f"{'alpha* = tan(alpha), gamma* = sin(gamma)' if args.tan_alpha else 'alpha and gamma used directly'})")
+    print(
+        f"wrote {len(pressure)} points to {args.output} ({model.version}, "
+        f"{'alpha* = tan(alpha), gamma* = sin(gamma)' if args.tan_alpha else 'alpha and gamma used directly'})"
+    )
     return 0
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
+    from fst_drake.cli.outputs import check_writable, default_output
     from fst_drake.tires.magic_formula import TireModel
     from fst_drake.tires.plots import plot_tire
-
-    from fst_drake.cli.outputs import check_writable, default_output
 
     # Default under runs/ in the working directory: never next to the .tir, which may be in the package.
     out_dir = Path(args.out) if args.out else default_output(f"tire-{Path(args.tir).stem}")

@@ -36,7 +36,7 @@ Example::
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 from fst_drake.driver.path import Path
 from fst_drake.errors import InputError
@@ -49,8 +49,9 @@ SEGMENT_KINDS = ("line", "arc")
 
 def _pairs(unit: str) -> Any:
     """An optional list of [x, y] pairs with increasing x (a piecewise-linear table)."""
-    return field(default_factory=list, metadata={"optional": True, "pairs": True, "unit": unit,
-                                                 "what": "a list of [x, y] pairs"})
+    return field(
+        default_factory=list, metadata={"optional": True, "pairs": True, "unit": unit, "what": "a list of [x, y] pairs"}
+    )
 
 
 @dataclass
@@ -116,7 +117,7 @@ class PathFollowDef:
     """Pure pursuit from the rear axle with preview, plus a cross-track integral."""
 
     # None: the event builds the path in code and hands it to the DriverSystem.
-    path: Optional[PathDef] = optional(None)
+    path: PathDef | None = optional(None)
     # Look-ahead distance = preview_distance_m + preview_time_s x speed.
     preview_distance_m: float = optional(2.5, unit="m")
     preview_time_s: float = optional(0.15, unit="s")
@@ -138,8 +139,8 @@ class DriverDef:
     steering: InputChannelDef = optional(InputChannelDef)
     throttle: InputChannelDef = optional(InputChannelDef)
     brake: InputChannelDef = optional(InputChannelDef)
-    speed_control: Optional[SpeedControlDef] = optional(None)
-    path_follow: Optional[PathFollowDef] = optional(None)
+    speed_control: SpeedControlDef | None = optional(None)
+    path_follow: PathFollowDef | None = optional(None)
     # What a driver's hands can do (the rack's own limit is the plant's).
     max_steering_wheel_rad: float = optional(2.5, unit="rad")
     max_steering_wheel_rate_radps: float = optional(8.0, unit="rad/s")
@@ -153,8 +154,11 @@ def _check_channel(ch: InputChannelDef, key: str, file: str, lo: float, hi: floa
     values = [ch.value] if ch.mode == "constant" else [p[1] for p in ch.table] if ch.mode != "closed_loop" else []
     for v in values:
         if not lo <= v <= hi:
-            raise InputError(file, f"{key}.{'value' if ch.mode == 'constant' else 'table'}",
-                             f"expected values in [{lo:g}, {hi:g}], got {v!r}")
+            raise InputError(
+                file,
+                f"{key}.{'value' if ch.mode == 'constant' else 'table'}",
+                f"expected values in [{lo:g}, {hi:g}], got {v!r}",
+            )
     if ch.mode == "distance" and ch.table and ch.table[0][0] < 0.0:
         raise InputError(file, f"{key}.table", "expected distances from 0 up")
 
@@ -167,8 +171,11 @@ def validate(d: DriverDef, file: str, key: str = "driver") -> None:
     if not 0.0 < big <= 2.0 * math.pi:
         raise InputError(file, f"{key}.max_steering_wheel_rad", f"expected (0, 2 pi] rad, got {big!r}")
     if not d.max_steering_wheel_rate_radps > 0.0:
-        raise InputError(file, f"{key}.max_steering_wheel_rate_radps",
-                         f"expected a positive rate, got {d.max_steering_wheel_rate_radps!r}")
+        raise InputError(
+            file,
+            f"{key}.max_steering_wheel_rate_radps",
+            f"expected a positive rate, got {d.max_steering_wheel_rate_radps!r}",
+        )
     _check_channel(d.steering, f"{key}.steering", file, -big, big)
     _check_channel(d.throttle, f"{key}.throttle", file, 0.0, 1.0)
     _check_channel(d.brake, f"{key}.brake", file, 0.0, 5000.0)
@@ -181,9 +188,13 @@ def validate(d: DriverDef, file: str, key: str = "driver") -> None:
     if d.speed_control is not None:
         sc, k = d.speed_control, f"{key}.speed_control"
         if sc.target.mode not in TARGET_MODES:
-            raise InputError(file, f"{k}.target.mode", f"expected one of {', '.join(TARGET_MODES)}, got {sc.target.mode!r}")
+            raise InputError(
+                file, f"{k}.target.mode", f"expected one of {', '.join(TARGET_MODES)}, got {sc.target.mode!r}"
+            )
         if sc.target.mode != "constant" and not sc.target.table:
-            raise InputError(file, f"{k}.target.table", f"expected [x, speed] pairs for mode {sc.target.mode}, got none")
+            raise InputError(
+                file, f"{k}.target.table", f"expected [x, speed] pairs for mode {sc.target.mode}, got none"
+            )
         speeds = [sc.target.value_mps] if sc.target.mode == "constant" else [p[1] for p in sc.target.table]
         if any(v < 0.0 for v in speeds):
             raise InputError(file, f"{k}.target", "expected forward speeds (>= 0 m/s)")
@@ -199,7 +210,9 @@ def validate(d: DriverDef, file: str, key: str = "driver") -> None:
     if d.path_follow is not None:
         pf, k = d.path_follow, f"{key}.path_follow"
         if pf.preview_distance_m <= 0.0 or pf.preview_time_s < 0.0:
-            raise InputError(file, f"{k}.preview_distance_m", "expected a positive preview distance and a preview time >= 0")
+            raise InputError(
+                file, f"{k}.preview_distance_m", "expected a positive preview distance and a preview time >= 0"
+            )
         if pf.ki_cross_track_rad_per_m_s < 0.0:
             raise InputError(file, f"{k}.ki_cross_track_rad_per_m_s", "expected a gain >= 0")
         if not pf.cross_track_integral_band_m > 0.0:

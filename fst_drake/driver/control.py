@@ -9,8 +9,9 @@ from __future__ import annotations
 import math
 
 
-def speed_pi(error_mps: float, integral_m: float, dt_s: float, kp: float, ki: float,
-             lo: float, hi: float, band_mps: float) -> tuple[float, float]:
+def speed_pi(
+    error_mps: float, integral_m: float, dt_s: float, kp: float, ki: float, lo: float, hi: float, band_mps: float
+) -> tuple[float, float]:
     """One PI step on the speed error: returns (command, new integral).
 
     The command is in [lo, hi]: positive = throttle travel, negative = braking
@@ -36,8 +37,9 @@ def speed_pi(error_mps: float, integral_m: float, dt_s: float, kp: float, ki: fl
     return max(lo, min(hi, u)), integral_m
 
 
-def pure_pursuit(rear_x: float, rear_y: float, heading_rad: float, target_x: float, target_y: float,
-                 wheelbase_m: float) -> tuple[float, float]:
+def pure_pursuit(
+    rear_x: float, rear_y: float, heading_rad: float, target_x: float, target_y: float, wheelbase_m: float
+) -> tuple[float, float]:
     """Road-wheel steer (rad) of a kinematic bicycle that arcs from its rear axle to the target.
 
     Returns ``(steer, curvature)``: the arc through the rear axle, tangent to

@@ -19,8 +19,8 @@ of the path's direction.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
@@ -42,8 +42,9 @@ def _wrap(angle: float) -> float:
 class Path:
     """A polyline path with cumulative arc length and per-vertex curvature."""
 
-    def __init__(self, points: Sequence[Sequence[float]] | np.ndarray,
-                 curvature: Sequence[float] | np.ndarray | None = None):
+    def __init__(
+        self, points: Sequence[Sequence[float]] | np.ndarray, curvature: Sequence[float] | np.ndarray | None = None
+    ):
         """Build from (x, y) points; ``curvature`` (1/m, one per point) if known exactly.
 
         Consecutive duplicate points are dropped. Raises ValueError for fewer
@@ -62,7 +63,7 @@ class Path:
         self._pts = pts
         self._seg = np.diff(pts, axis=0)
         self._seg_len = np.hypot(self._seg[:, 0], self._seg[:, 1])
-        self._seg_len2 = self._seg_len ** 2
+        self._seg_len2 = self._seg_len**2
         self._s = np.concatenate(([0.0], np.cumsum(self._seg_len)))
         self._seg_heading = np.arctan2(self._seg[:, 1], self._seg[:, 0])
         self._kappa = kappa if kappa is not None else self._estimate_curvature()
@@ -70,7 +71,7 @@ class Path:
     # -- constructors -------------------------------------------------------
 
     @staticmethod
-    def line(start: Sequence[float], end: Sequence[float], spacing_m: float = 0.5) -> "Path":
+    def line(start: Sequence[float], end: Sequence[float], spacing_m: float = 0.5) -> Path:
         """A straight line from ``start`` to ``end`` (x, y), points about ``spacing_m`` apart."""
         a, b = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
         n = max(1, int(math.ceil(float(np.hypot(*(b - a))) / spacing_m)))
@@ -78,8 +79,9 @@ class Path:
         return Path(a + t * (b - a), np.zeros(n + 1))
 
     @staticmethod
-    def arc(start: Sequence[float], heading_rad: float, radius_m: float, angle_rad: float,
-            spacing_m: float = 0.25) -> "Path":
+    def arc(
+        start: Sequence[float], heading_rad: float, radius_m: float, angle_rad: float, spacing_m: float = 0.25
+    ) -> Path:
         """A circular arc from pose (``start``, ``heading_rad``), turning ``angle_rad``.
 
         Positive angles turn left (counter-clockwise), negative right;
@@ -97,8 +99,14 @@ class Path:
         return Path(pts, np.full(n + 1, side / radius_m))
 
     @staticmethod
-    def circle(center: Sequence[float], radius_m: float, start_angle_rad: float = -0.5 * math.pi,
-               turn: str = "left", laps: float = 1.0, spacing_m: float = 0.25) -> "Path":
+    def circle(
+        center: Sequence[float],
+        radius_m: float,
+        start_angle_rad: float = -0.5 * math.pi,
+        turn: str = "left",
+        laps: float = 1.0,
+        spacing_m: float = 0.25,
+    ) -> Path:
         """``laps`` turns around ``center``, starting at polar angle ``start_angle_rad``.
 
         ``turn`` is "left" (counter-clockwise) or "right" (clockwise). The
@@ -109,12 +117,12 @@ class Path:
             raise ValueError('turn must be "left" or "right"')
         side = 1.0 if turn == "left" else -1.0
         start = (center[0] + radius_m * math.cos(start_angle_rad), center[1] + radius_m * math.sin(start_angle_rad))
-        return Path.arc(start, start_angle_rad + side * 0.5 * math.pi, radius_m,
-                        side * 2.0 * math.pi * laps, spacing_m)
+        return Path.arc(start, start_angle_rad + side * 0.5 * math.pi, radius_m, side * 2.0 * math.pi * laps, spacing_m)
 
     @staticmethod
-    def from_segments(start: Sequence[float], heading_rad: float,
-                      segments: Sequence[tuple], spacing_m: float = 0.25) -> "Path":
+    def from_segments(
+        start: Sequence[float], heading_rad: float, segments: Sequence[tuple], spacing_m: float = 0.25
+    ) -> Path:
         """Lines and arcs joined end to end from a start pose.
 
         Each segment is ``("line", length_m)`` or ``("arc", radius_m, angle_rad)``
@@ -141,7 +149,7 @@ class Path:
         return Path.concat(parts)
 
     @staticmethod
-    def concat(paths: Sequence["Path"]) -> "Path":
+    def concat(paths: Sequence[Path]) -> Path:
         """Join paths end to end (each should start where the previous ends).
 
         A shared junction point keeps the curvature of the *following* path.
@@ -192,8 +200,9 @@ class Path:
         """Curvature at arc length ``s``, 1/m, interpolated between vertices."""
         return float(np.interp(s, self._s, self._kappa))
 
-    def project(self, point: Sequence[float], s_hint: float | None = None,
-                behind_m: float = 2.0, ahead_m: float = 10.0) -> Projection:
+    def project(
+        self, point: Sequence[float], s_hint: float | None = None, behind_m: float = 2.0, ahead_m: float = 10.0
+    ) -> Projection:
         """Closest point of the path to ``point`` (x, y).
 
         With ``s_hint`` only the part of the path from ``s_hint - behind_m`` to
@@ -228,8 +237,9 @@ class Path:
         i = i0 + j
         length = self._seg_len[i]
         lateral = (d[j, 0] * ry[j] - d[j, 1] * rx[j]) / length
-        return Projection(s=float(self._s[i] + t[j] * length), lateral=float(lateral),
-                          heading=float(self._seg_heading[i]), index=i)
+        return Projection(
+            s=float(self._s[i] + t[j] * length), lateral=float(lateral), heading=float(self._seg_heading[i]), index=i
+        )
 
     # -- internals ----------------------------------------------------------
 

@@ -24,10 +24,10 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.driver.config import DriverDef, InputChannelDef, build_path
 from fst_drake.driver.control import pure_pursuit, rate_limit, speed_pi
 from fst_drake.driver.path import Path
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.plant.layout import CarLayout
 
 # The ``channels`` output (and the first entries of the discrete state, in this
@@ -36,9 +36,14 @@ from fst_drake.plant.layout import CarLayout
 # path and signed cross-track error (left of the path positive), the target
 # speed and the measured forward speed.
 CHANNELS = (
-    "steering_wheel_rad", "throttle_frac", "brake_pedal_N",
-    "driver_distance_m", "driver_path_s_m", "driver_cross_track_error_m",
-    "driver_target_speed_mps", "driver_speed_mps",
+    "steering_wheel_rad",
+    "throttle_frac",
+    "brake_pedal_N",
+    "driver_distance_m",
+    "driver_path_s_m",
+    "driver_cross_track_error_m",
+    "driver_target_speed_mps",
+    "driver_speed_mps",
 )
 # Discrete state: the channels, then the controller memory, then a subclass's
 # own state (from N_BASE_STATE on).
@@ -94,9 +99,16 @@ class DriverSystem(LeafSystem):
     and may be overridden (it is pure apart from the attributes it reads).
     """
 
-    def __init__(self, layout: CarLayout, driver: DriverDef, wheelbase_m: float, steering_ratio: float,
-                 rear_axle_x_m: float | None = None, path: Path | None = None,
-                 extra_state: np.ndarray | None = None):
+    def __init__(
+        self,
+        layout: CarLayout,
+        driver: DriverDef,
+        wheelbase_m: float,
+        steering_ratio: float,
+        rear_axle_x_m: float | None = None,
+        path: Path | None = None,
+        extra_state: np.ndarray | None = None,
+    ):
         super().__init__()
         if wheelbase_m <= 0.0 or steering_ratio <= 0.0:
             raise ValueError("wheelbase and steering ratio must be positive")
@@ -125,10 +137,10 @@ class DriverSystem(LeafSystem):
         extra = np.zeros(0) if extra_state is None else np.asarray(extra_state, float)
         self.DeclareDiscreteState(np.concatenate([np.zeros(_N_STATE), extra]))
         for i, name in enumerate(("steering_wheel_rad", "throttle", "brake_pedal_N")):
-            self.DeclareVectorOutputPort(name, 1, self._slice_calc(i, i + 1),
-                                         prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("channels", len(CHANNELS), self._slice_calc(0, len(CHANNELS)),
-                                     prerequisites_of_calc={self.xd_ticket()})
+            self.DeclareVectorOutputPort(name, 1, self._slice_calc(i, i + 1), prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort(
+            "channels", len(CHANNELS), self._slice_calc(0, len(CHANNELS)), prerequisites_of_calc={self.xd_ticket()}
+        )
         self.DeclarePeriodicDiscreteUpdateEvent(self._period, 0.0, self._update)
         # The outputs at t = 0 are the driver's answer to the initial state.
         self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
@@ -154,6 +166,7 @@ class DriverSystem(LeafSystem):
     def _slice_calc(i0: int, i1: int):
         def calc(context: Context, output: BasicVector) -> None:
             output.SetFromVector(context.get_discrete_state_vector().value()[i0:i1])
+
         return calc
 
     def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:
@@ -167,8 +180,9 @@ class DriverSystem(LeafSystem):
         new = self.compute(self._x_port.Eval(context), context.get_time(), old, first)
         discrete_state.get_mutable_vector().SetFromVector(new)
 
-    def compute(self, x: np.ndarray, t: float, old: np.ndarray, first: bool = False,
-                target_mps: float | None = None) -> np.ndarray:
+    def compute(
+        self, x: np.ndarray, t: float, old: np.ndarray, first: bool = False, target_mps: float | None = None
+    ) -> np.ndarray:
         """One driver update (no Drake): the new discrete state from the old one.
 
         ``first`` marks initialisation: nothing is integrated, the path is
@@ -235,9 +249,16 @@ class DriverSystem(LeafSystem):
             if hold:
                 new[_I_SPEED_INT] = 0.0
             else:
-                u, new[_I_SPEED_INT] = speed_pi(target - v, float(old[_I_SPEED_INT]), dt, sc.kp_per_mps,
-                                                sc.ki_per_m, -1.0 if brk_closed else 0.0,
-                                                1.0 if thr_closed else 0.0, sc.integral_band_mps)
+                u, new[_I_SPEED_INT] = speed_pi(
+                    target - v,
+                    float(old[_I_SPEED_INT]),
+                    dt,
+                    sc.kp_per_mps,
+                    sc.ki_per_m,
+                    -1.0 if brk_closed else 0.0,
+                    1.0 if thr_closed else 0.0,
+                    sc.integral_band_mps,
+                )
         new[1] = max(0.0, u) if thr_closed else self._throttle(t, distance)
         if hold:
             new[2] = d.speed_control.standstill_brake_N

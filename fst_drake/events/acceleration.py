@@ -6,13 +6,11 @@ holding it on the lane's centre line (y = 0). The time runs from the start
 line to the finish line, as the timing beams see the nose cross them.
 """
 
-
 import copy
+import dataclasses as dc
 import math
 
 import numpy as np
-
-import dataclasses as dc
 
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import energy_plots
@@ -20,8 +18,8 @@ from fst_drake.events import plots as event_plots
 from fst_drake.events.base import BIG_CONE, CONE_ORANGE, Band, Cone, Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system, straight_lane
 from fst_drake.events.initial import start_settled
-from fst_drake.forces.battery import energy_summary
 from fst_drake.events.timing import G, first_crossing
+from fst_drake.forces.battery import energy_summary
 from fst_drake.vehicle.yaml_io import optional, positive
 
 # The braking zone drawn past the run-out (not simulated), m.
@@ -59,10 +57,12 @@ def adjust_vehicle(scenario, vehicle):
 
 def make_driver(scenario, vehicle, car):
     a = scenario.acceleration
-    d = driver_def(scenario,
-                   throttle=channel("time", table=[[0.0, 0.0], [0.05, 1.0]]),
-                   brake=channel("constant", 0.0),
-                   steering=channel("closed_loop"))
+    d = driver_def(
+        scenario,
+        throttle=channel("time", table=[[0.0, 0.0], [0.05, 1.0]]),
+        brake=channel("constant", 0.0),
+        steering=channel("closed_loop"),
+    )
     d = closed_loop(d, path=True)
     path = DriverPath.line((_origin_x(a) - 5.0, 0.0), (a.length_m + a.run_out_m + 60.0, 0.0), spacing_m=1.0)
     return make_driver_system(vehicle, car.layout, d, path=path)
@@ -126,8 +126,10 @@ def layout(a: AccelerationDef) -> GroundLayout:
     w2 = a.lane_width_m / 2.0
     for name, x in (("start", 0.0), ("finish", a.length_m)):
         lay.bands.append(Band(f"{name}_line", np.array([[x, -w2], [x, w2]]), width=0.15))
-        lay.cones += [Cone(f"{name}_left", x, w2 + 0.6, CONE_ORANGE, BIG_CONE),
-                      Cone(f"{name}_right", x, -w2 - 0.6, CONE_ORANGE, BIG_CONE)]
+        lay.cones += [
+            Cone(f"{name}_left", x, w2 + 0.6, CONE_ORANGE, BIG_CONE),
+            Cone(f"{name}_right", x, -w2 - 0.6, CONE_ORANGE, BIG_CONE),
+        ]
     lay.pad = (-10.0, a.length_m + a.run_out_m + BRAKING_ZONE_M + 5.0, -w2 - 4.0, w2 + 4.0)
     lay.notes = {"start_line_x": 0.0, "finish_line_x": a.length_m}
     return lay

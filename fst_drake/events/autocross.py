@@ -10,7 +10,6 @@ four wheels outside the edges, the QSS lap on the same line for comparison,
 and the energy figures when the car has a battery model.
 """
 
-
 import copy
 import dataclasses as dc
 

@@ -37,8 +37,9 @@ Every method has a default but ``results``; an event overrides what it needs.
 from __future__ import annotations
 
 import dataclasses as dc
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, ClassVar, Optional
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
@@ -49,7 +50,7 @@ if TYPE_CHECKING:  # for the annotations only: the events floor imports the asse
     from fst_drake.vehicle.vehicle import Vehicle
 
 # A stop condition (t, x, root context): the run ends when it returns (status, reason).
-StopCondition = Callable[[float, np.ndarray, Any], Optional[tuple[str, str]]]
+StopCondition = Callable[[float, np.ndarray, Any], tuple[str, str] | None]
 
 # Colours of things on the ground, by name (the viewer and the plots map them
 # to their own colour types).

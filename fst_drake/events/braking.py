@@ -7,7 +7,6 @@ the moment the pedal starts to move; a wheel is locked when it turns slower
 than ``lock_fraction`` of the car's speed while the car moves faster than 2 m/s.
 """
 
-
 import dataclasses as dc
 
 import numpy as np
@@ -45,12 +44,13 @@ def make_driver(scenario, vehicle, car):
     v0 = b.initial_speed_kmh / 3.6
     t_on = b.hold_s
     # Throttle holds the speed until the brakes go on, then lifts.
-    d = driver_def(scenario,
-                   throttle=channel("closed_loop"),
-                   brake=channel("time", table=[[0.0, 0.0], [t_on, 0.0], [t_on + b.pedal_ramp_s, b.pedal_force_N]]),
-                   steering=channel("closed_loop"))
-    d = closed_loop(d, target=SpeedTargetDef(mode="time", table=[[0.0, v0], [t_on, v0], [t_on + 0.01, 0.0]]),
-                    path=True)
+    d = driver_def(
+        scenario,
+        throttle=channel("closed_loop"),
+        brake=channel("time", table=[[0.0, 0.0], [t_on, 0.0], [t_on + b.pedal_ramp_s, b.pedal_force_N]]),
+        steering=channel("closed_loop"),
+    )
+    d = closed_loop(d, target=SpeedTargetDef(mode="time", table=[[0.0, v0], [t_on, v0], [t_on + 0.01, 0.0]]), path=True)
     path = DriverPath.line((-10.0, 0.0), (v0 * (t_on + 10.0) + 50.0, 0.0), spacing_m=1.0)
     return make_driver_system(vehicle, car.layout, d, path=path)
 
@@ -116,9 +116,17 @@ def results(run) -> dict:
 def plots(run, folder) -> None:
     res = run.results if getattr(run, "results", None) else results(run)
     t_on = run.scenario.braking.hold_s
-    windows = ([(t_on, t_on + res["stopping_time_s"], f"stop: {res['stopping_distance_m']:.1f} m, "
-                                                      f"{res['mean_decel_g']:.2f} g mean")]
-               if res.get("stopping_time_s") else [])
+    windows = (
+        [
+            (
+                t_on,
+                t_on + res["stopping_time_s"],
+                f"stop: {res['stopping_distance_m']:.1f} m, {res['mean_decel_g']:.2f} g mean",
+            )
+        ]
+        if res.get("stopping_time_s")
+        else []
+    )
     event_plots.standard(run, folder, windows=windows, title="braking")
     energy_plots.battery(run, folder, title="braking")
 

@@ -11,13 +11,26 @@ import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RotationMatrix
 
-from fst_drake.plant.link_forces import LinkForces
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.link_forces import LinkForces
 
 CHASSIS_CHANNELS = [
-    "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad",
-    "vx_mps", "vy_mps", "vz_mps", "roll_rate_radps", "pitch_rate_radps", "yaw_rate_radps",
-    "ax_mps2", "ay_mps2", "az_mps2", "speed_mps",
+    "x_m",
+    "y_m",
+    "z_m",
+    "roll_rad",
+    "pitch_rad",
+    "yaw_rad",
+    "vx_mps",
+    "vy_mps",
+    "vz_mps",
+    "roll_rate_radps",
+    "pitch_rate_radps",
+    "yaw_rate_radps",
+    "ax_mps2",
+    "ay_mps2",
+    "az_mps2",
+    "speed_mps",
 ]
 
 
@@ -47,11 +60,12 @@ def quaternion_matrices(q: np.ndarray) -> np.ndarray:
 
 def _floating_pose(states: np.ndarray, q0: int) -> tuple[np.ndarray, np.ndarray]:
     """(R_WB, p_WB) of a body on a quaternion floating joint whose 7 positions start at ``q0``."""
-    return quaternion_matrices(states[:, q0:q0 + 4]), states[:, q0 + 4:q0 + 7]
+    return quaternion_matrices(states[:, q0 : q0 + 4]), states[:, q0 + 4 : q0 + 7]
 
 
-def chassis_channels(states: np.ndarray, times: np.ndarray, layout, full_states: np.ndarray,
-                     full_times: np.ndarray) -> dict[str, np.ndarray]:
+def chassis_channels(
+    states: np.ndarray, times: np.ndarray, layout, full_states: np.ndarray, full_times: np.ndarray
+) -> dict[str, np.ndarray]:
     """Chassis channels at the sample instants ``times`` (rows of ``states``).
 
     Accelerations come from the full-rate state log by a central difference of
@@ -73,9 +87,24 @@ def chassis_channels(states: np.ndarray, times: np.ndarray, layout, full_states:
     roll = np.arctan2(R[:, 2, 1], R[:, 2, 2])
     pitch = np.arctan2(-R[:, 2, 0], np.hypot(R[:, 0, 0], R[:, 1, 0]))
     yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
-    cols = [p[:, 0], p[:, 1], p[:, 2], roll, pitch, yaw,
-            v_C[:, 0], v_C[:, 1], v_C[:, 2], w_C[:, 0], w_C[:, 1], w_C[:, 2], a_C[:, 0], a_C[:, 1], a_C[:, 2],
-            np.hypot(v_W[:, 0], v_W[:, 1])]
+    cols = [
+        p[:, 0],
+        p[:, 1],
+        p[:, 2],
+        roll,
+        pitch,
+        yaw,
+        v_C[:, 0],
+        v_C[:, 1],
+        v_C[:, 2],
+        w_C[:, 0],
+        w_C[:, 1],
+        w_C[:, 2],
+        a_C[:, 0],
+        a_C[:, 1],
+        a_C[:, 2],
+        np.hypot(v_W[:, 0], v_W[:, 1]),
+    ]
     out = {k: np.array(c, float) for k, c in zip(CHASSIS_CHANNELS, cols)}
     # Yaw unwrapped so a skid pad's laps read as a continuous angle.
     out["yaw_rad"] = np.unwrap(out["yaw_rad"])
@@ -120,8 +149,9 @@ def wheel_channels(car, states: np.ndarray) -> dict[str, np.ndarray]:
     return out
 
 
-def link_channels(car, full_states: np.ndarray, sample_index: np.ndarray, tire_rows=None,
-                  drive_torques=None, road=None) -> dict[str, np.ndarray]:
+def link_channels(
+    car, full_states: np.ndarray, sample_index: np.ndarray, tire_rows=None, drive_torques=None, road=None
+) -> dict[str, np.ndarray]:
     """Link tensions at the full-rate rows ``sample_index`` (each >= 1).
 
     The force acting during the step into row k is rebuilt from q of row k-1 and

@@ -38,8 +38,15 @@ def closed_loop(base: DriverDef, target: SpeedTargetDef | None = None, path: boo
 
 
 def make_driver_system(vehicle, layout, d: DriverDef, path=None, cls=DriverSystem, **kwargs):
-    return cls(layout, d, wheelbase(vehicle), steering_ratio_estimate(vehicle),
-               rear_axle_x_m=float(vehicle.rear.hardpoints.wheel_center[0]), path=path, **kwargs)
+    return cls(
+        layout,
+        d,
+        wheelbase(vehicle),
+        steering_ratio_estimate(vehicle),
+        rear_axle_x_m=float(vehicle.rear.hardpoints.wheel_center[0]),
+        path=path,
+        **kwargs,
+    )
 
 
 def channel(mode: str, value: float = 0.0, table=None) -> InputChannelDef:
@@ -54,8 +61,7 @@ def ch_at(run, name: str) -> np.ndarray:
 LANE_CONE_SPACING_M = 5.0
 
 
-def straight_lane(lay: GroundLayout, x0: float, x1: float, width: float,
-                  spacing: float = LANE_CONE_SPACING_M) -> None:
+def straight_lane(lay: GroundLayout, x0: float, x1: float, width: float, spacing: float = LANE_CONE_SPACING_M) -> None:
     """A straight lane along x from ``x0`` to ``x1``, centred on y = 0: its painted edges and
     cones just outside them (blue on the left, yellow on the right, as the FS rules colour them)."""
     w2 = width / 2.0
@@ -63,5 +69,6 @@ def straight_lane(lay: GroundLayout, x0: float, x1: float, width: float,
         lay.bands.append(Band(f"lane_{edge}", np.array([[x0, y], [x1, y]])))
         n = int(np.floor((x1 - x0) / spacing)) + 1
         colour = CONE_BLUE if y > 0 else CONE_YELLOW
-        lay.cones += [Cone(f"lane_{edge}_{i:03d}", x0 + i * spacing, y + np.copysign(0.25, y), colour)
-                      for i in range(n)]
+        lay.cones += [
+            Cone(f"lane_{edge}_{i:03d}", x0 + i * spacing, y + np.copysign(0.25, y), colour) for i in range(n)
+        ]

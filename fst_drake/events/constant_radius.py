@@ -9,20 +9,25 @@ of the mean front road-wheel angle (which leaves out the compliance steer and
 the column's twist) is reported beside it as the road-wheel figure.
 """
 
-
+import dataclasses as dc
 import math
 
 import numpy as np
-
-import dataclasses as dc
 
 from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import plots as event_plots
 from fst_drake.events.base import Band, Event, GroundLayout
-from fst_drake.events.common import (ch_at, channel, closed_loop, driver_def, make_driver_system,
-                                     steering_ratio_estimate, wheelbase)
+from fst_drake.events.common import (
+    ch_at,
+    channel,
+    closed_loop,
+    driver_def,
+    make_driver_system,
+    steering_ratio_estimate,
+    wheelbase,
+)
 from fst_drake.events.initial import start_settled
 from fst_drake.events.timing import understeer_gradient
 from fst_drake.output import figure, save_figure
@@ -40,10 +45,12 @@ class ConstantRadiusDef:
 
 def make_driver(scenario, vehicle, car):
     cr = scenario.constant_radius
-    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
-                   steering=channel("closed_loop"))
-    target = SpeedTargetDef(mode="time", table=[[0.0, cr.speed_start_mps], [2.0, cr.speed_start_mps],
-                                                [2.0 + cr.ramp_s, cr.speed_end_mps]])
+    d = driver_def(
+        scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"), steering=channel("closed_loop")
+    )
+    target = SpeedTargetDef(
+        mode="time", table=[[0.0, cr.speed_start_mps], [2.0, cr.speed_start_mps], [2.0 + cr.ramp_s, cr.speed_end_mps]]
+    )
     d = closed_loop(d, target=target, path=True)
     laps = (cr.speed_end_mps * (cr.ramp_s + 5.0)) / (2 * math.pi * cr.radius_m) + 1.0
     path = DriverPath.from_segments((0.0, 0.0), 0.0, [("arc", cr.radius_m, 2.0 * math.pi * laps)], spacing_m=0.5)
@@ -78,8 +85,9 @@ def results(run) -> dict:
     fit = _fits(run)
     iso, road = fit["iso"], fit["road"]
     out = dict(iso)
-    out["steering_wheel_gradient_deg_per_g"] = (None if iso["understeer_gradient_deg_per_g"] is None
-                                                else iso["understeer_gradient_deg_per_g"] * fit["ratio"])
+    out["steering_wheel_gradient_deg_per_g"] = (
+        None if iso["understeer_gradient_deg_per_g"] is None else iso["understeer_gradient_deg_per_g"] * fit["ratio"]
+    )
     out["overall_steering_ratio"] = fit["ratio"]
     out["road_wheel_understeer_gradient_deg_per_g"] = road["understeer_gradient_deg_per_g"]
     out["road_wheel_fit_intercept_deg"] = road.get("fit_intercept_deg")
@@ -103,9 +111,14 @@ def _fits(run) -> dict:
     ay = v * v / cr.radius_m
     ramp = t >= 2.5
     L = wheelbase(run.vehicle)
-    return {"ratio": ratio, "ay_mps2": ay[ramp], "wheel_rad": wheel[ramp], "road_rad": steer[ramp],
-            "iso": understeer_gradient(ay[ramp], wheel[ramp], L, cr.radius_m, cr.fit_max_g),
-            "road": understeer_gradient(ay[ramp], steer[ramp], L, cr.radius_m, cr.fit_max_g)}
+    return {
+        "ratio": ratio,
+        "ay_mps2": ay[ramp],
+        "wheel_rad": wheel[ramp],
+        "road_rad": steer[ramp],
+        "iso": understeer_gradient(ay[ramp], wheel[ramp], L, cr.radius_m, cr.fit_max_g),
+        "road": understeer_gradient(ay[ramp], steer[ramp], L, cr.radius_m, cr.fit_max_g),
+    }
 
 
 def plots(run, folder) -> None:
@@ -114,8 +127,14 @@ def plots(run, folder) -> None:
     fit = _fits(run)
     ay_g = fit["ay_mps2"] / G
     fig, ax = figure(7, 4.5)
-    ax.plot(ay_g, np.degrees(fit["wheel_rad"]), ".", ms=2, color="C0",
-            label=f"steering wheel / overall ratio {fit['ratio']:.2f}")
+    ax.plot(
+        ay_g,
+        np.degrees(fit["wheel_rad"]),
+        ".",
+        ms=2,
+        color="C0",
+        label=f"steering wheel / overall ratio {fit['ratio']:.2f}",
+    )
     ax.plot(ay_g, np.degrees(fit["road_rad"]), ".", ms=2, color="C1", label="mean front road wheel")
     for key, color, name in (("iso", "navy", "ISO 4138"), ("road", "darkred", "road wheel")):
         f = fit[key]
@@ -123,8 +142,15 @@ def plots(run, folder) -> None:
             continue
         lo, hi = f["fit_range_g"]
         xs = np.array([lo, hi])
-        ax.plot(xs, f["fit_intercept_deg"] + f["understeer_gradient_deg_per_g"] * xs, "--", color=color, lw=2.0, zorder=3,
-                label=f"{name} fit: K = {f['understeer_gradient_deg_per_g']:.3f} deg/g")
+        ax.plot(
+            xs,
+            f["fit_intercept_deg"] + f["understeer_gradient_deg_per_g"] * xs,
+            "--",
+            color=color,
+            lw=2.0,
+            zorder=3,
+            label=f"{name} fit: K = {f['understeer_gradient_deg_per_g']:.3f} deg/g",
+        )
     iso = fit["iso"]
     if iso["understeer_gradient_deg_per_g"] is not None:
         ax.axvspan(*iso["fit_range_g"], color="0.85", alpha=0.5, zorder=0, label="fit range")

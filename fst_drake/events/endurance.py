@@ -10,7 +10,6 @@ autocross's, plus the energy figures when the car has a battery model
 and efficiency scoring are not modelled.
 """
 
-
 import dataclasses as dc
 
 from fst_drake.errors import InputError

@@ -13,8 +13,14 @@ from fst_drake.forces.battery import Battery, energy_summary
 from fst_drake.output import figure, save_figure
 
 
-def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time [s]",
-            power_limit_W: float | None = None, title: str = "") -> Path | None:
+def battery(
+    run,
+    folder: Path,
+    x: np.ndarray | None = None,
+    x_label: str = "time [s]",
+    power_limit_W: float | None = None,
+    title: str = "",
+) -> Path | None:
     """``battery.png``: power (the limit and the peak marked), voltage (the lowest marked) and SOC.
 
     Against time unless ``x`` (e.g. the distance along a track) is given. Nothing
@@ -34,15 +40,18 @@ def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time
     fig, ax = figure(8, 7.5, nrows=3, sharex=True)
     ax[0].plot(xs, p, lw=1, label="at the terminals")
     if power_limit_W is not None:
-        ax[0].axhline(power_limit_W / 1000.0, color="tab:red", ls="--", lw=1,
-                      label=f"limit {power_limit_W / 1000.0:.0f} kW")
+        ax[0].axhline(
+            power_limit_W / 1000.0, color="tab:red", ls="--", lw=1, label=f"limit {power_limit_W / 1000.0:.0f} kW"
+        )
     i = int(np.argmax(p))
     ax[0].plot(xs[i], p[i], "o", color="tab:red")
     ax[0].annotate(f"peak {p[i]:.1f} kW", (xs[i], p[i]), textcoords="offset points", xytext=(6, -14))
     ax[0].set_ylabel("battery power [kW]")
     ax[0].legend(loc="lower right")
-    ax[0].set_title(f"{title + ': ' if title else ''}battery, {e['energy_used_kWh']:.3f} kWh used, "
-                    f"{e['energy_regen_kWh']:.3f} kWh regenerated")
+    ax[0].set_title(
+        f"{title + ': ' if title else ''}battery, {e['energy_used_kWh']:.3f} kWh used, "
+        f"{e['energy_regen_kWh']:.3f} kWh regenerated"
+    )
     ax[1].plot(xs, v, lw=1, label="at the terminals")
     bd = getattr(getattr(pt, "accumulator", None), "battery", None) if pt is not None else None
     if bd is not None:  # the open-circuit voltage: the gap to it is the sag, I R
@@ -55,8 +64,9 @@ def battery(run, folder: Path, x: np.ndarray | None = None, x_label: str = "time
     ax[1].set_ylabel("voltage [V]")
     ax[2].plot(xs, soc * 100.0, lw=1)
     ax[2].plot(xs[-1], soc[-1] * 100.0, "o", color="tab:red")
-    ax[2].annotate(f"final {soc[-1] * 100.0:.2f} %", (xs[-1], soc[-1] * 100.0), textcoords="offset points",
-                   xytext=(-70, 8))
+    ax[2].annotate(
+        f"final {soc[-1] * 100.0:.2f} %", (xs[-1], soc[-1] * 100.0), textcoords="offset points", xytext=(-70, 8)
+    )
     ax[2].set_ylabel("state of charge [%]")
     ax[2].set_xlabel(x_label)
     path = Path(folder) / "battery.png"

@@ -34,7 +34,6 @@ natural frequency),
 over the pads' pitch and roll).
 """
 
-
 import dataclasses as dc
 import math
 
@@ -87,11 +86,13 @@ def check_settings(s, file: str) -> None:
     if s.signal not in ("sweep", "random"):
         raise InputError(file, "four_post.signal", f"expected sweep or random, got {s.signal!r}")
     if not s.f_max_hz > s.f_min_hz:
-        raise InputError(file, "four_post.f_max_hz", f"expected more than f_min_hz ({s.f_min_hz:g}), "
-                         f"got {s.f_max_hz:g}")
+        raise InputError(
+            file, "four_post.f_max_hz", f"expected more than f_min_hz ({s.f_min_hz:g}), got {s.f_max_hz:g}"
+        )
     if s.mode_duration_s < 4.0 * TAPER_S:
-        raise InputError(file, "four_post.mode_duration_s", f"expected at least {4 * TAPER_S:g} s, "
-                         f"got {s.mode_duration_s:g}")
+        raise InputError(
+            file, "four_post.mode_duration_s", f"expected at least {4 * TAPER_S:g} s, got {s.mode_duration_s:g}"
+        )
 
 
 # -- the pad signals ----------------------------------------------------------------------------------
@@ -200,8 +201,13 @@ def _geometry(vehicle) -> dict:
 
     L = wheelbase(vehicle)
     track = 2.0 * abs(float(vehicle.front.hardpoints.wheel_center[1]))
-    return {"L": L, "track": track, "x_front": float(vehicle.front.hardpoints.wheel_center[0]),
-            "x_rear": float(vehicle.rear.hardpoints.wheel_center[0]), "cg": sprung_cg(vehicle)}
+    return {
+        "L": L,
+        "track": track,
+        "x_front": float(vehicle.front.hardpoints.wheel_center[0]),
+        "x_rear": float(vehicle.rear.hardpoints.wheel_center[0]),
+        "cg": sprung_cg(vehicle),
+    }
 
 
 def mode_responses(run) -> dict[str, dict]:
@@ -298,8 +304,12 @@ def plots(run, folder) -> None:
     resp = mode_responses(run)
     res = run.results or {}
     s = run.scenario.four_post
-    marks = {"heave": res.get("heave_frequency_hz"), "pitch": res.get("pitch_frequency_hz"),
-             "roll": res.get("roll_frequency_hz"), "warp": None}
+    marks = {
+        "heave": res.get("heave_frequency_hz"),
+        "pitch": res.get("pitch_frequency_hz"),
+        "roll": res.get("roll_frequency_hz"),
+        "warp": None,
+    }
     units = {"heave": "(m/s^2)/m", "pitch": "(rad/s^2)/rad", "roll": "(rad/s^2)/rad", "warp": "(rad/s^2)/m"}
     for mode, r in resp.items():
         f = r["f_hz"]

@@ -17,8 +17,9 @@ import numpy as np
 __all__ = ["frf_h1", "peak", "half_power_damping"]
 
 
-def frf_h1(x: np.ndarray, y: np.ndarray, dt_s: float, segment_s: float | None = None
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def frf_h1(
+    x: np.ndarray, y: np.ndarray, dt_s: float, segment_s: float | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(f_hz, H, coherence) of output ``y`` over input ``x``, both sampled every ``dt_s``.
 
     ``segment_s`` None: the whole record as one segment, no window (a sweep).
@@ -34,8 +35,8 @@ def frf_h1(x: np.ndarray, y: np.ndarray, dt_s: float, segment_s: float | None = 
     gxx = gyy = gxy = 0.0
     count = 0
     for i in range(0, n - seg + 1, step):
-        xs = x[i:i + seg]
-        ys = y[i:i + seg]
+        xs = x[i : i + seg]
+        ys = y[i : i + seg]
         fx = np.fft.rfft((xs - xs.mean()) * w)
         fy = np.fft.rfft((ys - ys.mean()) * w)
         gxx = gxx + np.abs(fx) ** 2

@@ -49,8 +49,9 @@ def take_settle_info() -> SettleInfo | None:
     return info
 
 
-def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0,
-                  state_size: int | None = None) -> np.ndarray:
+def settled_state(
+    vehicle, compliant: bool, time_step: float, friction_scale: float = 1.0, state_size: int | None = None
+) -> np.ndarray:
     """The plant state [q, v] of the car settled at rest on flat ground.
 
     Kept in memory and on disk (:mod:`fst_drake.assembly.settle_cache`), keyed by the
@@ -61,8 +62,14 @@ def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: fl
     from fst_drake.assembly import settle_cache
 
     t0 = time.perf_counter()
-    settings = {"compliant": bool(compliant), "time_step": float(time_step), "friction_scale": float(friction_scale),
-                "duration": SETTLE_DURATION_S, "speed_tol": SETTLE_SPEED_TOL, "min_time": SETTLE_MIN_TIME_S}
+    settings = {
+        "compliant": bool(compliant),
+        "time_step": float(time_step),
+        "friction_scale": float(friction_scale),
+        "duration": SETTLE_DURATION_S,
+        "speed_tol": SETTLE_SPEED_TOL,
+        "min_time": SETTLE_MIN_TIME_S,
+    }
     key = settle_cache.settle_key(vehicle, settings)
     if key in _CACHE:
         _last_settle = SettleInfo("memory", time.perf_counter() - t0)
@@ -73,8 +80,15 @@ def settled_state(vehicle, compliant: bool, time_step: float, friction_scale: fl
         _last_settle = SettleInfo("disk", time.perf_counter() - t0, settle_cache.entry_path(key))
         return x.copy()
     try:
-        _CACHE[key] = settle(vehicle, compliant, time_step, friction_scale, tol=SETTLE_SPEED_TOL,
-                             min_time=SETTLE_MIN_TIME_S, max_time=SETTLE_DURATION_S)
+        _CACHE[key] = settle(
+            vehicle,
+            compliant,
+            time_step,
+            friction_scale,
+            tol=SETTLE_SPEED_TOL,
+            min_time=SETTLE_MIN_TIME_S,
+            max_time=SETTLE_DURATION_S,
+        )
     except SimulationDiverged as exc:
         raise SimulationDiverged(exc.time_s, f"the car could not be settled before the event: {exc.reason}") from None
     path = settle_cache.store(key, _CACHE[key])
@@ -126,7 +140,12 @@ def start_settled(scenario, cd, context, position_xy=(0.0, 0.0), yaw: float = 0.
     vehicle origin) and ``yaw``, rolling forward at ``speed``: every dynamic
     event's start."""
     car = cd.car
-    x = settled_state(car.vehicle, scenario.compliant_links, scenario.time_step, scenario.road.friction_scale,
-                      state_size=car.layout.nq + car.layout.nv)
+    x = settled_state(
+        car.vehicle,
+        scenario.compliant_links,
+        scenario.time_step,
+        scenario.road.friction_scale,
+        state_size=car.layout.nq + car.layout.nv,
+    )
     x = place(x, car, position_xy=position_xy, yaw=yaw, speed=speed)
     car.plant.SetPositionsAndVelocities(car.plant.GetMyContextFromRoot(context), x)

@@ -52,8 +52,12 @@ def resolve_track(track: str, default: str, file: str) -> str:
     for c in candidates:
         if c.is_file():
             return str(c.resolve())
-    raise InputError(file, "track", f"expected a track file, got {track!r} (not found beside the scenario, "
-                     "in the working folder or in the repository)")
+    raise InputError(
+        file,
+        "track",
+        f"expected a track file, got {track!r} (not found beside the scenario, "
+        "in the working folder or in the repository)",
+    )
 
 
 def check_track(settings, file: str, default: str, key: str) -> None:
@@ -77,9 +81,15 @@ def track_of(settings):
 def plans(settings, vehicle, friction_scale: float, standing_start: bool):
     """(the QSS lap plan on the car's own envelope, the driver's plan on the envelope less its margins),
     cached per track, car and road."""
-    key = (settings.track, repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain,
-                                 vehicle.brakes)), friction_scale, standing_start, settings.lateral_margin,
-           settings.brake_margin, settings.staging_m)
+    key = (
+        settings.track,
+        repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain, vehicle.brakes)),
+        friction_scale,
+        standing_start,
+        settings.lateral_margin,
+        settings.brake_margin,
+        settings.staging_m,
+    )
     if key not in _PLANS:
         import copy
 
@@ -90,15 +100,20 @@ def plans(settings, vehicle, friction_scale: float, standing_start: bool):
         narrow = np.flatnonzero(track.width_left + track.width_right < width)
         if len(narrow):
             i = int(narrow[0])
-            raise InputError(track.source, f"at {track.s[i]:.1f} m along the centre line",
-                             f"expected a lane wider than the car ({width:.2f} m), got "
-                             f"{track.width_left[i] + track.width_right[i]:.2f} m")
+            raise InputError(
+                track.source,
+                f"at {track.s[i]:.1f} m along the centre line",
+                f"expected a lane wider than the car ({width:.2f} m), got "
+                f"{track.width_left[i] + track.width_right[i]:.2f} m",
+            )
         qss = plan_lap(track, vehicle, friction_scale, standing_start=standing_start, staging_m=settings.staging_m)
         env = copy.deepcopy(qss.envelope)
         env.ay_max = env.ay_max * settings.lateral_margin
         env.ax_brake_max = (env.ax_brake_max - env._drag) * settings.brake_margin + env._drag
-        env.source = (qss.envelope.source + f"; the driver's target: lateral x {settings.lateral_margin:g}, "
-                      f"braking x {settings.brake_margin:g}")
+        env.source = (
+            qss.envelope.source + f"; the driver's target: lateral x {settings.lateral_margin:g}, "
+            f"braking x {settings.brake_margin:g}"
+        )
         drive = plan_on_line(track, qss.line, env, standing_start, settings.staging_m)
         _PLANS[key] = (qss, drive)
     return _PLANS[key]
@@ -114,8 +129,17 @@ class LapDriver(DriverSystem):
     the throttle and the brake are capped by its friction ellipse at the car's own lateral acceleration.
     """
 
-    def __init__(self, *args, profile=None, s_offset: float = 0.0, lap_length: float | None = None,
-                 preview_time_s: float = 0.3, preview_distance_m: float = 1.5, envelope=None, **kwargs):
+    def __init__(
+        self,
+        *args,
+        profile=None,
+        s_offset: float = 0.0,
+        lap_length: float | None = None,
+        preview_time_s: float = 0.3,
+        preview_distance_m: float = 1.5,
+        envelope=None,
+        **kwargs,
+    ):
         super().__init__(*args, **kwargs)
         self._env = envelope
         self._ay_hold = 0.0
@@ -156,8 +180,11 @@ class LapDriver(DriverSystem):
             # The lateral acceleration's recent peak (decaying over AY_HOLD_S): through a slalom's
             # change of direction |ay| passes zero for an instant, which is no time to floor it.
             dt = 0.0 if first else self.update_period_s
-            self._ay_hold = max(abs(v * ch.yaw_rate), self._ay_hold * math.exp(-dt / AY_HOLD_S)) \
-                if not first else abs(v * ch.yaw_rate)
+            self._ay_hold = (
+                max(abs(v * ch.yaw_rate), self._ay_hold * math.exp(-dt / AY_HOLD_S))
+                if not first
+                else abs(v * ch.yaw_rate)
+            )
             ay = self._ay_hold
             env = self._env
             motor = float(np.interp(v, env.v, env._motor))
@@ -203,8 +230,11 @@ def centre_projection(track, xy: np.ndarray, closed: bool) -> tuple[np.ndarray, 
     laps = 0
     window = 60
     for k, p in enumerate(xy):
-        idx = (j + np.arange(-window // 3, window)) % n if closed else np.clip(j + np.arange(-window // 3, window),
-                                                                                 0, n - 1)
+        idx = (
+            (j + np.arange(-window // 3, window)) % n
+            if closed
+            else np.clip(j + np.arange(-window // 3, window), 0, n - 1)
+        )
         d = np.hypot(c[idx, 0] - p[0], c[idx, 1] - p[1])
         jn = int(idx[int(np.argmin(d))])
         if closed and jn < j - n // 2:
@@ -232,7 +262,7 @@ def wheel_xy(run) -> dict[str, np.ndarray]:
     """Each wheel's centre on the ground at the samples, (n, 2) per corner (the contact patch's centre)."""
     lay = run.cd.car.layout
     st = run.sample_states()
-    return {c: st[:, lay.upright_q[c] + 4:lay.upright_q[c] + 6] for c in run.cd.car.corners}
+    return {c: st[:, lay.upright_q[c] + 4 : lay.upright_q[c] + 6] for c in run.cd.car.corners}
 
 
 def crossings(t: np.ndarray, s: np.ndarray, lines: list[float]) -> list[float]:
@@ -257,7 +287,7 @@ def cones_hit(track, wheels: dict[str, np.ndarray], tire_half_width: float) -> i
     r = tire_half_width + CONE_RADIUS_M
     for xy in wheels.values():
         for k in range(0, len(xy), 2000):
-            seg = xy[k:k + 2000]
+            seg = xy[k : k + 2000]
             d = np.hypot(seg[:, None, 0] - cones[None, :, 0], seg[:, None, 1] - cones[None, :, 1])
             hit |= (d < r).any(axis=0)
     return int(hit.sum())
@@ -360,10 +390,13 @@ def lap_layout(name: str, track, line_points: np.ndarray | None) -> GroundLayout
     if line_points is not None:
         lay.bands.append(Band("racing_line", line_points, closed=track.closed, width=0.10))
     lay.cones += [Cone(f"left_{i:03d}", float(p[0]), float(p[1]), CONE_BLUE) for i, p in enumerate(track.cones_left)]
-    lay.cones += [Cone(f"right_{i:03d}", float(p[0]), float(p[1]), CONE_YELLOW)
-                  for i, p in enumerate(track.cones_right)]
-    lay.cones += [Cone(f"timing_{i:02d}", float(p[0]), float(p[1]), CONE_ORANGE, BIG_CONE)
-                  for i, p in enumerate(track.cones_timing)]
+    lay.cones += [
+        Cone(f"right_{i:03d}", float(p[0]), float(p[1]), CONE_YELLOW) for i, p in enumerate(track.cones_right)
+    ]
+    lay.cones += [
+        Cone(f"timing_{i:02d}", float(p[0]), float(p[1]), CONE_ORANGE, BIG_CONE)
+        for i, p in enumerate(track.cones_timing)
+    ]
     allp = np.vstack([left, right])
     lo, hi = allp.min(axis=0) - 5.0, allp.max(axis=0) + 5.0
     lay.pad = (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
@@ -380,27 +413,46 @@ def lap_plots(run, folder, title: str, track, qss, drive) -> None:
     r = run.results
     x, y = cg_xy(run)
     best = r.get("best_lap_s")
-    note = (f"best lap {best:.2f} s (QSS {qss.lap_time_s:.2f} s), cones hit {r.get('cones_hit')}, "
-            f"off course {r.get('off_course')}") if best else "no complete lap"
-    plots.track_map(folder / "track_speed.png", track, qss.line.points, np.column_stack([x, y]),
-                    ch_at(run, "speed_mps"), f"{title}: the car's path coloured by speed", note)
+    note = (
+        (
+            f"best lap {best:.2f} s (QSS {qss.lap_time_s:.2f} s), cones hit {r.get('cones_hit')}, "
+            f"off course {r.get('off_course')}"
+        )
+        if best
+        else "no complete lap"
+    )
+    plots.track_map(
+        folder / "track_speed.png",
+        track,
+        qss.line.points,
+        np.column_stack([x, y]),
+        ch_at(run, "speed_mps"),
+        f"{title}: the car's path coloured by speed",
+        note,
+    )
     d = run.channels.get("track_distance_m")
-    curves = [("multibody car", d, ch_at(run, "speed_mps")),
-              ("QSS on the car's envelope", centre_distance(qss, qss.profile.s), qss.profile.v),
-              ("driver's target profile", centre_distance(drive, drive.profile.s), drive.profile.v)]
+    curves = [
+        ("multibody car", d, ch_at(run, "speed_mps")),
+        ("QSS on the car's envelope", centre_distance(qss, qss.profile.s), qss.profile.v),
+        ("driver's target profile", centre_distance(drive, drive.profile.s), drive.profile.v),
+    ]
     if track.closed and len(d):
         # Laps after the first: the QSS curves repeated.
         n_laps = int(np.ceil((d.max() - d.min()) / track.length)) + 1
         base = curves[1:]
         curves = curves[:1]
         for label, dd, vv in base:
-            curves.append((label, np.concatenate([dd + k * track.length for k in range(-1, n_laps)]),
-                           np.tile(vv, n_laps + 1)))
+            curves.append(
+                (label, np.concatenate([dd + k * track.length for k in range(-1, n_laps)]), np.tile(vv, n_laps + 1))
+            )
     plots.speed_distance(folder / "speed_distance.png", curves, title, note=note)
-    plots.gg_envelope(folder / "gg_envelope.png", qss.envelope,
-                      [("multibody car", ch_at(run, "ay_mps2"), ch_at(run, "ax_mps2"))], title)
-    plots.lap_times(folder / "lap_times.png", list(r.get("lap_times_s") or []), f"{title}: lap times",
-                    qss.lap_time_s)
+    plots.gg_envelope(
+        folder / "gg_envelope.png",
+        qss.envelope,
+        [("multibody car", ch_at(run, "ay_mps2"), ch_at(run, "ax_mps2"))],
+        title,
+    )
+    plots.lap_times(folder / "lap_times.png", list(r.get("lap_times_s") or []), f"{title}: lap times", qss.lap_time_s)
 
 
 # --- the event steps both lap events share ---------------------------------------------------
@@ -436,8 +488,9 @@ def make_lap_driver(scenario, vehicle, car):
     from fst_drake.events.common import channel, closed_loop, driver_def, make_driver_system
 
     st, track, qss, drive, s_from, L = _setup(scenario, vehicle)
-    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
-                   steering=channel("closed_loop"))
+    d = driver_def(
+        scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"), steering=channel("closed_loop")
+    )
     from fst_drake.driver.config import SpeedTargetDef
 
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=0.0), path=True)
@@ -446,9 +499,18 @@ def make_lap_driver(scenario, vehicle, car):
         # preview than the default 0.15 s keeps pure pursuit from building up a weave of its own.
         d.path_follow.preview_time_s = 0.3
     path = line_path(qss.line, s_from, lap_count(st, track) + 1)
-    return make_driver_system(vehicle, car.layout, d, path=path, cls=LapDriver, profile=drive.profile,
-                              s_offset=s_from, lap_length=L if track.closed else None,
-                              preview_time_s=st.preview_time_s, envelope=drive.envelope)
+    return make_driver_system(
+        vehicle,
+        car.layout,
+        d,
+        path=path,
+        cls=LapDriver,
+        profile=drive.profile,
+        s_offset=s_from,
+        lap_length=L if track.closed else None,
+        preview_time_s=st.preview_time_s,
+        envelope=drive.envelope,
+    )
 
 
 def start_pose(qss, line_s: float, x_cg: float) -> tuple[tuple[float, float], float]:

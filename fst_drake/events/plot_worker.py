@@ -65,9 +65,16 @@ class PlotWorker:
         fd, path = tempfile.mkstemp(prefix="fst-drake-plots-", suffix=".pickle")
         self._job_file = Path(path)
         with os.fdopen(fd, "wb") as f:
-            seen = SimpleNamespace(channels=run.channels, results=run.results, status=run.status, reason=run.reason,
-                                   times=run.times, end_time=run.end_time, scenario=run.scenario,
-                                   vehicle=run.vehicle)
+            seen = SimpleNamespace(
+                channels=run.channels,
+                results=run.results,
+                status=run.status,
+                reason=run.reason,
+                times=run.times,
+                end_time=run.end_time,
+                scenario=run.scenario,
+                vehicle=run.vehicle,
+            )
             pickle.dump((event, seen, Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
         fd, self._job_w = self._job_w, None  # the file object owns the descriptor from here
         with os.fdopen(fd, "wb") as f:
@@ -127,7 +134,7 @@ def _serve(job_r: int, done_w: int) -> None:
         code = 1
     try:
         while report:
-            report = report[os.write(done_w, report):]
+            report = report[os.write(done_w, report) :]
         os.close(done_w)
     finally:
         os._exit(code)

@@ -92,7 +92,7 @@ def track(run, folder: Path, layout, title: str = "", timed=None, hit_cones=None
         xy = np.asarray(xy)
         ax.plot(xy[:, 0], xy[:, 1], "^", color=_CONE_COLOURS.get(colour, "0.3"), ms=4, label=f"{colour} cones")
     if patches:
-        for i, (c, p) in enumerate(patches.items()):
+        for i, (_c, p) in enumerate(patches.items()):
             ax.plot(p[:, 0], p[:, 1], color="0.3", lw=0.5, alpha=0.6, label="contact patches" if i == 0 else None)
     x, y = np.asarray(ch["x_m"]), np.asarray(ch["y_m"])
     ax.plot(x, y, color="C3", lw=1.0, label="vehicle origin path")

@@ -51,8 +51,10 @@ def get_event(name: str) -> Event:
         raise TypeError(f"{module.__name__}.EVENT.name is {event.name!r}; it must be the module's name {name!r}")
     if any(isinstance(f.type, str) for f in dc.fields(event.settings)):
         # Drake's YAML loader reads a dataclass's field types as written.
-        raise TypeError(f"{module.__name__}: the fields of {event.settings.__name__} are annotated as text; "
-                        "declare it in a module without 'from __future__ import annotations'")
+        raise TypeError(
+            f"{module.__name__}: the fields of {event.settings.__name__} are annotated as text; "
+            "declare it in a module without 'from __future__ import annotations'"
+        )
     return event
 
 

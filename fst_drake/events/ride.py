@@ -17,7 +17,6 @@ moment the front axle passes ``measure_from_m`` to the end of the run:
 - ``peak_link_loads_N``: every link's largest tension and compression.
 """
 
-
 import dataclasses as dc
 
 import numpy as np
@@ -61,8 +60,9 @@ def _end_x(scenario) -> float:
 
 def make_driver(scenario, vehicle, car):
     r = scenario.ride
-    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
-                   steering=channel("closed_loop"))
+    d = driver_def(
+        scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"), steering=channel("closed_loop")
+    )
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=r.speed_kmh / 3.6), path=True)
     path = DriverPath.line((-10.0, 0.0), (_end_x(scenario) + 100.0, 0.0), spacing_m=1.0)
     return make_driver_system(vehicle, car.layout, d, path=path)
@@ -127,10 +127,15 @@ def results(run) -> dict:
     for c in CORNERS:
         stops |= np.abs(ch_at(run, f"{c}_bumpstop_N")[m]) > BUMP_STOP_CONTACT_N
     out["bump_stop_contact_s"] = float(stops.sum() * np.median(np.diff(t)))
-    links = [k for k in ch if k.endswith("_N") and any(k.startswith(c + "_") for c in CORNERS)
-             and k.split("_", 1)[1][:-2] in _LINK_NAMES]
-    out["peak_link_loads_N"] = {k: {"tension": float(max(0.0, ch_at(run, k)[m].max())),
-                                    "compression": float(min(0.0, ch_at(run, k)[m].min()))} for k in sorted(links)}
+    links = [
+        k
+        for k in ch
+        if k.endswith("_N") and any(k.startswith(c + "_") for c in CORNERS) and k.split("_", 1)[1][:-2] in _LINK_NAMES
+    ]
+    out["peak_link_loads_N"] = {
+        k: {"tension": float(max(0.0, ch_at(run, k)[m].max())), "compression": float(min(0.0, ch_at(run, k)[m].min()))}
+        for k in sorted(links)
+    }
     return out
 
 

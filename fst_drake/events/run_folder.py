@@ -103,8 +103,16 @@ def package_versions() -> dict[str, str]:
     return out
 
 
-def write_data(folder: Path, scenario, vehicle, times: np.ndarray, channels: dict[str, np.ndarray],
-               states: np.ndarray, nq: int, nv: int) -> None:
+def write_data(
+    folder: Path,
+    scenario,
+    vehicle,
+    times: np.ndarray,
+    channels: dict[str, np.ndarray],
+    states: np.ndarray,
+    nq: int,
+    nv: int,
+) -> None:
     """The run's data: channels, states at the sample instants, the scenario and car as used."""
     from pydrake.common.yaml import yaml_dump_typed
 
@@ -112,8 +120,9 @@ def write_data(folder: Path, scenario, vehicle, times: np.ndarray, channels: dic
 
     folder = Path(folder)
     write_columns(folder / "timeseries.csv", channels)
-    np.savez_compressed(folder / "states.npz", time_s=np.asarray(times, float), x=np.asarray(states, float),
-                        nq=nq, nv=nv)
+    np.savez_compressed(
+        folder / "states.npz", time_s=np.asarray(times, float), x=np.asarray(states, float), nq=nq, nv=nv
+    )
     (folder / "scenario.yaml").write_text(yaml_dump_typed(scenario))
     write_resolved_vehicle(vehicle, folder / "vehicle")
 
@@ -158,8 +167,9 @@ class RunFolder:
     def __init__(self, path: Path | str):
         self.path = Path(path)
         if self.path.name.endswith(PARTIAL_SUFFIX):
-            raise InputError(self.path, None, "not a finished run folder: still being written, or its run was "
-                                              "killed (.partial)")
+            raise InputError(
+                self.path, None, "not a finished run folder: still being written, or its run was killed (.partial)"
+            )
         if not self.path.is_dir():
             raise InputError(self.path, None, "expected a run folder (made by fst-drake run)")
         p = self.path / "summary.json"
@@ -174,8 +184,11 @@ class RunFolder:
         version = summary.get("format_version")
         if version != FORMAT_VERSION:
             seen = "none (written before format versions)" if version is None else repr(version)
-            raise InputError(p, "format_version", f"expected {FORMAT_VERSION}, got {seen}: run the scenario again "
-                                                  "with this version of fst-drake")
+            raise InputError(
+                p,
+                "format_version",
+                f"expected {FORMAT_VERSION}, got {seen}: run the scenario again with this version of fst-drake",
+            )
         self.summary: dict[str, Any] = summary
 
     # --- what the summary says ---
@@ -212,8 +225,12 @@ class RunFolder:
         """Refuse a run that did not reach the end of its event, unless ``allow_incomplete``."""
         if not self.complete and not allow_incomplete:
             reason = self.summary.get("reason") or ""
-            raise InputError(self.path, "status", f"the run is {self.status}{f' ({reason})' if reason else ''}; "
-                                                  "its last samples are not a result (--allow-incomplete to use it)")
+            raise InputError(
+                self.path,
+                "status",
+                f"the run is {self.status}{f' ({reason})' if reason else ''}; "
+                "its last samples are not a result (--allow-incomplete to use it)",
+            )
 
     # --- the data ---
 
@@ -239,8 +256,12 @@ class RunFolder:
             raise InputError(self.path, "states.npz", "missing: the run folder has no plant states")
         try:
             with np.load(p) as z:
-                out = {"time_s": np.asarray(z["time_s"], float), "x": np.asarray(z["x"], float),
-                       "nq": int(z["nq"]), "nv": int(z["nv"])}
+                out = {
+                    "time_s": np.asarray(z["time_s"], float),
+                    "x": np.asarray(z["x"], float),
+                    "nq": int(z["nq"]),
+                    "nv": int(z["nv"]),
+                }
         except KeyError as exc:
             raise InputError(p, str(exc).strip("'\""), "missing from the saved states") from None
         except (OSError, ValueError) as exc:
@@ -249,8 +270,9 @@ class RunFolder:
         if x.ndim != 2 or x.shape[1] != out["nq"] + out["nv"]:
             raise InputError(p, "x", f"expected rows of nq + nv = {out['nq'] + out['nv']} numbers, got {x.shape}")
         if len(x) != len(self.time) or not np.allclose(out["time_s"], self.time, rtol=0.0, atol=1e-6):
-            raise InputError(p, "x", f"expected {len(self.time)} states at the instants of timeseries.csv, "
-                                     f"got {len(x)}")
+            raise InputError(
+                p, "x", f"expected {len(self.time)} states at the instants of timeseries.csv, got {len(x)}"
+            )
         return out
 
     @property
@@ -302,10 +324,15 @@ class RunFolder:
 
         from fst_drake.plant.builder import build_car
 
-        car = build_car(DiagramBuilder(), self.vehicle, time_step=self.time_step, compliant=self.compliant,
-                        visuals=False)
+        car = build_car(
+            DiagramBuilder(), self.vehicle, time_step=self.time_step, compliant=self.compliant, visuals=False
+        )
         if car.layout.nq != self.nq or car.layout.nv != self.nv:
-            raise InputError(self.path, "states.npz", f"expected states of the car in vehicle/ (nq = "
-                                                      f"{car.layout.nq}, nv = {car.layout.nv}), got nq = "
-                                                      f"{self.nq}, nv = {self.nv}")
+            raise InputError(
+                self.path,
+                "states.npz",
+                f"expected states of the car in vehicle/ (nq = "
+                f"{car.layout.nq}, nv = {car.layout.nv}), got nq = "
+                f"{self.nq}, nv = {self.nv}",
+            )
         return car

@@ -16,9 +16,10 @@ import math
 import shutil
 import sys
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 from pydrake.systems.analysis import Simulator
@@ -26,8 +27,8 @@ from pydrake.systems.analysis import Simulator
 from fst_drake.assembly.car_diagram import CarDiagram, build_car_diagram
 from fst_drake.errors import InputError, SimulationDiverged
 from fst_drake.events import road_setup, run_folder
-from fst_drake.events.initial import take_settle_info
 from fst_drake.events.channels import chassis_channels, chassis_rotation, link_channels, wheel_channels
+from fst_drake.events.initial import take_settle_info
 from fst_drake.events.registry import get_event
 from fst_drake.events.scenario import Scenario, load_scenario, time_step_warnings
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
@@ -98,8 +99,14 @@ class _Progress:
             sys.stderr.write("\n")
 
 
-def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshcat=None,
-             extra: Callable | None = None, collect: bool = True) -> RunData:
+def simulate(
+    scenario: Scenario,
+    vehicle: Vehicle,
+    progress: bool = False,
+    meshcat=None,
+    extra: Callable | None = None,
+    collect: bool = True,
+) -> RunData:
     """Build the car for the scenario's event, simulate it, collect the channels.
 
     ``meshcat`` and ``extra`` (more systems for the diagram, e.g. the live
@@ -110,12 +117,18 @@ def simulate(scenario: Scenario, vehicle: Vehicle, progress: bool = False, meshc
     ev = get_event(scenario.event)
     vehicle = ev.adjust_vehicle(scenario, vehicle)
     sample_period = 1.0 / scenario.output.sample_rate_hz
-    cd = build_car_diagram(vehicle, time_step=scenario.time_step, compliant=scenario.compliant_links,
-                           friction_scale=scenario.road.friction_scale,
-                           driver=lambda car: ev.make_driver(scenario, vehicle, car),
-                           sample_period=sample_period, meshcat=meshcat, extra=extra,
-                           full_rate_loads=scenario.output.full_rate_loads,
-                           road=road_setup.scenario_road(ev, scenario, vehicle))  # issue 15: the road
+    cd = build_car_diagram(
+        vehicle,
+        time_step=scenario.time_step,
+        compliant=scenario.compliant_links,
+        friction_scale=scenario.road.friction_scale,
+        driver=lambda car: ev.make_driver(scenario, vehicle, car),
+        sample_period=sample_period,
+        meshcat=meshcat,
+        extra=extra,
+        full_rate_loads=scenario.output.full_rate_loads,
+        road=road_setup.scenario_road(ev, scenario, vehicle),
+    )  # issue 15: the road
     run = RunData(scenario=scenario, vehicle=vehicle, cd=cd, warnings=time_step_warnings(scenario))
     simulator = Simulator(cd.diagram)
     context = simulator.get_mutable_context()
@@ -191,7 +204,7 @@ def _check_sane(t: float, x: np.ndarray, cd: CarDiagram) -> None:
     for c, ci in cd.car.corners.items():
         i = lay.upright_q[c]
         expected = p_C + R @ ci.geometry.wheel_center
-        if np.linalg.norm(x[i + 4:i + 7] - expected) > 0.15:
+        if np.linalg.norm(x[i + 4 : i + 7] - expected) > 0.15:
             raise SimulationDiverged(t, f"the {c} corner came apart (upright 0.15 m from its place)")
 
 
@@ -224,8 +237,16 @@ def _collect(run: RunData, context) -> None:
     if len(states):
         ch.update(wheel_channels(cd.car, states))
         tire_rows = (run.full_tire_rows, run.tire_channel_names) if cd.tire_logger is not None else None
-        ch.update(link_channels(cd.car, run.full_states, np.maximum(idx, 1), tire_rows, run.full_drive_torques,
-                                road=cd.systems.get("road")))
+        ch.update(
+            link_channels(
+                cd.car,
+                run.full_states,
+                np.maximum(idx, 1),
+                tire_rows,
+                run.full_drive_torques,
+                road=cd.systems.get("road"),
+            )
+        )
     run.channels = ch
 
 
@@ -233,10 +254,17 @@ def _collect(run: RunData, context) -> None:
 # A scenario file to a run folder.
 
 
-def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path | None = None,
-                 overrides: list[str] | None = None, progress: bool = True, meshcat=None,
-                 extra: Callable | None = None, started_at: float | None = None,
-                 plot_helper: bool = False) -> tuple[Path, RunData]:
+def run_scenario(
+    scenario_path: Path,
+    vehicle_dir: Path | None = None,
+    out: Path | None = None,
+    overrides: list[str] | None = None,
+    progress: bool = True,
+    meshcat=None,
+    extra: Callable | None = None,
+    started_at: float | None = None,
+    plot_helper: bool = False,
+) -> tuple[Path, RunData]:
     """Load, simulate, and write the run folder. Returns (folder, run).
 
     ``started_at``: the ``time.perf_counter()`` at which the command started, for
@@ -259,8 +287,9 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
 
         worker = PlotWorker.start()  # imports matplotlib while the car is built and simulated
     try:
-        return _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat,
-                                   extra, started_at, worker)
+        return _simulate_and_write(
+            scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, extra, started_at, worker
+        )
     except InputError:
         shutil.rmtree(partial, ignore_errors=True)  # refused before anything was simulated: leave nothing behind
         raise
@@ -269,8 +298,9 @@ def run_scenario(scenario_path: Path, vehicle_dir: Path | None = None, out: Path
             worker.cancel()
 
 
-def _simulate_and_write(scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, extra,
-                        started_at, worker) -> tuple[Path, RunData]:
+def _simulate_and_write(
+    scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, extra, started_at, worker
+) -> tuple[Path, RunData]:
     t_sim = time.perf_counter()
     run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat, extra=extra)
     run.timings["startup"] = t_sim - started_at + run.timings.pop("setup", 0.0)
@@ -295,8 +325,16 @@ def _simulate_and_write(scenario_path, scenario, vehicle, out, partial, override
             ev.plots(run, plots)
     run.timings["plots"] = time.perf_counter() - t_plots
     t_write = time.perf_counter()
-    run_folder.write_data(partial, run.scenario, run.vehicle, run.times, run.channels, run.sample_states(),
-                          run.cd.car.layout.nq, run.cd.car.layout.nv)
+    run_folder.write_data(
+        partial,
+        run.scenario,
+        run.vehicle,
+        run.times,
+        run.channels,
+        run.sample_states(),
+        run.cd.car.layout.nq,
+        run.cd.car.layout.nv,
+    )
     if wait_plots is not None:
         t_wait = time.perf_counter()
         wait_plots()

@@ -9,11 +9,10 @@ field. ``--set KEY=VALUE`` on the command line overrides any key (dotted paths
 into the file) before the file is checked.
 """
 
-
 import dataclasses as dc
 import functools
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 from fst_drake.driver.config import DriverDef
 from fst_drake.driver.config import validate as validate_driver
@@ -55,8 +54,9 @@ class ObstacleDef:
 
 @dc.dataclass
 class FrictionZoneDef:
-    x_m: list[float] = dc.field(default_factory=lambda: [0.0, 0.0],
-                                metadata={"length": 2, "unit": "m", "what": "[x_start, x_end]"})
+    x_m: list[float] = dc.field(
+        default_factory=lambda: [0.0, 0.0], metadata={"length": 2, "unit": "m", "what": "[x_start, x_end]"}
+    )
     side: str = optional("both")
     scale: float = positive(1.0)
 
@@ -94,7 +94,7 @@ class Scenario:
     output: OutputDef = optional(OutputDef)
     # The driver's settings; each event fills in what it needs (its path,
     # its speed target) and keeps what the file sets.
-    driver: Optional[DriverDef] = optional(None)
+    driver: DriverDef | None = optional(None)
 
     @property
     def settings(self) -> Any:
@@ -113,8 +113,7 @@ def scenario_class(event: Event) -> type:
     plot helper and the sweep's workers get theirs that way).
     """
     section = dc.field(default_factory=event.settings, metadata={"optional": True})
-    cls = dc.make_dataclass(f"{_CLASS_PREFIX}{event.name}", [(event.name, event.settings, section)],
-                            bases=(Scenario,))
+    cls = dc.make_dataclass(f"{_CLASS_PREFIX}{event.name}", [(event.name, event.settings, section)], bases=(Scenario,))
     cls.__module__ = __name__
     return cls
 
@@ -123,7 +122,7 @@ def __getattr__(name: str) -> type:
     # Module attribute lookup for the per-event scenario classes (pickle's way back to them).
     if name.startswith(_CLASS_PREFIX):
         try:
-            return scenario_class(get_event(name[len(_CLASS_PREFIX):]))
+            return scenario_class(get_event(name[len(_CLASS_PREFIX) :]))
         except UnknownEvent:
             pass
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
@@ -134,7 +133,7 @@ def make_scenario(event_name: str, **fields: Any) -> Scenario:
     return scenario_class(get_event(event_name))(event=event_name, **fields)
 
 
-def load_scenario(path: Path, overrides: Optional[list[str]] = None) -> Scenario:
+def load_scenario(path: Path, overrides: list[str] | None = None) -> Scenario:
     """Load and check a scenario file with the ``--set`` overrides applied (``vehicle.*`` ones are skipped)."""
     path = Path(path)
     data = read_yaml(path)
@@ -190,8 +189,9 @@ def check_road(road: RoadDef, file: str) -> None:
         if s.road_class not in CLASS_LEVELS_M3:
             raise InputError(file, "road.surface.class", f"expected an ISO 8608 class A-H, got {s.road_class!r}")
         if s.left_right not in ("correlated", "independent", "identical"):
-            raise InputError(file, "road.surface.left_right",
-                             f"expected correlated, independent or identical, got {s.left_right!r}")
+            raise InputError(
+                file, "road.surface.left_right", f"expected correlated, independent or identical, got {s.left_right!r}"
+            )
         if s.length_m > 20000.0:
             raise InputError(file, "road.surface.length_m", f"expected at most 20000 m, got {s.length_m:g}")
     if s.type == "crg":
@@ -217,8 +217,9 @@ def check_road(road: RoadDef, file: str) -> None:
             raise InputError(file, f"{key}.height_m", f"expected at most 0.3 m, got {ob.height_m:g}")
         end = ob.x_m + (0.0 if ob.type == "step" else ob.length_m)
         if x_end is not None and (ob.x_m < 0.0 or end > x_end):
-            raise InputError(file, f"{key}.x_m", f"expected the obstacle on the road (0 to {x_end:g} m), "
-                             f"got {ob.x_m:g} to {end:g} m")
+            raise InputError(
+                file, f"{key}.x_m", f"expected the obstacle on the road (0 to {x_end:g} m), got {ob.x_m:g} to {end:g} m"
+            )
         if x_end is None and abs(ob.x_m) > 20000.0:
             raise InputError(file, f"{key}.x_m", f"expected within 20000 m of the start, got {ob.x_m:g}")
     for i, z in enumerate(road.friction_zones):
@@ -232,6 +233,8 @@ def check_road(road: RoadDef, file: str) -> None:
 def time_step_warnings(scenario: Scenario) -> list[str]:
     """Warnings for settings the results were not shown converged at."""
     if scenario.time_step > CONVERGED_TIME_STEP_S * (1 + 1e-9):
-        return [f"time_step {scenario.time_step:g} s is coarser than the {CONVERGED_TIME_STEP_S:g} s the events "
-                "were shown converged at: the results may be off (halve it and compare)"]
+        return [
+            f"time_step {scenario.time_step:g} s is coarser than the {CONVERGED_TIME_STEP_S:g} s the events "
+            "were shown converged at: the results may be off (halve it and compare)"
+        ]
     return []

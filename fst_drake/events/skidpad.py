@@ -12,13 +12,12 @@ target speed rises while the CG stays within ``max_offset_target_m`` of the
 centre line and falls when it does not; it is held on the timed laps.
 """
 
-
+import dataclasses as dc
 import math
 
 import numpy as np
 
-import dataclasses as dc
-
+from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.driver.system import I_CROSS_TRACK, I_PATH_S, N_BASE_STATE, DriverSystem
@@ -28,7 +27,6 @@ from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW,
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
 from fst_drake.events.footprint import cones_hit, contact_patches, outline
 from fst_drake.events.initial import start_settled
-from fst_drake.constants import G
 from fst_drake.events.timing import segment_crossings, skidpad_lateral_g
 from fst_drake.vehicle.yaml_io import nonnegative, optional, positive
 
@@ -71,13 +69,19 @@ class SkidpadDef:
 def check_settings(sp: SkidpadDef, file: str) -> None:
     """The figure of eight only closes when the centre lines touch at the crossing."""
     if sp.outer_diameter_m <= sp.inner_diameter_m:
-        raise InputError(file, "skidpad.outer_diameter_m",
-                         f"expected more than inner_diameter_m ({sp.inner_diameter_m:g} m), got {sp.outer_diameter_m:g}")
+        raise InputError(
+            file,
+            "skidpad.outer_diameter_m",
+            f"expected more than inner_diameter_m ({sp.inner_diameter_m:g} m), got {sp.outer_diameter_m:g}",
+        )
     want = 2.0 * centre_radius(sp)
     if abs(sp.centre_distance_m - want) > 1e-3:
-        raise InputError(file, "skidpad.centre_distance_m",
-                         f"expected (inner + outer diameter) / 2 = {want:g} m, so the lanes touch at the crossing, "
-                         f"got {sp.centre_distance_m:g}")
+        raise InputError(
+            file,
+            "skidpad.centre_distance_m",
+            f"expected (inner + outer diameter) / 2 = {want:g} m, so the lanes touch at the crossing, "
+            f"got {sp.centre_distance_m:g}",
+        )
 
 
 def centre_radius(sp) -> float:
@@ -90,12 +94,17 @@ def lane_half_width(sp) -> float:
 
 def skidpad_path(sp) -> DriverPath:
     R = centre_radius(sp)
-    return DriverPath.from_segments((-sp.entry_length_m, 0.0), 0.0, [
-        ("line", sp.entry_length_m),
-        ("arc", R, -4.0 * math.pi),  # right circle, two laps, clockwise
-        ("arc", R, 4.0 * math.pi),  # left circle, two laps
-        ("line", sp.exit_length_m + 30.0),
-    ], spacing_m=0.25)
+    return DriverPath.from_segments(
+        (-sp.entry_length_m, 0.0),
+        0.0,
+        [
+            ("line", sp.entry_length_m),
+            ("arc", R, -4.0 * math.pi),  # right circle, two laps, clockwise
+            ("arc", R, 4.0 * math.pi),  # left circle, two laps
+            ("line", sp.exit_length_m + 30.0),
+        ],
+        spacing_m=0.25,
+    )
 
 
 # The skid pad driver's search state, after the base driver's state in the
@@ -103,8 +112,19 @@ def skidpad_path(sp) -> DriverPath:
 # speed that held the line, per circle whether the limit was found and whether
 # the car has settled on the line, the time on the line, the phase last seen,
 # the time of the last update, and the limit found on each circle (NaN: none).
-_SEARCH = ("v_mps", "v_good_mps", "found_right", "found_left", "settled_right", "settled_left", "on_line_s",
-           "phase_seen", "last_t_s", "limit_right_mps", "limit_left_mps")
+_SEARCH = (
+    "v_mps",
+    "v_good_mps",
+    "found_right",
+    "found_left",
+    "settled_right",
+    "settled_left",
+    "on_line_s",
+    "phase_seen",
+    "last_t_s",
+    "limit_right_mps",
+    "limit_left_mps",
+)
 _S = {name: i for i, name in enumerate(_SEARCH)}
 
 
@@ -138,10 +158,12 @@ class SkidpadDriver(DriverSystem):
         self._sp = skidpad
         self._lap = 2.0 * math.pi * centre_radius(skidpad)
         n0 = N_BASE_STATE
-        self.DeclareVectorOutputPort("search", len(_SEARCH), self._slice_calc(n0, n0 + len(_SEARCH)),
-                                     prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("path_progress_m", 1, self._slice_calc(I_PATH_S, I_PATH_S + 1),
-                                     prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort(
+            "search", len(_SEARCH), self._slice_calc(n0, n0 + len(_SEARCH)), prerequisites_of_calc={self.xd_ticket()}
+        )
+        self.DeclareVectorOutputPort(
+            "path_progress_m", 1, self._slice_calc(I_PATH_S, I_PATH_S + 1), prerequisites_of_calc={self.xd_ticket()}
+        )
 
     @staticmethod
     def search_names() -> list[str]:
@@ -223,8 +245,9 @@ def start_speed(scenario) -> float:
 
 def make_driver(scenario, vehicle, car):
     sp = scenario.skidpad
-    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
-                   steering=channel("closed_loop"))
+    d = driver_def(
+        scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"), steering=channel("closed_loop")
+    )
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=start_speed(scenario)), path=True)
     if scenario.driver is None or scenario.driver.path_follow is None:
         # At the limit an understeering car sits well outside pure pursuit's
@@ -233,8 +256,15 @@ def make_driver(scenario, vehicle, car):
         d.path_follow.cross_track_integral_band_m = 1.5
         # A longer preview starts the crossover's steering reversal earlier.
         d.path_follow.preview_time_s = 0.25
-    return make_driver_system(vehicle, car.layout, d, path=skidpad_path(sp), cls=SkidpadDriver, skidpad=sp,
-                              start_speed_mps=start_speed(scenario))
+    return make_driver_system(
+        vehicle,
+        car.layout,
+        d,
+        path=skidpad_path(sp),
+        cls=SkidpadDriver,
+        skidpad=sp,
+        start_speed_mps=start_speed(scenario),
+    )
 
 
 def initialize(scenario, cd, context) -> None:
@@ -313,22 +343,34 @@ def results(run) -> dict:
         offset = float(np.max(_offset(x[on_pad], y[on_pad], R)))
         patches = contact_patches(run.vehicle, x[on_pad], y[on_pad], yaw[on_pad])
         patch_offset = float(max(np.max(_offset(p[:, 0], p[:, 1], R)) for p in patches.values()))
-        out.update({
-            "right_lap_s": right,
-            "left_lap_s": left,
-            "mean_lap_s": mean,
-            "penalised_mean_lap_s": mean + sp.cone_penalty_s * len(hit),
-            "rule_book_lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
-            "measured_lateral_g": float(np.mean(np.abs(ch_at(run, "ay_mps2")[timed]))) / G,
-            "max_offset_m": offset,
-            "max_patch_offset_m": patch_offset,
-            "in_lane": patch_offset <= w,
-            "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[timed])),
-        })
+        out.update(
+            {
+                "right_lap_s": right,
+                "left_lap_s": left,
+                "mean_lap_s": mean,
+                "penalised_mean_lap_s": mean + sp.cone_penalty_s * len(hit),
+                "rule_book_lateral_g": skidpad_lateral_g(mean, sp.rule_D_m, sp.rule_k),
+                "measured_lateral_g": float(np.mean(np.abs(ch_at(run, "ay_mps2")[timed]))) / G,
+                "max_offset_m": offset,
+                "max_patch_offset_m": patch_offset,
+                "in_lane": patch_offset <= w,
+                "timed_speed_mps": float(np.mean(ch_at(run, "speed_mps")[timed])),
+            }
+        )
     else:
-        out.update({"right_lap_s": None, "left_lap_s": None, "mean_lap_s": None, "penalised_mean_lap_s": None,
-                    "rule_book_lateral_g": None, "measured_lateral_g": None, "max_offset_m": None,
-                    "max_patch_offset_m": None, "in_lane": False})
+        out.update(
+            {
+                "right_lap_s": None,
+                "left_lap_s": None,
+                "mean_lap_s": None,
+                "penalised_mean_lap_s": None,
+                "rule_book_lateral_g": None,
+                "measured_lateral_g": None,
+                "max_offset_m": None,
+                "max_patch_offset_m": None,
+                "in_lane": False,
+            }
+        )
     return out
 
 
@@ -352,18 +394,27 @@ def layout(sp: SkidpadDef) -> GroundLayout:
                 lay.cones.append(cone)
     # Entry and exit lane edges: from where each edge leaves the outer circles.
     x_cross = math.sqrt(max(r_out**2 - (half - w2) ** 2, 0.0))
-    for name, x0, x1 in (("entry", -max(sp.entry_length_m, x_cross + 1.0), -x_cross),
-                         ("exit", x_cross, max(sp.exit_length_m, x_cross + 1.0))):
+    for name, x0, x1 in (
+        ("entry", -max(sp.entry_length_m, x_cross + 1.0), -x_cross),
+        ("exit", x_cross, max(sp.exit_length_m, x_cross + 1.0)),
+    ):
         for y, edge in ((w2, "left"), (-w2, "right")):
             lay.bands.append(Band(f"{name}_lane_{edge}", np.array([[x0, y], [x1, y]])))
     # Timing line across the crossing, big orange cones at its ends.
     lay.bands.append(Band("timing_line", np.array([[0.0, -w2], [0.0, w2]])))
-    lay.cones += [Cone("timing_left", 0.0, w2 + 0.3, CONE_ORANGE, BIG_CONE),
-                  Cone("timing_right", 0.0, -w2 - 0.3, CONE_ORANGE, BIG_CONE)]
+    lay.cones += [
+        Cone("timing_left", 0.0, w2 + 0.3, CONE_ORANGE, BIG_CONE),
+        Cone("timing_right", 0.0, -w2 - 0.3, CONE_ORANGE, BIG_CONE),
+    ]
     ext = half + r_out + 2.0
     lay.pad = (-max(sp.entry_length_m, r_out) - 3.0, max(sp.exit_length_m, r_out) + 3.0, -ext, ext)
-    lay.notes = {"inner_radius": r_in, "outer_radius": r_out, "left_centre_y": half, "right_centre_y": -half,
-                 "lane_width": 2.0 * w2}
+    lay.notes = {
+        "inner_radius": r_in,
+        "outer_radius": r_out,
+        "left_centre_y": half,
+        "right_centre_y": -half,
+        "lane_width": 2.0 * w2,
+    }
     return lay
 
 
@@ -387,10 +438,20 @@ def plots(run, folder) -> None:
     t = ch_at(run, "time_s")
     timed = timed_mask(t, cr) if len(cr) >= 5 else None
     patches = contact_patches(run.vehicle, ch_at(run, "x_m"), ch_at(run, "y_m"), ch_at(run, "yaw_rad"))
-    note = (f"mean lap {res['mean_lap_s']:.3f} s, {res['cones_hit']} cones hit: {res['penalised_mean_lap_s']:.3f} s"
-            if res.get("mean_lap_s") is not None else "no complete timed laps")
-    event_plots.track(run, folder, layout(run.scenario.skidpad), title=f"skid pad: {note}", timed=timed,
-                      hit_cones=hit, patches=patches)
+    note = (
+        f"mean lap {res['mean_lap_s']:.3f} s, {res['cones_hit']} cones hit: {res['penalised_mean_lap_s']:.3f} s"
+        if res.get("mean_lap_s") is not None
+        else "no complete timed laps"
+    )
+    event_plots.track(
+        run,
+        folder,
+        layout(run.scenario.skidpad),
+        title=f"skid pad: {note}",
+        timed=timed,
+        hit_cones=hit,
+        patches=patches,
+    )
 
 
 class Skidpad(Event):

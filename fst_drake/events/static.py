@@ -5,7 +5,6 @@ camber and toe as settled, coilover lengths and forces, and every link's axial
 force ({corner}_{link}_N, positive in tension).
 """
 
-
 import dataclasses as dc
 
 import numpy as np
@@ -38,8 +37,11 @@ def make_stop_condition(scenario, cd):
             return ("ok", f"settled at t = {t:.2f} s")
         if t >= end - 1e-9:
             # Out of time and still moving: no equilibrium to report (nor to start an event from).
-            return ("diverged", f"did not settle within {end:g} s: a velocity of {fastest:.3g} (m/s or rad/s) "
-                                f"is left, above settle_speed_tol = {tol:g}")
+            return (
+                "diverged",
+                f"did not settle within {end:g} s: a velocity of {fastest:.3g} (m/s or rad/s) "
+                f"is left, above settle_speed_tol = {tol:g}",
+            )
         return None
 
     return settled
@@ -85,7 +87,9 @@ def plots(run, folder) -> None:
     ax1.set_ylabel("vertical tire load [N]")
     ax1.set_xlabel("time [s]")
     state = "settled" if res.get("settled") else "NOT settled"
-    ax0.set_title(f"static settle: {state} at t = {t[-1]:.2f} s, front share {100 * (res.get('front_share') or 0):.1f} %")
+    ax0.set_title(
+        f"static settle: {state} at t = {t[-1]:.2f} s, front share {100 * (res.get('front_share') or 0):.1f} %"
+    )
     for a in (ax0, ax1):
         a.axvline(t[-1], color="k", lw=0.8, ls=":", label="end (settle reached)" if res.get("settled") else "end")
         a.grid(True, alpha=0.3)
@@ -99,8 +103,10 @@ def plots(run, folder) -> None:
     bars = ax.bar(names, values, color=["C0", "C0", "C1", "C1"])
     for b, v in zip(bars, values):
         ax.annotate(f"{v:.0f} N", (b.get_x() + b.get_width() / 2, v), ha="center", va="bottom", fontsize=9)
-    ax.set_title(f"settled wheel loads: total {res['total_load_N']:.0f} N, "
-                 f"front share {100 * (res.get('front_share') or 0):.1f} %")
+    ax.set_title(
+        f"settled wheel loads: total {res['total_load_N']:.0f} N, "
+        f"front share {100 * (res.get('front_share') or 0):.1f} %"
+    )
     ax.set_xlabel("corner")
     ax.set_ylabel("vertical tire load [N]")
     ax.grid(True, axis="y", alpha=0.3)

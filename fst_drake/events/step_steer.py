@@ -6,12 +6,10 @@ at ``step_time_s`` and held. The yaw rate's 10-90 % rise time and overshoot
 are measured from the moment the step is half done.
 """
 
-
+import dataclasses as dc
 import math
 
 import numpy as np
-
-import dataclasses as dc
 
 from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
@@ -36,8 +34,12 @@ def make_driver(scenario, vehicle, car):
     s = scenario.step_steer
     a = math.radians(s.steering_wheel_deg)
     t0 = s.step_time_s
-    d = driver_def(scenario, throttle=channel("closed_loop"), brake=channel("closed_loop"),
-                   steering=channel("time", table=[[0.0, 0.0], [t0, 0.0], [t0 + s.step_duration_s, a]]))
+    d = driver_def(
+        scenario,
+        throttle=channel("closed_loop"),
+        brake=channel("closed_loop"),
+        steering=channel("time", table=[[0.0, 0.0], [t0, 0.0], [t0 + s.step_duration_s, a]]),
+    )
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=s.speed_kmh / 3.6))
     return make_driver_system(vehicle, car.layout, d)
 
@@ -74,11 +76,12 @@ def plots(run, folder) -> None:
     ax0.plot(t, np.degrees(ch_at(run, "steering_wheel_rad")), color="C1")
     ax0.axvline(t_mid, color="k", lw=0.8, ls=":", label="step half done")
     ax0.set_ylabel("steering wheel [deg]")
-    ax0.set_title(f"step steer {s.steering_wheel_deg:g} deg at {s.speed_kmh:g} km/h: rise "
-                  + (f"{res['yaw_rate_rise_time_s']:.3f} s" if res.get("yaw_rate_rise_time_s") is not None else "n/a")
-                  + ", overshoot "
-                  + (f"{res['yaw_rate_overshoot_pct']:.1f} %" if res.get("yaw_rate_overshoot_pct") is not None
-                     else "n/a"))
+    ax0.set_title(
+        f"step steer {s.steering_wheel_deg:g} deg at {s.speed_kmh:g} km/h: rise "
+        + (f"{res['yaw_rate_rise_time_s']:.3f} s" if res.get("yaw_rate_rise_time_s") is not None else "n/a")
+        + ", overshoot "
+        + (f"{res['yaw_rate_overshoot_pct']:.1f} %" if res.get("yaw_rate_overshoot_pct") is not None else "n/a")
+    )
     ax0.legend(fontsize=8)
     ax1.plot(t, r, label="yaw rate")
     y_ss = res.get("steady_yaw_rate_radps")

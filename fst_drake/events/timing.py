@@ -71,8 +71,9 @@ def step_response(t: np.ndarray, y: np.ndarray, t_step: float, settle_window_s: 
     return {"rise_time_s": rise, "overshoot_pct": overshoot, "steady_value": y_ss}
 
 
-def understeer_gradient(ay_mps2: np.ndarray, steer_rad: np.ndarray, wheelbase_m: float, radius_m: float,
-                        ay_max_g: float = 0.5) -> dict:
+def understeer_gradient(
+    ay_mps2: np.ndarray, steer_rad: np.ndarray, wheelbase_m: float, radius_m: float, ay_max_g: float = 0.5
+) -> dict:
     """Understeer gradient (deg/g) from a constant-radius test.
 
     delta = L / R + K a_y (SAE J266 / ISO 4138 constant radius): the slope of a
@@ -91,5 +92,9 @@ def understeer_gradient(ay_mps2: np.ndarray, steer_rad: np.ndarray, wheelbase_m:
     if np.count_nonzero(m) < 5:
         return {"understeer_gradient_deg_per_g": None}
     K, c = np.polyfit(ay_g[m], np.degrees(delta[m]), 1)
-    return {"understeer_gradient_deg_per_g": float(K), "ackermann_steer_deg": float(math.degrees(wheelbase_m / radius_m)),
-            "fit_intercept_deg": float(c), "fit_range_g": [float(np.min(ay_g[m])), float(np.max(ay_g[m]))]}
+    return {
+        "understeer_gradient_deg_per_g": float(K),
+        "ackermann_steer_deg": float(math.degrees(wheelbase_m / radius_m)),
+        "fit_intercept_deg": float(c),
+        "fit_range_g": [float(np.min(ay_g[m])), float(np.max(ay_g[m]))],
+    }

@@ -64,8 +64,10 @@ def aero_loads(ch: ChassisState, aero: AeroDef, axles_x_m: tuple[float, float] |
         x_f, x_r = axles_x_m
         # The reference plane's height at each axle: its design value plus the
         # height change of the chassis point on the ground under that axle.
-        heights = (m.design_ride_height_m[0] + ch.point_in_world((x_f, 0.0, 0.0))[2],
-                   m.design_ride_height_m[1] + ch.point_in_world((x_r, 0.0, 0.0))[2])
+        heights = (
+            m.design_ride_height_m[0] + ch.point_in_world((x_f, 0.0, 0.0))[2],
+            m.design_ride_height_m[1] + ch.point_in_world((x_r, 0.0, 0.0))[2],
+        )
         cla, cda, share = map_coefficients(m, heights[0], heights[1])
         cda = max(0.0, cda)
         x_point = x_r + share * (x_f - x_r)
@@ -80,12 +82,14 @@ def aero_loads(ch: ChassisState, aero: AeroDef, axles_x_m: tuple[float, float] |
     fz = -down
     ex, ez = ch.ex, ch.ez
     f_W = (ex[0] * fx + ez[0] * fz, ex[1] * fx + ez[1] * fz, ex[2] * fx + ez[2] * fz)
-    return AeroLoads(drag_N=drag, downforce_N=down, airspeed_mps=u, force_W=f_W, point_x_m=x_point,
-                     ride_height_m=heights)
+    return AeroLoads(
+        drag_N=drag, downforce_N=down, airspeed_mps=u, force_W=f_W, point_x_m=x_point, ride_height_m=heights
+    )
 
 
-def axle_split(downforce_N: float, x_point_m: float, front_axle_x_m: float,
-               rear_axle_x_m: float) -> tuple[float, float]:
+def axle_split(
+    downforce_N: float, x_point_m: float, front_axle_x_m: float, rear_axle_x_m: float
+) -> tuple[float, float]:
     """Front and rear axle shares (N) of a vertical force at ``x_point_m`` (static lever rule)."""
     span = front_axle_x_m - rear_axle_x_m
     front = downforce_N * (x_point_m - rear_axle_x_m) / span
@@ -118,8 +122,14 @@ class AeroSystem(LeafSystem):
     cache hit for the plant's every step instead of a Python call.
     """
 
-    def __init__(self, layout: CarLayout, aero: AeroDef, front_axle_x_m: float, rear_axle_x_m: float,
-                 update_period_s: float = 0.005):
+    def __init__(
+        self,
+        layout: CarLayout,
+        aero: AeroDef,
+        front_axle_x_m: float,
+        rear_axle_x_m: float,
+        update_period_s: float = 0.005,
+    ):
         super().__init__()
         if not front_axle_x_m > rear_axle_x_m:
             raise ValueError("the front axle must be ahead of the rear axle (larger x)")
@@ -135,25 +145,30 @@ class AeroSystem(LeafSystem):
         self._xd = self.DeclareDiscreteState(9)
         self.DeclarePeriodicDiscreteUpdateEvent(update_period_s, 0.0, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._update)
-        self.DeclareAbstractOutputPort("spatial_forces",
-                                       lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
-                                       self._calc_forces, prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("channels", len(self._names), self._calc_channels,
-                                     prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareAbstractOutputPort(
+            "spatial_forces",
+            lambda: AbstractValue.Make([ExternallyAppliedSpatialForce()]),
+            self._calc_forces,
+            prerequisites_of_calc={self.xd_ticket()},
+        )
+        self.DeclareVectorOutputPort(
+            "channels", len(self._names), self._calc_channels, prerequisites_of_calc={self.xd_ticket()}
+        )
 
     def channel_names(self) -> list[str]:
         """Names of the ``channels`` output entries, ``{name}_{unit}``."""
         return list(self._names)
 
     def _loads(self, context: Context) -> AeroLoads:
-        return aero_loads(read_chassis(self._x_port.Eval(context), self._chassis), self._aero,
-                          (self._x_front, self._x_rear))
+        return aero_loads(
+            read_chassis(self._x_port.Eval(context), self._chassis), self._aero, (self._x_front, self._x_rear)
+        )
 
     def _update(self, context: Context, discrete_state) -> None:
         loads = self._loads(context)
         discrete_state.get_mutable_vector().SetFromVector(
-            [*loads.force_W, loads.drag_N, loads.downforce_N, loads.airspeed_mps, loads.point_x_m,
-             *loads.ride_height_m])
+            [*loads.force_W, loads.drag_N, loads.downforce_N, loads.airspeed_mps, loads.point_x_m, *loads.ride_height_m]
+        )
 
     def _calc_forces(self, context: Context, output: AbstractValue) -> None:
         xd = context.get_discrete_state_vector().value()
@@ -173,12 +188,16 @@ class AeroSystem(LeafSystem):
         output.SetFromVector([xd[3], front, rear, xd[5], *extra])
 
 
-def make_aero_system(car: "CarModel") -> "AeroSystem | None":
+def make_aero_system(car: CarModel) -> AeroSystem | None:
     """The car's aero from ``car.vehicle.aero`` (None if the car has none); axles at the wheel centres."""
     v = car.vehicle
     if v.aero is None:
         return None
-    system = AeroSystem(car.layout, v.aero, front_axle_x_m=float(v.front.hardpoints.wheel_center[0]),
-                        rear_axle_x_m=float(v.rear.hardpoints.wheel_center[0]))
+    system = AeroSystem(
+        car.layout,
+        v.aero,
+        front_axle_x_m=float(v.front.hardpoints.wheel_center[0]),
+        rear_axle_x_m=float(v.rear.hardpoints.wheel_center[0]),
+    )
     system.set_name("aero")
     return system

@@ -45,8 +45,10 @@ def current_for_power(power_W: float, ocv_V: float, resistance_ohm: float) -> fl
     """
     disc = ocv_V * ocv_V - 4.0 * resistance_ohm * power_W
     if disc < 0.0:
-        raise ValueError(f"{power_W:.0f} W is more than the {max_power_W(ocv_V, resistance_ohm):.0f} W "
-                         f"a {ocv_V:.1f} V source behind {resistance_ohm:.4f} ohm can deliver")
+        raise ValueError(
+            f"{power_W:.0f} W is more than the {max_power_W(ocv_V, resistance_ohm):.0f} W "
+            f"a {ocv_V:.1f} V source behind {resistance_ohm:.4f} ohm can deliver"
+        )
     return 2.0 * power_W / (ocv_V + math.sqrt(disc))
 
 
@@ -159,8 +161,11 @@ class Battery:
         """
         e, r = self.ocv(soc), self.resistance_ohm
         dis = 0.0 if soc <= 0.0 else discharge_power_limit(e, r, self.max_discharge_current_A, self.min_voltage_V)
-        chg = 0.0 if soc >= self.definition.regen_max_soc else charge_power_limit(
-            e, r, self.max_charge_current_A, self.max_voltage_V)
+        chg = (
+            0.0
+            if soc >= self.definition.regen_max_soc
+            else charge_power_limit(e, r, self.max_charge_current_A, self.max_voltage_V)
+        )
         return dis, chg
 
     def soc_after(self, soc: float, current_A: float, dt_s: float) -> float:
@@ -183,8 +188,14 @@ def energy_summary(channels: dict[str, np.ndarray]) -> dict:
     all None when the run has no ``battery_power_W`` (no powertrain). The
     integrals are trapezoidal over the sampled channels.
     """
-    out: dict = {"energy_used_kWh": None, "energy_regen_kWh": None, "max_battery_power_kW": None,
-                 "final_soc": None, "initial_soc": None, "min_battery_voltage_V": None}
+    out: dict = {
+        "energy_used_kWh": None,
+        "energy_regen_kWh": None,
+        "max_battery_power_kW": None,
+        "final_soc": None,
+        "initial_soc": None,
+        "min_battery_voltage_V": None,
+    }
     if "battery_power_W" not in channels or len(channels["battery_power_W"]) == 0:
         return out
     t = np.asarray(channels["time_s"], float)

@@ -34,8 +34,13 @@ if TYPE_CHECKING:
 # loss (electrical minus shaft power, >= 0 both ways), and the power limits
 # the pack sets at this state of charge.
 CHANNELS = (
-    "battery_voltage_V", "battery_current_A", "battery_soc", "battery_loss_W", "motor_inverter_loss_W",
-    "battery_discharge_limit_W", "battery_charge_limit_W",
+    "battery_voltage_V",
+    "battery_current_A",
+    "battery_soc",
+    "battery_loss_W",
+    "motor_inverter_loss_W",
+    "battery_discharge_limit_W",
+    "battery_charge_limit_W",
 )
 POWER_CHANNEL = "battery_power_W"
 
@@ -61,9 +66,11 @@ class BatterySystem(LeafSystem):
             raise ValueError(f"the powertrain's channels have no {POWER_CHANNEL!r}")
         self._i_power = names.index(POWER_CHANNEL)
         # Every motor's shaft torque and speed, whatever the number of motors.
-        self._motors = [(names.index(n), names.index(n.replace("_motor_torque_Nm", "_motor_speed_rpm")))
-                        for n in names if n.endswith("_motor_torque_Nm")
-                        and n.replace("_motor_torque_Nm", "_motor_speed_rpm") in names]
+        self._motors = [
+            (names.index(n), names.index(n.replace("_motor_torque_Nm", "_motor_speed_rpm")))
+            for n in names
+            if n.endswith("_motor_torque_Nm") and n.replace("_motor_torque_Nm", "_motor_speed_rpm") in names
+        ]
         self._in = self.DeclareVectorInputPort("powertrain_channels", len(names))
         # Two state groups: the state of charge, and the limits at it. The
         # limits are kept in the state (set with the charge) so the powertrain

@@ -71,8 +71,9 @@ def torque_per_pascal(axle: AxleBrakeDef) -> float:
     Clamp force on each pad = p * A_piston * pistons_per_side; the two pad
     faces each give mu * clamp at the effective radius.
     """
-    return 2.0 * axle.pad_friction * circle_area(axle.piston_diameter_m) * axle.pistons_per_side \
-        * axle.effective_radius_m
+    return (
+        2.0 * axle.pad_friction * circle_area(axle.piston_diameter_m) * axle.pistons_per_side * axle.effective_radius_m
+    )
 
 
 def torque_capacities(pedal_force_N: float, brakes: BrakesDef) -> tuple[float, float]:
@@ -81,8 +82,9 @@ def torque_capacities(pedal_force_N: float, brakes: BrakesDef) -> tuple[float, f
     return p_f * torque_per_pascal(brakes.front), p_r * torque_per_pascal(brakes.rear)
 
 
-def stick_slip_torque(delta_rad: np.ndarray, omega_radps: np.ndarray, capacity_Nm: np.ndarray,
-                      k: np.ndarray, c: np.ndarray) -> np.ndarray:
+def stick_slip_torque(
+    delta_rad: np.ndarray, omega_radps: np.ndarray, capacity_Nm: np.ndarray, k: np.ndarray, c: np.ndarray
+) -> np.ndarray:
     """Brake torque on each wheel: spring-damper to the anchor, saturated at the capacity.
 
     ``delta_rad`` is spin angle minus anchor angle.
@@ -91,8 +93,7 @@ def stick_slip_torque(delta_rad: np.ndarray, omega_radps: np.ndarray, capacity_N
     return np.minimum(np.maximum(-k * delta_rad - c * omega_radps, -capacity_Nm), capacity_Nm)
 
 
-def slide_anchor(theta_rad: np.ndarray, delta_rad: np.ndarray, capacity_Nm: np.ndarray,
-                 k: np.ndarray) -> np.ndarray:
+def slide_anchor(theta_rad: np.ndarray, delta_rad: np.ndarray, capacity_Nm: np.ndarray, k: np.ndarray) -> np.ndarray:
     """New anchor angles: dragged along so the spring holds at most the capacity."""
     limit = capacity_Nm / k
     return theta_rad - np.minimum(np.maximum(delta_rad, -limit), limit)
@@ -103,9 +104,11 @@ def slide_anchor(theta_rad: np.ndarray, delta_rad: np.ndarray, capacity_Nm: np.n
 
 # The ``channels`` output: line pressure at each caliper, the torque the brake
 # applies (signed, on the wheel's spin joint) and its capacity, per wheel.
-CHANNELS = tuple(f"{c}_brake_pressure_Pa" for c in CORNERS) \
-    + tuple(f"{c}_brake_torque_Nm" for c in CORNERS) \
+CHANNELS = (
+    tuple(f"{c}_brake_pressure_Pa" for c in CORNERS)
+    + tuple(f"{c}_brake_torque_Nm" for c in CORNERS)
     + tuple(f"{c}_brake_capacity_Nm" for c in CORNERS)
+)
 
 
 class BrakeSystem(LeafSystem):
@@ -129,8 +132,13 @@ class BrakeSystem(LeafSystem):
     plant's time step, since the stability numbers are defined for it.
     """
 
-    def __init__(self, layout: CarLayout, brakes: BrakesDef,
-                 wheel_spin_inertia_kgm2: Mapping[str, float] | float, time_step_s: float):
+    def __init__(
+        self,
+        layout: CarLayout,
+        brakes: BrakesDef,
+        wheel_spin_inertia_kgm2: Mapping[str, float] | float,
+        time_step_s: float,
+    ):
         super().__init__()
         self._brakes = brakes
         self._nv = int(layout.nv)
@@ -144,10 +152,9 @@ class BrakeSystem(LeafSystem):
         if np.any(inertia <= 0.0) or time_step_s <= 0.0:
             raise ValueError("wheel spin inertias and the time step must be positive")
         dt = float(time_step_s)
-        self._k = brakes.stick_stiffness_number * inertia / dt ** 2
+        self._k = brakes.stick_stiffness_number * inertia / dt**2
         self._c = brakes.stick_damping_number * inertia / dt
-        self._tpp = np.array([torque_per_pascal(brakes.front if c in FRONT_CORNERS else brakes.rear)
-                              for c in CORNERS])
+        self._tpp = np.array([torque_per_pascal(brakes.front if c in FRONT_CORNERS else brakes.rear) for c in CORNERS])
 
         self._zeros = np.zeros(self._nv)
         self._x_port = self.DeclareVectorInputPort("plant_state", layout.nq + layout.nv)
@@ -218,7 +225,7 @@ class BrakeSystem(LeafSystem):
         discrete_state.get_mutable_vector().SetFromVector(slide_anchor(theta, theta - anchor, cap, self._k))
 
 
-def make_brake_system(car: "CarModel") -> "BrakeSystem | None":
+def make_brake_system(car: CarModel) -> BrakeSystem | None:
     """The car's brakes from ``car.vehicle.brakes`` (None if the car has none).
 
     Each wheel's stick spring is sized on its spin inertia plus, at the rear,

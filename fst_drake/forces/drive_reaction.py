@@ -34,7 +34,7 @@ def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
     for c, T in zip(car.driven_corners, wheel_torques):
         q0 = lay.upright_q[c]
         axis_U = car.corners[c].geometry.R_wheel[:, 1]
-        out[c] = float(T) * np.array(_rotate(x[q0:q0 + 4], axis_U))
+        out[c] = float(T) * np.array(_rotate(x[q0 : q0 + 4], axis_U))
     return out
 
 
@@ -45,7 +45,7 @@ def reaction_moments_many(car, states: np.ndarray, wheel_torques: np.ndarray) ->
     out = {}
     for j, c in enumerate(car.driven_corners):
         q0 = lay.upright_q[c]
-        q = states[:, q0:q0 + 4]
+        q = states[:, q0 : q0 + 4]
         w, u = q[:, :1], q[:, 1:]
         v = np.broadcast_to(car.corners[c].geometry.R_wheel[:, 1], u.shape)
         t = 2.0 * np.cross(u, v)  # v rotated by q: v + w t + u x t (as _rotate)

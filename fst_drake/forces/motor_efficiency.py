@@ -43,8 +43,7 @@ class EfficiencyMap:
         i, u = self._cell(self._t, abs(torque_Nm))
         j, v = self._cell(self._w, abs(speed_radps))
         e = self._eta
-        return ((1.0 - u) * ((1.0 - v) * e[i][j] + v * e[i][j + 1])
-                + u * ((1.0 - v) * e[i + 1][j] + v * e[i + 1][j + 1]))
+        return (1.0 - u) * ((1.0 - v) * e[i][j] + v * e[i][j + 1]) + u * ((1.0 - v) * e[i + 1][j] + v * e[i + 1][j + 1])
 
 
 def electrical_power_mapped(torque_Nm: float, speed_radps: float, eta: Callable[[float, float], float]) -> float:
@@ -86,20 +85,30 @@ def _scale_for(power_of_scale: Callable[[float], float], target: float) -> float
     return lo
 
 
-def apply_power_cap_mapped(t_left: float, t_right: float, w_left: float, w_right: float,
-                           eta: Callable[[float, float], float], limit_W: float,
-                           regen_limit_W: float) -> tuple[float, float, float, float]:
+def apply_power_cap_mapped(
+    t_left: float,
+    t_right: float,
+    w_left: float,
+    w_right: float,
+    eta: Callable[[float, float], float],
+    limit_W: float,
+    regen_limit_W: float,
+) -> tuple[float, float, float, float]:
     """:func:`~fst_drake.forces.powertrain.apply_power_cap` for an efficiency map (two motors).
 
     Returns ``(t_left, t_right, battery_power_W, scale)``; see :func:`apply_power_cap_mapped_n`.
     """
-    (t_l, t_r), p, scale = apply_power_cap_mapped_n([t_left, t_right], [w_left, w_right], eta, limit_W,
-                                                    regen_limit_W)
+    (t_l, t_r), p, scale = apply_power_cap_mapped_n([t_left, t_right], [w_left, w_right], eta, limit_W, regen_limit_W)
     return t_l, t_r, p, scale
 
 
-def apply_power_cap_mapped_n(torques: list[float], speeds: list[float], eta: Callable[[float, float], float],
-                             limit_W: float, regen_limit_W: float) -> tuple[list[float], float, float]:
+def apply_power_cap_mapped_n(
+    torques: list[float],
+    speeds: list[float],
+    eta: Callable[[float, float], float],
+    limit_W: float,
+    regen_limit_W: float,
+) -> tuple[list[float], float, float]:
     """:func:`~fst_drake.forces.powertrain.apply_power_cap_n` for an efficiency map, any number of motors.
 
     The same rule: motoring torques share one scale so the net draw meets

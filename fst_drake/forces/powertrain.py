@@ -81,20 +81,28 @@ def electrical_power(torque_Nm: float, speed_radps: float, efficiency: float | E
     return p / efficiency if p >= 0.0 else p * efficiency
 
 
-def apply_power_cap(t_left: float, t_right: float, w_left: float, w_right: float,
-                    efficiency: float | EfficiencyMap, limit_W: float,
-                    regen_limit_W: float) -> tuple[float, float, float, float]:
+def apply_power_cap(
+    t_left: float,
+    t_right: float,
+    w_left: float,
+    w_right: float,
+    efficiency: float | EfficiencyMap,
+    limit_W: float,
+    regen_limit_W: float,
+) -> tuple[float, float, float, float]:
     """Scale motor torques so that both motors together respect the accumulator limits.
 
     Returns ``(t_left, t_right, battery_power_W, scale)``; see :func:`apply_power_cap_n`.
     """
-    (t_left, t_right), p, scale = apply_power_cap_n([t_left, t_right], [w_left, w_right], efficiency,
-                                                    limit_W, regen_limit_W)
+    (t_left, t_right), p, scale = apply_power_cap_n(
+        [t_left, t_right], [w_left, w_right], efficiency, limit_W, regen_limit_W
+    )
     return t_left, t_right, p, scale
 
 
-def apply_power_cap_n(torques: list[float], speeds: list[float], efficiency: float | EfficiencyMap,
-                      limit_W: float, regen_limit_W: float) -> tuple[list[float], float, float]:
+def apply_power_cap_n(
+    torques: list[float], speeds: list[float], efficiency: float | EfficiencyMap, limit_W: float, regen_limit_W: float
+) -> tuple[list[float], float, float]:
     """Scale the motor torques of any number of motors to the accumulator limits.
 
     Returns ``(torques, battery_power_W, scale)``. Motoring torques are
@@ -138,8 +146,9 @@ def wheel_torque(motor_torque_Nm: float, motor_speed_radps: float, ratio: float,
     return motor_torque_Nm * ratio / efficiency
 
 
-def split_torque(mean_Nm: float, diff_Nm: float, max_left: float, max_right: float,
-                 min_torque: float = 0.0) -> tuple[float, float]:
+def split_torque(
+    mean_Nm: float, diff_Nm: float, max_left: float, max_right: float, min_torque: float = 0.0
+) -> tuple[float, float]:
     """Motor torques (left, right) for a mean torque and a right-minus-left difference.
 
     Torque is *moved* between the sides, never added: the difference is cut to
@@ -165,8 +174,13 @@ def split_torque(mean_Nm: float, diff_Nm: float, max_left: float, max_right: flo
     return t_l, t_r
 
 
-def reference_yaw_rate(speed_mps: float, road_steer_rad: float, wheelbase_m: float,
-                       understeer_gradient: float, max_lateral_accel_mps2: float) -> float:
+def reference_yaw_rate(
+    speed_mps: float,
+    road_steer_rad: float,
+    wheelbase_m: float,
+    understeer_gradient: float,
+    max_lateral_accel_mps2: float,
+) -> float:
     """Steady-state bicycle-model yaw rate (rad/s) for a target understeer gradient.
 
     ``r = v delta / (L + K v^2)`` with K in rad/(m/s^2), capped at the yaw rate
@@ -236,10 +250,14 @@ AX_FILTER_TAU_S = 0.02
 
 def channel_names_for(corners: tuple[str, ...]) -> list[str]:
     """The ``channels`` entries of a powertrain driving ``corners``."""
-    return ([f"{c}_motor_speed_rpm" for c in corners] + [f"{c}_motor_torque_Nm" for c in corners]
-            + ["battery_power_W"] + [f"{c}_drive_torque_Nm" for c in corners]
-            + ["power_limit_factor_frac", "tv_yaw_rate_target_radps", "tv_yaw_moment_Nm"]
-            + [f"{c}_slip_ratio_nd" for c in corners])
+    return (
+        [f"{c}_motor_speed_rpm" for c in corners]
+        + [f"{c}_motor_torque_Nm" for c in corners]
+        + ["battery_power_W"]
+        + [f"{c}_drive_torque_Nm" for c in corners]
+        + ["power_limit_factor_frac", "tv_yaw_rate_target_radps", "tv_yaw_moment_Nm"]
+        + [f"{c}_slip_ratio_nd" for c in corners]
+    )
 
 
 class PowertrainSystem(LeafSystem):
@@ -273,8 +291,9 @@ class PowertrainSystem(LeafSystem):
     cost one array copy to read. Use the plant's time step as the period.
     """
 
-    def __init__(self, layout: CarLayout, powertrain: PowertrainDef, geometry: DriveGeometry,
-                 control_period_s: float = 1e-3):
+    def __init__(
+        self, layout: CarLayout, powertrain: PowertrainDef, geometry: DriveGeometry, control_period_s: float = 1e-3
+    ):
         super().__init__()
         self._pt = powertrain
         self._geo = geometry
@@ -302,10 +321,10 @@ class PowertrainSystem(LeafSystem):
         self._sw_port = self.DeclareVectorInputPort("steering_wheel_rad", 1)
         self._lim_port = self.DeclareVectorInputPort("battery_limits_W", 2)
         self.DeclareDiscreteState(self._i_ax + 2)
-        self.DeclareVectorOutputPort("wheel_torques", n, self._calc_torques,
-                                     prerequisites_of_calc={self.xd_ticket()})
-        self.DeclareVectorOutputPort("channels", self._n_ch, self._calc_channels,
-                                     prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort("wheel_torques", n, self._calc_torques, prerequisites_of_calc={self.xd_ticket()})
+        self.DeclareVectorOutputPort(
+            "channels", self._n_ch, self._calc_channels, prerequisites_of_calc={self.xd_ticket()}
+        )
         self.DeclarePeriodicDiscreteUpdateEvent(self._dt, 0.0, self._update)
         # Outputs at t = 0 must already be the controller's answer for the
         # initial state, not zeros.
@@ -341,10 +360,10 @@ class PowertrainSystem(LeafSystem):
         self._step(context, discrete_state, integrate=True)
 
     def _calc_torques(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(context.get_discrete_state_vector().value()[:self._n_out])
+        output.SetFromVector(context.get_discrete_state_vector().value()[: self._n_out])
 
     def _calc_channels(self, context: Context, output: BasicVector) -> None:
-        output.SetFromVector(context.get_discrete_state_vector().value()[self._n_out:self._n_out + self._n_ch])
+        output.SetFromVector(context.get_discrete_state_vector().value()[self._n_out : self._n_out + self._n_ch])
 
     def _step(self, context: Context, discrete_state: DiscreteValues, integrate: bool) -> None:
         old = context.get_discrete_state_vector().value()
@@ -353,17 +372,24 @@ class PowertrainSystem(LeafSystem):
         brake_N = float(self._brk_port.Eval(context)[0])
         limits = self._lim_port.Eval(context) if self._lim_port.HasValue(context) else None
         n = self._n_out
-        tc_old = tuple(float(v) for v in old[self._i_tc:self._i_tc + n])
+        tc_old = tuple(float(v) for v in old[self._i_tc : self._i_tc + n])
         ax_state = (float(old[self._i_ax]), float(old[self._i_ax + 1]))
-        out, tv_int, tc_int = self.compute(x, throttle, brake_N, float(self._sw_port.Eval(context)[0]),
-                                           float(old[self._i_tv]), tc_old,
-                                           self._dt if integrate else 0.0, ax_state=ax_state,
-                                           power_limits_W=limits)
+        out, tv_int, tc_int = self.compute(
+            x,
+            throttle,
+            brake_N,
+            float(self._sw_port.Eval(context)[0]),
+            float(old[self._i_tv]),
+            tc_old,
+            self._dt if integrate else 0.0,
+            ax_state=ax_state,
+            power_limits_W=limits,
+        )
         new = discrete_state.get_mutable_vector().get_mutable_value()
-        new[:self._i_tv] = out
+        new[: self._i_tv] = out
         new[self._i_tv] = tv_int
-        new[self._i_tc:self._i_tc + n] = tc_int
-        new[self._i_ax:self._i_ax + 2] = self._ax_new
+        new[self._i_tc : self._i_tc + n] = tc_int
+        new[self._i_ax : self._i_ax + 2] = self._ax_new
 
     def _axle_loads_front_share(self, v: float, ax_state: tuple[float, float], dt: float) -> float:
         """Front share of the axle loads: static split less the longitudinal weight transfer.
@@ -382,11 +408,18 @@ class PowertrainSystem(LeafSystem):
         share = geo.static_front_share - ax * geo.cg_height_m / (G * geo.wheelbase_m)
         return min(1.0, max(0.0, share))
 
-    def compute(self, x: np.ndarray, throttle: float, brake_N: float, steering_wheel_rad: float,
-                tv_integral: float, tc_integral: tuple[float, ...],
-                dt: float, ax_state: tuple[float, float] = (0.0, 0.0),
-                power_limits_W: tuple[float, float] | np.ndarray | None = None,
-                ) -> tuple[list[float], float, tuple[float, ...]]:
+    def compute(
+        self,
+        x: np.ndarray,
+        throttle: float,
+        brake_N: float,
+        steering_wheel_rad: float,
+        tv_integral: float,
+        tc_integral: tuple[float, ...],
+        dt: float,
+        ax_state: tuple[float, float] = (0.0, 0.0),
+        power_limits_W: tuple[float, float] | np.ndarray | None = None,
+    ) -> tuple[list[float], float, tuple[float, ...]]:
         """One controller step (no Drake): returns (outputs + channels, new integrals).
 
         ``dt`` is the time the integrators advance (0 at initialisation);
@@ -438,9 +471,13 @@ class PowertrainSystem(LeafSystem):
         if pt.torque_split == "torque_vectoring":
             tv = pt.torque_vectoring
             if abs(v) >= tv.min_speed_mps and total_mean > 0.0:
-                r_ref = reference_yaw_rate(v, steering_wheel_rad / geo.steering_ratio, geo.wheelbase_m,
-                                           tv.target_understeer_gradient_rad_per_mps2,
-                                           tv.max_lateral_accel_mps2)
+                r_ref = reference_yaw_rate(
+                    v,
+                    steering_wheel_rad / geo.steering_ratio,
+                    geo.wheelbase_m,
+                    tv.target_understeer_gradient_rad_per_mps2,
+                    tv.max_lateral_accel_mps2,
+                )
                 err = r_ref - yaw
                 tv_integral += err * dt
                 if tv.ki_yaw_moment_Nm_per_rad > 0.0:
@@ -478,8 +515,9 @@ class PowertrainSystem(LeafSystem):
             slip[i] = (w_wheel[i] * geo.wheel_radius_m - v_wheel) / max(abs(v_wheel), tc.slip_speed_floor_mps)
             if not tc.enabled:
                 continue
-            err = w_wheel[i] - target_wheel_speed(v_wheel, tc.target_slip_ratio, tc.slip_speed_floor_mps,
-                                                  geo.wheel_radius_m)
+            err = w_wheel[i] - target_wheel_speed(
+                v_wheel, tc.target_slip_ratio, tc.slip_speed_floor_mps, geo.wheel_radius_m
+            )
             tc_new[i] = max(0.0, tc_new[i] + err * dt)
             if tc.ki_Nm_per_rad > 0.0:
                 tc_new[i] = min(tc_new[i], motor.peak_torque_Nm * n / tc.ki_Nm_per_rad)
@@ -504,12 +542,11 @@ class PowertrainSystem(LeafSystem):
         t_mot, p_batt, scale = apply_power_cap_n(t_mot, w_mot, self._eta, limit_W, regen_limit_W)
         t_wheel = [wheel_torque(t, w, n, eta_g) for t, w in zip(t_mot, w_mot)]
         to_rpm = 1.0 / RPM_TO_RADPS
-        out = (t_wheel + [w * to_rpm for w in w_mot] + t_mot + [p_batt] + t_wheel
-               + [scale, r_ref, m_yaw] + slip)
+        out = t_wheel + [w * to_rpm for w in w_mot] + t_mot + [p_batt] + t_wheel + [scale, r_ref, m_yaw] + slip
         return out, tv_integral, tuple(tc_new)
 
 
-def make_powertrain_system(car: "CarModel") -> "PowertrainSystem | None":
+def make_powertrain_system(car: CarModel) -> PowertrainSystem | None:
     """The car's powertrain from ``car.vehicle.powertrain`` (None if the car has none).
 
     Also puts the motors' rotor inertia and gear ratio on the driven wheels'
@@ -530,11 +567,16 @@ def make_powertrain_system(car: "CarModel") -> "PowertrainSystem | None":
     front, rear = v.front.hardpoints.wheel_center, v.rear.hardpoints.wheel_center
     wheelbase = float(front[0] - rear[0])
     mass, cg = v.mass_and_cg()
-    geometry = DriveGeometry(wheel_radius_m=float(rear[2]), wheelbase_m=wheelbase,
-                             rear_track_m=2.0 * abs(float(rear[1])), steering_ratio=steering_ratio_estimate(v),
-                             front_track_m=2.0 * abs(float(front[1])),
-                             static_front_share=float((cg[0] - rear[0]) / wheelbase),
-                             cg_height_m=float(cg[2]), front_axle_x_m=float(front[0]))
+    geometry = DriveGeometry(
+        wheel_radius_m=float(rear[2]),
+        wheelbase_m=wheelbase,
+        rear_track_m=2.0 * abs(float(rear[1])),
+        steering_ratio=steering_ratio_estimate(v),
+        front_track_m=2.0 * abs(float(front[1])),
+        static_front_share=float((cg[0] - rear[0]) / wheelbase),
+        cg_height_m=float(cg[2]),
+        front_axle_x_m=float(front[0]),
+    )
     system = PowertrainSystem(car.layout, v.powertrain, geometry, car.time_step)
     system.set_name("powertrain")
     for c in system.driven_corners:

@@ -84,10 +84,16 @@ class SuspensionForces(LeafSystem):
         for c in CORNERS:
             ci = car.corners[c]
             axle = car.vehicle.axle(c)
-            self._corners.append((
-                lay.rocker_q[c], lay.rocker_v[c], lay.rocker_vdof[c], ci.rocker_kin,
-                CoiloverModel(axle.coilover, ci.rocker_kin.design_length), ci.rocker_damping,
-            ))
+            self._corners.append(
+                (
+                    lay.rocker_q[c],
+                    lay.rocker_v[c],
+                    lay.rocker_vdof[c],
+                    ci.rocker_kin,
+                    CoiloverModel(axle.coilover, ci.rocker_kin.design_length),
+                    ci.rocker_damping,
+                )
+            )
         self._arb = [(car.arb_rates["front"], 0, 1), (car.arb_rates["rear"], 2, 3)]
         # Heave springs: (spring, left index, right index) for each axle that has one.
         self._heave = []
@@ -98,8 +104,14 @@ class SuspensionForces(LeafSystem):
         self._tau = np.zeros(self._nv)
         self._names = []
         for c in CORNERS:
-            self._names += [f"{c}_coilover_length_m", f"{c}_coilover_velocity_mps", f"{c}_spring_N",
-                            f"{c}_damper_N", f"{c}_bumpstop_N", f"{c}_rocker_rad"]
+            self._names += [
+                f"{c}_coilover_length_m",
+                f"{c}_coilover_velocity_mps",
+                f"{c}_spring_N",
+                f"{c}_damper_N",
+                f"{c}_bumpstop_N",
+                f"{c}_rocker_rad",
+            ]
         self._names += ["front_arb_torque_Nm", "rear_arb_torque_Nm"]
         for axle_name, *_ in self._heave:
             self._names += [f"{axle_name}_heave_travel_m", f"{axle_name}_heave_spring_N", f"{axle_name}_heave_damper_N"]

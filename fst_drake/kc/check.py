@@ -25,11 +25,13 @@ from fst_drake.tires.tir_file import read_tir
 from fst_drake.vehicle.suspension_def import LINK_NAMES
 from fst_drake.vehicle.vehicle import Vehicle
 
-
 # A short programme: the figures need only the slopes at design.
-CHECK_PROGRAMME = KinematicProgramme(bump_m=(-0.005, -0.0025, 0.0, 0.0025, 0.005),
-                                     roll_deg=(-1.0, -0.5, 0.0, 0.5, 1.0), steer_points=4,
-                                     steer_centre_step_deg=0.5)
+CHECK_PROGRAMME = KinematicProgramme(
+    bump_m=(-0.005, -0.0025, 0.0, 0.0025, 0.005),
+    roll_deg=(-1.0, -0.5, 0.0, 0.5, 1.0),
+    steer_points=4,
+    steer_centre_step_deg=0.5,
+)
 
 # (low, high, why) for the figures an FS car keeps inside; outside is a warning.
 RANGES = {
@@ -68,24 +70,33 @@ class CheckReport:
         pt = v.powertrain
         out = [f"check of {v.files.name or v.folder.name} ({v.folder})", "", "layout"]
         if pt is not None:
-            out.append(f"  driven wheels: {', '.join(pt.driven_corners)}, {pt.mount} motors"
-                       + (f" ({pt.hub_motor_mass_kg:g} kg each on the upright)" if pt.mount == "hub" else ""))
+            out.append(
+                f"  driven wheels: {', '.join(pt.driven_corners)}, {pt.mount} motors"
+                + (f" ({pt.hub_motor_mass_kg:g} kg each on the upright)" if pt.mount == "hub" else "")
+            )
         for axle in ("front", "rear"):
             a = getattr(v, axle)
-            hs = (f", heave spring {a.heave_spring.rate / 1000:g} N/mm (preload {a.heave_spring.preload:g} N)"
-                  if a.has_heave_spring else "")
+            hs = (
+                f", heave spring {a.heave_spring.rate / 1000:g} N/mm (preload {a.heave_spring.preload:g} N)"
+                if a.has_heave_spring
+                else ""
+            )
             out.append(f"  {axle}: {a.rod}, anti-roll bar {'on' if a.anti_roll_bar.enabled else 'off'}{hs}")
         if v.aero is not None:
-            out.append(f"  aero: CL A {v.aero.cla_m2:g} m^2, CD A {v.aero.cda_m2:g} m^2"
-                       + (", ride-height map" if v.aero.map is not None else ", constant coefficients"))
+            out.append(
+                f"  aero: CL A {v.aero.cla_m2:g} m^2, CD A {v.aero.cda_m2:g} m^2"
+                + (", ride-height map" if v.aero.map is not None else ", constant coefficients")
+            )
         out += ["", "figures"]
         for name, value in f.items():
             flag = "  <-- see warnings" if name in RANGES and not RANGES[name][0] <= value <= RANGES[name][1] else ""
             out.append(f"  {name}: {value:.4g}{flag}")
         out += ["", "links (axial stiffness, Euler buckling load)"]
         for row in self.links:
-            out.append(f"  {row['axle']} {row['link']}: {row['length_m'] * 1000:.0f} mm, {row['material']}, "
-                       f"{row['stiffness_N_per_m'] / 1e6:.1f} kN/mm, buckles at {row['buckling_N'] / 1000:.1f} kN")
+            out.append(
+                f"  {row['axle']} {row['link']}: {row['length_m'] * 1000:.0f} mm, {row['material']}, "
+                f"{row['stiffness_N_per_m'] / 1e6:.1f} kN/mm, buckles at {row['buckling_N'] / 1000:.1f} kN"
+            )
         out += ["", f"warnings: {len(self.warnings) or 'none'}"] + [f"  {w}" for w in self.warnings]
         return out
 
@@ -100,7 +111,9 @@ def check_vehicle(vehicle: Vehicle) -> CheckReport:
     f: dict = {
         "total_mass_with_driver_kg": mass,
         "total_mass_without_driver_kg": mass - vehicle.chassis.driver.mass,
-        "cg_x_m": float(cg[0]), "cg_y_m": 0.0 if abs(cg[1]) < 1e-12 else float(cg[1]), "cg_height_m": float(cg[2]),
+        "cg_x_m": float(cg[0]),
+        "cg_y_m": 0.0 if abs(cg[1]) < 1e-12 else float(cg[1]),
+        "cg_height_m": float(cg[2]),
         "front_weight_share": front_share,
         "wheelbase_m": wheelbase,
         "track_front_m": float(extras["design_track"]["front"]),
@@ -141,8 +154,16 @@ def check_vehicle(vehicle: Vehicle) -> CheckReport:
             label = ("tie_rod" if axle == "front" else "toe_rod") if name == "steer" else name
             if name == "pushrod" and a.rod == "pullrod":
                 label = "pullrod"
-            links.append({"axle": axle, "link": label, "material": ldef.material, "length_m": ks.length,
-                          "stiffness_N_per_m": ks.total, "buckling_N": ks.euler_load()})
+            links.append(
+                {
+                    "axle": axle,
+                    "link": label,
+                    "material": ldef.material,
+                    "length_m": ks.length,
+                    "stiffness_N_per_m": ks.total,
+                    "buckling_N": ks.euler_load(),
+                }
+            )
 
     warnings = []
     for name, (lo, hi, why) in RANGES.items():
@@ -150,12 +171,15 @@ def check_vehicle(vehicle: Vehicle) -> CheckReport:
             warnings.append(f"{name} = {f[name]:.4g} is outside {lo:g}-{hi:g} ({why})")
     t_f, t_r = f["track_front_m"], f["track_rear_m"]
     if min(t_f, t_r) < 0.75 * max(t_f, t_r):
-        warnings.append(f"the smaller track ({min(t_f, t_r):.3f} m) is under 75 % of the larger "
-                        "(FS rules: at least 75 %)")
+        warnings.append(
+            f"the smaller track ({min(t_f, t_r):.3f} m) is under 75 % of the larger (FS rules: at least 75 %)"
+        )
     for row in links:
         # A pullrod works in tension in service; every other link can be pushed.
         if row["link"] != "pullrod" and row["buckling_N"] < MIN_BUCKLING_N:
-            warnings.append(f"{row['axle']} {row['link']} buckles at {row['buckling_N'] / 1000:.1f} kN, under "
-                            f"{MIN_BUCKLING_N / 1000:g} kN (FS design load cases push a link with about 1-4 kN; "
-                            "fst-drake loadcase gives this car's)")
+            warnings.append(
+                f"{row['axle']} {row['link']} buckles at {row['buckling_N'] / 1000:.1f} kN, under "
+                f"{MIN_BUCKLING_N / 1000:g} kN (FS design load cases push a link with about 1-4 kN; "
+                "fst-drake loadcase gives this car's)"
+            )
     return CheckReport(vehicle=vehicle, figures=f, links=links, warnings=warnings)

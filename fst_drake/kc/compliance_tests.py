@@ -25,10 +25,10 @@ from __future__ import annotations
 import dataclasses as dc
 import math
 
-from fst_drake.plant.wheel_measures import camber_toe, steer_angle
 from fst_drake.kc.rows import AXLES, axle_columns, roll_moment, wheel_columns
 from fst_drake.kc.sim_rig import NotSettled, SimulatedRig
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.wheel_measures import camber_toe, steer_angle
 
 
 @dc.dataclass(frozen=True)
@@ -61,8 +61,12 @@ def _loads(test: str, value: float) -> dict[str, dict[str, float]]:
 _LEVEL_TOL_M = 2e-6
 _MAX_RELEVEL = 6
 
-_INPUT_COLUMN = {"lateral": "fy_input_N", "braking": "braking_input_N", "traction": "traction_input_N",
-                 "aligning": "mz_input_Nm"}
+_INPUT_COLUMN = {
+    "lateral": "fy_input_N",
+    "braking": "braking_input_N",
+    "traction": "traction_input_N",
+    "aligning": "mz_input_Nm",
+}
 
 
 class ComplianceRig:
@@ -105,13 +109,18 @@ class ComplianceRig:
                 step = errors[c] * self._gain[c]
                 self.pad_cmd[c] += step
                 z_prev[c] = (step, z[c])
-        raise NotSettled(f"the pads could not hold the wheels at their heights "
-                         f"(error {max(map(abs, errors.values())):.1e} m)")
+        raise NotSettled(
+            f"the pads could not hold the wheels at their heights (error {max(map(abs, errors.values())):.1e} m)"
+        )
 
     def _measure(self, test: str) -> dict:
         rig = self.rig
-        row: dict = {"test": test, "links": self.links, "steering_wheel_deg": 0.0,
-                     "rack_m": float(rig.car.rack_joint.get_translation(rig.plant_context))}
+        row: dict = {
+            "test": test,
+            "links": self.links,
+            "steering_wheel_deg": 0.0,
+            "rack_m": float(rig.car.rack_joint.get_translation(rig.plant_context)),
+        }
         loads = rig.pad_loads()
         wheels, fz = {}, {}
         for c in CORNERS:
@@ -150,8 +159,13 @@ class ComplianceRig:
             w = self.rig.wheel(c)
             camber, toe = camber_toe(w)
             X_WU = self.rig.upright_pose(c)
-            self.reference[c] = {"contact": w.contact.copy(), "p_U": X_WU.inverse().multiply(w.contact),
-                                 "camber": camber, "toe": toe, "steer": steer_angle(w)}
+            self.reference[c] = {
+                "contact": w.contact.copy(),
+                "p_U": X_WU.inverse().multiply(w.contact),
+                "camber": camber,
+                "toe": toe,
+                "steer": steer_angle(w),
+            }
 
     def run(self, programme: ComplianceProgramme | None = None) -> list[dict]:
         """All compliance tests; each test's rows start with the shared zero-load point."""
@@ -160,8 +174,7 @@ class ComplianceRig:
         self._set_reference()
         zero = self._measure("reference")
         rows = []
-        values = {"lateral": p.lateral_N, "braking": p.braking_N, "traction": p.traction_N,
-                  "aligning": p.aligning_Nm}
+        values = {"lateral": p.lateral_N, "braking": p.braking_N, "traction": p.traction_N, "aligning": p.aligning_Nm}
         for test in p.tests:
             points = [(0.0, dict(zero, test=test))]
             for value in values[test]:

@@ -19,6 +19,9 @@ from __future__ import annotations
 import dataclasses as dc
 import math
 
+from fst_drake.kc.rows import AXLES, axle_columns, roll_moment, wheel_columns
+from fst_drake.kc.static_forces import StaticForces, pad_force
+from fst_drake.plant.layout import CORNERS
 from fst_drake.plant.mechanism import AssemblyError, MechanismSolver
 from fst_drake.plant.wheel_measures import (
     ackermann_percent,
@@ -29,9 +32,6 @@ from fst_drake.plant.wheel_measures import (
     side_view_instant_centre,
     steer_angle,
 )
-from fst_drake.kc.rows import AXLES, axle_columns, roll_moment, wheel_columns
-from fst_drake.kc.static_forces import StaticForces, pad_force
-from fst_drake.plant.layout import CORNERS
 
 
 @dc.dataclass(frozen=True)
@@ -61,8 +61,9 @@ class KinematicRig:
         self.design_steer = {c: steer_angle(w[c]) for c in ("fl", "fr")}
 
     # -- one rig point --------------------------------------------------------
-    def point(self, test: str, pad_z: dict[str, float], steering_wheel: float = 0.0,
-              inputs: dict[str, float] | None = None) -> dict:
+    def point(
+        self, test: str, pad_z: dict[str, float], steering_wheel: float = 0.0, inputs: dict[str, float] | None = None
+    ) -> dict:
         """Pose the car and measure everything; returns one row."""
         s = self.solver
         try:
@@ -116,7 +117,10 @@ class KinematicRig:
         if test == "steer":
             row["ackermann_pct"] = ackermann_percent(
                 steer_angle(wheels["fl"]) - self.design_steer["fl"],
-                steer_angle(wheels["fr"]) - self.design_steer["fr"], self.wheelbase, self.design_track["front"])
+                steer_angle(wheels["fr"]) - self.design_steer["fr"],
+                self.wheelbase,
+                self.design_track["front"],
+            )
         return row
 
     @property
@@ -143,17 +147,20 @@ class KinematicRig:
 
     def bump(self, travels_m) -> list[dict]:
         """Parallel bump and rebound: all four pads up by the same travel."""
-        return self._sweep(travels_m, lambda dz: self.point(
-            "bump", {c: self.z0[c] + dz for c in CORNERS}, inputs={"bump_input_m": dz}))
+        return self._sweep(
+            travels_m, lambda dz: self.point("bump", {c: self.z0[c] + dz for c in CORNERS}, inputs={"bump_input_m": dz})
+        )
 
     def roll(self, angles_deg) -> list[dict]:
         """Opposite travel: the left pads up and the right ones down by (track/2) tan(angle)."""
+
         def make(phi):
             pads = {}
             for axle, (l, r) in AXLES.items():
                 h = 0.5 * self.design_track[axle] * math.tan(math.radians(phi))
                 pads[l], pads[r] = self.z0[l] + h, self.z0[r] - h
             return self.point("roll", pads, inputs={"roll_input_deg": phi})
+
         return self._sweep(angles_deg, make)
 
     def steer(self, points: int) -> list[dict]:
@@ -182,6 +189,10 @@ def run_kinematics(car, programme: KinematicProgramme | None = None) -> tuple[li
     p = programme or KinematicProgramme()
     rig = KinematicRig(car)
     rows = rig.bump(p.bump_m) + rig.roll(p.roll_deg) + rig.steer(p.steer_points)
-    extras = {"steering_ratio": rig.steering_ratio(p.steer_centre_step_deg), "design_pad_z": dict(rig.z0),
-              "design_track": dict(rig.design_track), "wheelbase": rig.wheelbase}
+    extras = {
+        "steering_ratio": rig.steering_ratio(p.steer_centre_step_deg),
+        "design_pad_z": dict(rig.z0),
+        "design_track": dict(rig.design_track),
+        "wheelbase": rig.wheelbase,
+    }
     return rows, extras

@@ -32,8 +32,8 @@ from pydrake.multibody.math import SpatialForce, SpatialVelocity
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.systems.framework import LeafSystem
 
-from fst_drake.plant.wheel_measures import contact_point, loaded_radius
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.wheel_measures import contact_point, loaded_radius
 
 # Command per corner, in this order (corner-major in the input vector).
 COMMAND_FIELDS = ("pad_z", "fx_patch", "fy_patch", "fx_centre", "mz")
@@ -67,8 +67,9 @@ def pad_gains(mass: float, upright_inertia: float, time_step: float) -> PadGains
     """
     k = mass / time_step**2 / 16.0
     c = 2.0 * float(np.sqrt(k * mass))
-    return PadGains(k_vertical=k, c_vertical=c, c_horizontal=0.25 * mass / time_step,
-                    c_angular=0.25 * upright_inertia / time_step)
+    return PadGains(
+        k_vertical=k, c_vertical=c, c_horizontal=0.25 * mass / time_step, c_angular=0.25 * upright_inertia / time_step
+    )
 
 
 class WheelPads(LeafSystem):
@@ -89,12 +90,11 @@ class WheelPads(LeafSystem):
             self._corners.append((c, ci.upright.index(), X_UH, loaded_radius(car.vehicle, c)))
         # Typed like the plant's outputs (std::vector of RigidTransform / SpatialVelocity).
         self._poses = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
-        self._vels = self.DeclareAbstractInputPort("body_spatial_velocities",
-                                                   AbstractValue.Make([SpatialVelocity()]))
+        self._vels = self.DeclareAbstractInputPort("body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
         self._command = self.DeclareVectorInputPort("command", len(CORNERS) * len(COMMAND_FIELDS))
-        self.DeclareAbstractOutputPort("spatial_forces",
-                                       lambda: AbstractValue.Make([ExternallyAppliedSpatialForce_[float]()]),
-                                       self._calc)
+        self.DeclareAbstractOutputPort(
+            "spatial_forces", lambda: AbstractValue.Make([ExternallyAppliedSpatialForce_[float]()]), self._calc
+        )
 
     @staticmethod
     def command_vector(commands: dict[str, dict[str, float]]) -> np.ndarray:
@@ -111,7 +111,7 @@ class WheelPads(LeafSystem):
         g = self.gains
         out = {}
         for i, (c, body, X_UH, radius) in enumerate(self._corners):
-            z_pad, fx_p, fy_p, fx_c, mz = command[i * n:(i + 1) * n]
+            z_pad, fx_p, fy_p, fx_c, mz = command[i * n : (i + 1) * n]
             X_WU = poses[int(body)]
             V = velocities[int(body)]
             X_WH = X_WU.multiply(X_UH)
@@ -124,19 +124,24 @@ class WheelPads(LeafSystem):
             f_patch = np.array([fx_p, fy_p, g.k_vertical * (z_pad - p[2]) - g.c_vertical * v_p[2]])
             f_centre = np.array([fx_c - g.c_horizontal * v_c[0], -g.c_horizontal * v_c[1], 0.0])
             torque = np.array([0.0, 0.0, mz]) - g.c_angular * w
-            out[c] = {"X_WU": X_WU, "contact": p, "center": center, "f_patch": f_patch, "torque": torque,
-                      "f_centre": f_centre, "body": body}
+            out[c] = {
+                "X_WU": X_WU,
+                "contact": p,
+                "center": center,
+                "f_patch": f_patch,
+                "torque": torque,
+                "f_centre": f_centre,
+                "body": body,
+            }
         return out
 
     def _calc(self, context, output) -> None:
-        loads = self.corner_loads(self._poses.Eval(context), self._vels.Eval(context),
-                                  self._command.Eval(context))
+        loads = self.corner_loads(self._poses.Eval(context), self._vels.Eval(context), self._command.Eval(context))
         forces = []
-        for c, L in loads.items():
+        for _c, L in loads.items():
             R_UW = L["X_WU"].rotation().inverse()
             o = L["X_WU"].translation()
-            for point, f, tau in ((L["contact"], L["f_patch"], L["torque"]),
-                                  (L["center"], L["f_centre"], np.zeros(3))):
+            for point, f, tau in ((L["contact"], L["f_patch"], L["torque"]), (L["center"], L["f_centre"], np.zeros(3))):
                 F = ExternallyAppliedSpatialForce_[float]()
                 F.body_index = L["body"]
                 F.p_BoBq_B = R_UW.multiply(point - o)

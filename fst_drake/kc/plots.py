@@ -11,12 +11,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from fst_drake.kc.rows import AXLES, columns_of  # noqa: E402
-from fst_drake.plant.layout import CORNERS  # noqa: E402
 from fst_drake.output import save_figure  # noqa: E402
+from fst_drake.plant.layout import CORNERS  # noqa: E402
 
 _STYLE = {"fl": ("C0", "-"), "fr": ("C0", "--"), "rl": ("C3", "-"), "rr": ("C3", "--")}
-
-
 
 
 def _corners(ax, x, cols, key, scale=1.0, corners=CORNERS) -> None:
@@ -52,8 +50,14 @@ def _bump(b: dict, folder: Path) -> None:
         a.set_xlabel("parallel wheel travel [mm]")
     save_figure(fig, folder / "bump_motion_ratio_track.png", dpi=90)
 
-    _kingpin_panels(x, b, ("kpi_deg", "kingpin inclination [deg]"), ("fl", "rl"), "parallel wheel travel [mm]",
-                    folder / "bump_kingpin.png")
+    _kingpin_panels(
+        x,
+        b,
+        ("kpi_deg", "kingpin inclination [deg]"),
+        ("fl", "rl"),
+        "parallel wheel travel [mm]",
+        folder / "bump_kingpin.png",
+    )
 
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for axle in AXLES:
@@ -67,10 +71,12 @@ def _bump(b: dict, folder: Path) -> None:
 def _kingpin_panels(x, cols: dict, second: tuple[str, str], corners, x_label: str, path: Path) -> None:
     """Caster, ``second`` (key, label), scrub radius and mechanical trail against ``x``, 2 x 2."""
     fig, ax = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
-    for a, key, label, scale in ((ax[0, 0], "caster_deg", "caster [deg]", 1.0),
-                                 (ax[0, 1], second[0], second[1], 1.0),
-                                 (ax[1, 0], "scrub_radius_m", "scrub radius [mm]", 1000.0),
-                                 (ax[1, 1], "mechanical_trail_m", "mechanical trail [mm]", 1000.0)):
+    for a, key, label, scale in (
+        (ax[0, 0], "caster_deg", "caster [deg]", 1.0),
+        (ax[0, 1], second[0], second[1], 1.0),
+        (ax[1, 0], "scrub_radius_m", "scrub radius [mm]", 1000.0),
+        (ax[1, 1], "mechanical_trail_m", "mechanical trail [mm]", 1000.0),
+    ):
         _corners(a, x, cols, key, scale, corners=corners)
         a.set_ylabel(label)
     for a in ax[1]:
@@ -81,10 +87,16 @@ def _kingpin_panels(x, cols: dict, second: tuple[str, str], corners, x_label: st
 def _roll(r: dict, folder: Path) -> None:
     fig, ax = plt.subplots(figsize=(7, 4.2))
     for i, axle in enumerate(AXLES):
-        ax.plot(r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_Nm"], color=f"C{i}", marker=".",
-                label=f"{axle}, with ARB")
-        ax.plot(r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_no_arb_Nm"], color=f"C{i}", ls="--",
-                label=f"{axle}, without ARB")
+        ax.plot(
+            r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_Nm"], color=f"C{i}", marker=".", label=f"{axle}, with ARB"
+        )
+        ax.plot(
+            r[f"{axle}_roll_deg"],
+            r[f"{axle}_roll_moment_no_arb_Nm"],
+            color=f"C{i}",
+            ls="--",
+            label=f"{axle}, without ARB",
+        )
     ax.set_xlabel("roll angle (opposite wheel travel) [deg]")
     ax.set_ylabel("roll moment of the pad forces [N m]")
     ax.legend()
@@ -119,8 +131,9 @@ def _steer(s: dict, folder: Path) -> None:
         a.set_xlabel("steering-wheel angle [deg]")
     save_figure(fig, folder / "steer.png", dpi=90)
 
-    _kingpin_panels(sw, s, ("camber_deg", "camber [deg]"), ("fl", "fr"), "steering-wheel angle [deg]",
-                    folder / "steer_geometry.png")
+    _kingpin_panels(
+        sw, s, ("camber_deg", "camber [deg]"), ("fl", "fr"), "steering-wheel angle [deg]", folder / "steer_geometry.png"
+    )
 
 
 def _compliance(cols: dict, test: str, x_key: str, x_label: str, folder: Path, x_scale: float = 1.0) -> None:
@@ -150,12 +163,35 @@ def write_plots(rows: list[dict], folder: Path) -> list[Path]:
         _roll(r, folder)
     if s:
         _steer(s, folder)
-    _compliance(columns_of(rows, "lateral"), "lateral", "fy_input_N",
-                "lateral force at every contact patch (+ left) [kN]", folder, 1e-3)
-    _compliance(columns_of(rows, "braking"), "braking", "braking_input_N",
-                "braking force at every contact patch [kN]", folder, 1e-3)
-    _compliance(columns_of(rows, "traction"), "traction", "traction_input_N",
-                "tractive force at the rear wheel centres [kN]", folder, 1e-3)
-    _compliance(columns_of(rows, "aligning"), "aligning", "mz_input_Nm",
-                "aligning torque at every contact patch (+ left) [N m]", folder)
+    _compliance(
+        columns_of(rows, "lateral"),
+        "lateral",
+        "fy_input_N",
+        "lateral force at every contact patch (+ left) [kN]",
+        folder,
+        1e-3,
+    )
+    _compliance(
+        columns_of(rows, "braking"),
+        "braking",
+        "braking_input_N",
+        "braking force at every contact patch [kN]",
+        folder,
+        1e-3,
+    )
+    _compliance(
+        columns_of(rows, "traction"),
+        "traction",
+        "traction_input_N",
+        "tractive force at the rear wheel centres [kN]",
+        folder,
+        1e-3,
+    )
+    _compliance(
+        columns_of(rows, "aligning"),
+        "aligning",
+        "mz_input_Nm",
+        "aligning torque at every contact patch (+ left) [N m]",
+        folder,
+    )
     return sorted(folder.glob("*.png"))

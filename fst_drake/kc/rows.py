@@ -23,15 +23,21 @@ def wheel_columns(w: WheelPose, rocker_angle: float, coilover_length: float) -> 
     camber, toe = camber_toe(w)
     kp = kingpin_geometry(w)
     return {
-        f"{c}_contact_x_m": float(w.contact[0]), f"{c}_contact_y_m": float(w.contact[1]),
+        f"{c}_contact_x_m": float(w.contact[0]),
+        f"{c}_contact_y_m": float(w.contact[1]),
         f"{c}_contact_z_m": float(w.contact[2]),
-        f"{c}_centre_x_m": float(w.center[0]), f"{c}_centre_y_m": float(w.center[1]),
+        f"{c}_centre_x_m": float(w.center[0]),
+        f"{c}_centre_y_m": float(w.center[1]),
         f"{c}_centre_z_m": float(w.center[2]),
-        f"{c}_camber_deg": math.degrees(camber), f"{c}_toe_deg": math.degrees(toe),
+        f"{c}_camber_deg": math.degrees(camber),
+        f"{c}_toe_deg": math.degrees(toe),
         f"{c}_steer_deg": math.degrees(steer_angle(w)),
-        f"{c}_caster_deg": math.degrees(kp.caster), f"{c}_kpi_deg": math.degrees(kp.kpi),
-        f"{c}_scrub_radius_m": kp.scrub_radius, f"{c}_mechanical_trail_m": kp.mechanical_trail,
-        f"{c}_rocker_deg": math.degrees(rocker_angle), f"{c}_coilover_length_m": coilover_length,
+        f"{c}_caster_deg": math.degrees(kp.caster),
+        f"{c}_kpi_deg": math.degrees(kp.kpi),
+        f"{c}_scrub_radius_m": kp.scrub_radius,
+        f"{c}_mechanical_trail_m": kp.mechanical_trail,
+        f"{c}_rocker_deg": math.degrees(rocker_angle),
+        f"{c}_coilover_length_m": coilover_length,
     }
 
 
@@ -40,8 +46,10 @@ def axle_columns(axle: str, wheels: dict[str, WheelPose]) -> dict[str, float]:
     l, r = AXLES[axle]
     wl, wr = wheels[l], wheels[r]
     dy = wl.contact[1] - wr.contact[1]
-    return {f"{axle}_track_m": float(dy),
-            f"{axle}_roll_deg": math.degrees(math.atan2(wl.contact[2] - wr.contact[2], dy))}
+    return {
+        f"{axle}_track_m": float(dy),
+        f"{axle}_roll_deg": math.degrees(math.atan2(wl.contact[2] - wr.contact[2], dy)),
+    }
 
 
 def roll_moment(axle: str, wheels: dict[str, WheelPose], pad_fz: dict[str, float]) -> float:

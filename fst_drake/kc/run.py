@@ -16,20 +16,30 @@ import shutil
 import time
 from pathlib import Path
 
-
 from fst_drake import output
 from fst_drake.errors import InputError
 from fst_drake.kc.compliance_tests import ComplianceProgramme, ComplianceRig
 from fst_drake.kc.kinematic_tests import KinematicProgramme, run_kinematics
-from fst_drake.plant.mechanism import AssemblyError, rigid_car
 from fst_drake.kc.summary import CONVENTIONS, compliance_summary, kinematic_summary
+from fst_drake.plant.mechanism import AssemblyError, rigid_car
 from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, Vehicle, load_vehicle
 
 _CORNER_NAMES = {"fl": "front-left", "fr": "front-right", "rl": "rear-left", "rr": "rear-right"}
 
 # Leading CSV columns: what the row is and its inputs.
-_LEADING = ["test", "point", "links", "bump_input_m", "roll_input_deg", "steering_wheel_deg", "fy_input_N",
-            "braking_input_N", "traction_input_N", "mz_input_Nm", "rack_m"]
+_LEADING = [
+    "test",
+    "point",
+    "links",
+    "bump_input_m",
+    "roll_input_deg",
+    "steering_wheel_deg",
+    "fy_input_N",
+    "braking_input_N",
+    "traction_input_N",
+    "mz_input_Nm",
+    "rack_m",
+]
 
 
 @dc.dataclass
@@ -43,8 +53,12 @@ class KcResult:
     timings_s: dict
 
 
-def run_rig(vehicle: Vehicle, kinematics: KinematicProgramme | None = None,
-            compliance: ComplianceProgramme | None = None, compliant_links: bool = True) -> KcResult:
+def run_rig(
+    vehicle: Vehicle,
+    kinematics: KinematicProgramme | None = None,
+    compliance: ComplianceProgramme | None = None,
+    compliant_links: bool = True,
+) -> KcResult:
     """Every test on ``vehicle``; ``compliance=None`` runs the default compliance programme.
 
     Pass ``ComplianceProgramme(tests=())`` to skip the (simulated) compliance
@@ -57,8 +71,11 @@ def run_rig(vehicle: Vehicle, kinematics: KinematicProgramme | None = None,
         rows, extras = run_kinematics(car, kinematics)
     except AssemblyError as exc:
         axle = "front" if exc.corner[0] == "f" else "rear"
-        raise InputError(vehicle.file_of(axle), "hardpoints",
-                         f"the rig cannot pose the {_CORNER_NAMES[exc.corner]} corner: {exc.detail}") from None
+        raise InputError(
+            vehicle.file_of(axle),
+            "hardpoints",
+            f"the rig cannot pose the {_CORNER_NAMES[exc.corner]} corner: {exc.detail}",
+        ) from None
     summary, assumptions = kinematic_summary(rows, extras, vehicle)
     timings["kinematics"] = time.perf_counter() - t0
     programme = compliance or ComplianceProgramme()
@@ -70,9 +87,11 @@ def run_rig(vehicle: Vehicle, kinematics: KinematicProgramme | None = None,
         summary.update(compliance_summary(crow))
         timings["compliance"] = time.perf_counter() - t1
         timings["compliance_simulated_s"] = rig.rig.sim_time
-    assumptions["pads"] = ("held at the design contact heights, floating horizontally; kinematics on rigid "
-                           "links with the springs' forces by virtual work, compliance on the compliant "
-                           "links simulated to rest with the steering wheel held at centre")
+    assumptions["pads"] = (
+        "held at the design contact heights, floating horizontally; kinematics on rigid "
+        "links with the springs' forces by virtual work, compliance on the compliant "
+        "links simulated to rest with the steering wheel held at centre"
+    )
     return KcResult(vehicle=vehicle, rows=rows, summary=summary, assumptions=assumptions, timings_s=timings)
 
 

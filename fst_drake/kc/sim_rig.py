@@ -17,10 +17,10 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
 from fst_drake.forces.suspension import SuspensionForces
-from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 from fst_drake.kc.pads import WheelPads, pad_gains
 from fst_drake.plant.builder import build_car
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 
 # Chunk of simulated time between checks for rest, and the rest tolerance on
 # every generalized velocity (m/s or rad/s). The slowest mode left is the
@@ -40,8 +40,7 @@ class SimulatedRig:
 
     def __init__(self, vehicle, compliant: bool = True, time_step: float = 1e-3):
         b = DiagramBuilder()
-        self.car = build_car(b, vehicle, time_step=time_step, compliant=compliant, visuals=False,
-                             fixed_chassis=True)
+        self.car = build_car(b, vehicle, time_step=time_step, compliant=compliant, visuals=False, fixed_chassis=True)
         plant = self.car.plant
         susp = b.AddSystem(SuspensionForces(self.car))
         b.Connect(plant.get_state_output_port(), susp.GetInputPort("plant_state"))
@@ -51,8 +50,7 @@ class SimulatedRig:
         inertia = min(min(a.unsprung.upright_inertia) for a in axles)
         self.pads = b.AddSystem(WheelPads(self.car, pad_gains(mass, inertia, time_step)))
         b.Connect(plant.get_body_poses_output_port(), self.pads.GetInputPort("body_poses"))
-        b.Connect(plant.get_body_spatial_velocities_output_port(),
-                  self.pads.GetInputPort("body_spatial_velocities"))
+        b.Connect(plant.get_body_spatial_velocities_output_port(), self.pads.GetInputPort("body_spatial_velocities"))
         b.Connect(self.pads.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
         # The steering robot holds the steering wheel: the column's PD actuator
         # pulls the pinion toward this angle through the column's stiffness.
@@ -88,8 +86,9 @@ class SimulatedRig:
             if t - t0 >= min_time and np.max(np.abs(v)) < _REST_V:
                 break
             if t - t0 > max_time:
-                raise NotSettled(f"the rig was still moving after {max_time:.1f} s "
-                                 f"(largest velocity {np.max(np.abs(v)):.2e})")
+                raise NotSettled(
+                    f"the rig was still moving after {max_time:.1f} s (largest velocity {np.max(np.abs(v)):.2e})"
+                )
         self.sim_time += t - t0
         return t - t0
 

@@ -44,37 +44,37 @@ DEFAULT_BRAKE_FRONT_SHARE = 0.6
 # What the signs mean, written into kc.json beside the figures.
 CONVENTIONS = {
     "axes": "ISO 8855 vehicle axes (x forward, y left, z up), chassis held at its design pose; figures are "
-            "axle means of the left and right wheels, each in the mirror-symmetric sense below",
+    "axle means of the left and right wheels, each in the mirror-symmetric sense below",
     "travel": "wheel (contact point) travel relative to the chassis, positive in bump",
     "camber": "negative with the top of the wheel inboard; camber gain = camber change per mm of bump",
     "toe": "positive toe-in; bump steer = toe change per mm of bump",
     "steer": "the wheel's heading angle, positive to the left (ISO yaw)",
     "motion_ratio": "coilover compression per unit of wheel travel (spring / wheel)",
     "wheel_rate": "slope of the pad's vertical force against parallel travel, springs only (no tire), "
-                  "over +-5 mm of design",
+    "over +-5 mm of design",
     "roll": "opposite travel, roll angle positive with the left wheels up relative to the chassis; roll "
-            "stiffness = slope of the pad forces' moment about x over +-1 deg, no tires",
+    "stiffness = slope of the pad forces' moment about x over +-1 deg, no tires",
     "roll_centre": "height above the ground (the design contact points) at design; lateral shift positive "
-                   "to the left per degree of roll",
+    "to the left per degree of roll",
     "kingpin": "axis through the upper and lower ball joints; caster positive with its top rearward, KPI "
-               "positive with its top inboard, scrub radius positive when it meets the ground inboard of "
-               "the contact point, mechanical trail positive when ahead of it",
+    "positive with its top inboard, scrub radius positive when it meets the ground inboard of "
+    "the contact point, mechanical trail positive when ahead of it",
     "anti_geometry": "percent of the longitudinal load transfer the links carry; negative = pro-dive, "
-                     "pro-lift, pro-squat",
+    "pro-lift, pro-squat",
     "ackermann_pct": "(inner - outer) / (ideal inner - outer) x 100 at half lock, steer angles from "
-                     "straight ahead; 100 = true Ackermann, 0 = parallel, negative = anti-Ackermann",
+    "straight ahead; 100 = true Ackermann, 0 = parallel, negative = anti-Ackermann",
     "steering_ratio": "steering-wheel angle per mean front steer angle, on centre, rigid column",
     "compliance_steer": "steer (positive left) per kN of lateral force at every contact patch (positive "
-                        "left), steering wheel held; the same as toe-in per kN of force toward the centre "
-                        "line. Negative at the front and positive at the rear is compliance understeer",
+    "left), steering wheel held; the same as toe-in per kN of force toward the centre "
+    "line. Negative at the front and positive at the rear is compliance understeer",
     "compliance_camber": "camber change per kN of lateral force toward the car's centre line (the outer "
-                         "wheel in a corner); positive = the top of the wheel moves outward",
+    "wheel in a corner); positive = the top of the wheel moves outward",
     "braking_compliance": "toe-in and camber change per kN of braking force at the contact patch",
     "traction_compliance": "toe-in and camber change per kN of tractive force at the rear wheel centres",
     "aligning_compliance_steer": "steer (positive left) per N m of torque about the vertical at the contact "
-                                 "patch (positive counter-clockwise seen from above)",
+    "patch (positive counter-clockwise seen from above)",
     "stiffness_at_patch": "load per displacement of the upright's point at the contact patch, in the load's "
-                          "direction, steering wheel held",
+    "direction, steering wheel held",
 }
 
 
@@ -133,17 +133,21 @@ def kinematic_summary(rows: list[dict], extras: dict, vehicle) -> tuple[dict, di
         out[f"bump_steer_{axle}_deg_per_mm"] = _mean(d("toe_rate_deg_per_m")) / 1000.0
         out[f"track_change_{axle}_mm_per_mm"] = slope(b["bump_input_m"], b[f"{axle}_track_m"], BUMP_WINDOW_M)
         out[f"motion_ratio_{axle}"] = _mean(d("motion_ratio"))
-        out[f"wheel_rate_{axle}_N_per_mm"] = _mean(
-            [slope(b["bump_input_m"], b[f"{c}_pad_fz_N"], BUMP_WINDOW_M) for c in both]) / 1000.0
+        out[f"wheel_rate_{axle}_N_per_mm"] = (
+            _mean([slope(b["bump_input_m"], b[f"{c}_pad_fz_N"], BUMP_WINDOW_M) for c in both]) / 1000.0
+        )
         # Heights above the ground: the pads' surface at design (the contact points).
         ground = _mean([extras["design_pad_z"][c] for c in both])
         out[f"roll_centre_height_{axle}_m"] = _design(b, f"{axle}_roll_centre_z_m", "bump_input_m") - ground
         out[f"roll_centre_lateral_shift_{axle}_m_per_deg"] = slope(
-            r["roll_input_deg"], r[f"{axle}_roll_centre_y_m"], ROLL_WINDOW_DEG)
+            r["roll_input_deg"], r[f"{axle}_roll_centre_y_m"], ROLL_WINDOW_DEG
+        )
         out[f"roll_stiffness_{axle}_Nm_per_deg"] = slope(
-            r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_Nm"], ROLL_WINDOW_DEG)
+            r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_Nm"], ROLL_WINDOW_DEG
+        )
         out[f"roll_stiffness_{axle}_no_arb_Nm_per_deg"] = slope(
-            r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_no_arb_Nm"], ROLL_WINDOW_DEG)
+            r[f"{axle}_roll_deg"], r[f"{axle}_roll_moment_no_arb_Nm"], ROLL_WINDOW_DEG
+        )
         out[f"caster_{axle}_deg"] = _mean(d("caster_deg"))
         out[f"kpi_{axle}_deg"] = _mean(d("kpi_deg"))
         out[f"scrub_radius_{axle}_m"] = _mean(d("scrub_radius_m"))
@@ -160,7 +164,8 @@ def kinematic_summary(rows: list[dict], extras: dict, vehicle) -> tuple[dict, di
         if a.has_heave_spring:
             hs = a.heave_spring
             out[f"heave_spring_wheel_rate_{axle}_N_per_mm"] = (
-                hs.rate * (hs.motion_ratio * out[f"motion_ratio_{axle}"]) ** 2 / 2.0 / 1000.0)
+                hs.rate * (hs.motion_ratio * out[f"motion_ratio_{axle}"]) ** 2 / 2.0 / 1000.0
+            )
 
     # Steering: each wheel's steer against the steering wheel, from the sweep.
     sw = s["steering_wheel_deg"]
@@ -192,22 +197,30 @@ def kinematic_summary(rows: list[dict], extras: dict, vehicle) -> tuple[dict, di
     out["anti_lift_rear_pct"] = -100.0 * (1.0 - share) * rear_patch * L / h
     out["anti_squat_rear_pct"] = -100.0 * rear_centre * L / h
     for axle, (cl, cr) in AXLES.items():
-        for key, q in (("front_view_ic_y", "fvic_y_m"), ("front_view_ic_z", "fvic_z_m"),
-                       ("side_view_ic_x", "svic_x_m"), ("side_view_ic_z", "svic_z_m")):
+        for key, q in (
+            ("front_view_ic_y", "fvic_y_m"),
+            ("front_view_ic_z", "fvic_z_m"),
+            ("side_view_ic_x", "svic_x_m"),
+            ("side_view_ic_z", "svic_z_m"),
+        ):
             vals = [_design(b, f"{c}_{q}", "bump_input_m") for c in (cl, cr)]
             if key == "front_view_ic_y":  # report the left-hand instant centre's y (outboard +)
                 vals = [vals[0], -vals[1]]
             out[f"{key}_{axle}_m"] = _mean(vals)
 
     assumptions = {
-        "cg_height_m": h, "cg_x_m": float(cg[0]), "total_mass_kg": m, "wheelbase_m": L,
-        "brake_front_share": share, "brake_front_share_source": share_source,
+        "cg_height_m": h,
+        "cg_x_m": float(cg[0]),
+        "total_mass_kg": m,
+        "wheelbase_m": L,
+        "brake_front_share": share,
+        "brake_front_share_source": share_source,
         "drive_rear_share": _drive_rear_share(vehicle),
         "brakes": "outboard front and rear: braking force at the contact patch, the upright reacts the torque",
         "drive": _drive_text(vehicle),
         "rods": {axle: getattr(vehicle, axle).rod for axle in AXLES},
         "roll_centre_method": "geometric: the front-view force lines from each contact patch square to its "
-                              "motion (through the front-view instant centres), crossed",
+        "motion (through the front-view instant centres), crossed",
         "loaded_radius_front_m": float(vehicle.front.hardpoints.wheel_center[2]),
         "loaded_radius_rear_m": float(vehicle.rear.hardpoints.wheel_center[2]),
     }
@@ -225,10 +238,14 @@ def _drive_text(vehicle) -> str:
     pt = vehicle.powertrain
     wheels = "rear only" if pt is None or set(pt.driven_corners) == {"rl", "rr"} else ", ".join(pt.driven_corners)
     if pt is not None and pt.mount == "hub":
-        return (f"{wheels}, hub motors with planetary gears on the uprights: the motor's mass is unsprung "
-                "and the upright reacts its torque")
-    return f"{wheels}, inboard chassis-mounted motors with driveshafts: tractive force at the wheel " \
-           "centre, the chassis reacts the torque"
+        return (
+            f"{wheels}, hub motors with planetary gears on the uprights: the motor's mass is unsprung "
+            "and the upright reacts its torque"
+        )
+    return (
+        f"{wheels}, inboard chassis-mounted motors with driveshafts: tractive force at the wheel "
+        "centre, the chassis reacts the torque"
+    )
 
 
 def compliance_summary(rows: list[dict]) -> dict:
@@ -246,24 +263,32 @@ def compliance_summary(rows: list[dict]) -> dict:
             # inboard force is too (+Fy is inboard on the right wheel).
             out[f"compliance_steer_{axle}_deg_per_kN"] = _mean([slope(f, lat[f"{c}_steer_change_deg"]) for c in both])
             out[f"compliance_camber_{axle}_deg_per_kN"] = _mean(
-                [-slope(f, lat[f"{cl}_camber_change_deg"]), slope(f, lat[f"{cr}_camber_change_deg"])])
-            out[f"lateral_stiffness_{axle}_N_per_mm"] = _mean(
-                [1.0 / slope(lat["fy_input_N"], lat[f"{c}_patch_disp_y_m"]) for c in both]) / 1000.0
+                [-slope(f, lat[f"{cl}_camber_change_deg"]), slope(f, lat[f"{cr}_camber_change_deg"])]
+            )
+            out[f"lateral_stiffness_{axle}_N_per_mm"] = (
+                _mean([1.0 / slope(lat["fy_input_N"], lat[f"{c}_patch_disp_y_m"]) for c in both]) / 1000.0
+            )
         if brk:
             f = brk["braking_input_N"] / 1000.0
             out[f"braking_compliance_steer_{axle}_deg_per_kN"] = _mean(
-                [slope(f, brk[f"{c}_toe_change_deg"]) for c in both])
+                [slope(f, brk[f"{c}_toe_change_deg"]) for c in both]
+            )
             out[f"braking_compliance_camber_{axle}_deg_per_kN"] = _mean(
-                [slope(f, brk[f"{c}_camber_change_deg"]) for c in both])
-            out[f"longitudinal_stiffness_{axle}_N_per_mm"] = _mean(
-                [-1.0 / slope(brk["braking_input_N"], brk[f"{c}_patch_disp_x_m"]) for c in both]) / 1000.0
+                [slope(f, brk[f"{c}_camber_change_deg"]) for c in both]
+            )
+            out[f"longitudinal_stiffness_{axle}_N_per_mm"] = (
+                _mean([-1.0 / slope(brk["braking_input_N"], brk[f"{c}_patch_disp_x_m"]) for c in both]) / 1000.0
+            )
         if aln:
             out[f"aligning_compliance_steer_{axle}_deg_per_Nm"] = _mean(
-                [slope(aln["mz_input_Nm"], aln[f"{c}_steer_change_deg"]) for c in both])
+                [slope(aln["mz_input_Nm"], aln[f"{c}_steer_change_deg"]) for c in both]
+            )
     if trc:
         f = trc["traction_input_N"] / 1000.0
         out["traction_compliance_steer_rear_deg_per_kN"] = _mean(
-            [slope(f, trc[f"{c}_toe_change_deg"]) for c in AXLES["rear"]])
+            [slope(f, trc[f"{c}_toe_change_deg"]) for c in AXLES["rear"]]
+        )
         out["traction_compliance_camber_rear_deg_per_kN"] = _mean(
-            [slope(f, trc[f"{c}_camber_change_deg"]) for c in AXLES["rear"]])
+            [slope(f, trc[f"{c}_camber_change_deg"]) for c in AXLES["rear"]]
+        )
     return out

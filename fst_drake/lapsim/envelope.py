@@ -40,8 +40,10 @@ from fst_drake.plant.geometry import all_corners
 from fst_drake.tires.magic_formula import TireModel
 from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS
 
-SOURCE = "computed from the vehicle files: tire peak friction at the axle loads with load transfer, aero, " \
-         "powertrain torque/power/battery limits, brake balance"
+SOURCE = (
+    "computed from the vehicle files: tire peak friction at the axle loads with load transfer, aero, "
+    "powertrain torque/power/battery limits, brake balance"
+)
 
 
 @dc.dataclass
@@ -100,7 +102,7 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     x_cg, h = float(mp.cg[0]), float(mp.cg[2])
     geo = all_corners(vehicle)
     l = float(geo["fl"].wheel_center[0] - geo["rl"].wheel_center[0])
-    x_f, x_r = float(geo["fl"].wheel_center[0]), float(geo["rl"].wheel_center[0])
+    _x_f, x_r = float(geo["fl"].wheel_center[0]), float(geo["rl"].wheel_center[0])
     t_f = 2.0 * abs(float(geo["fl"].wheel_center[1]))
     t_r = 2.0 * abs(float(geo["rl"].wheel_center[1]))
     r_w = float(geo["rl"].wheel_center[2])
@@ -136,8 +138,9 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     lo, hi = np.zeros_like(v), np.full_like(v, 4.0 * G)
     for _ in range(40):
         mid = 0.5 * (lo + hi)
-        ok = (axle_fy_cap("front", fz_f0, mid, t_f) >= m * mid * front_share_cg) & \
-             (axle_fy_cap("rear", fz_r0, mid, t_r) >= m * mid * (1.0 - front_share_cg))
+        ok = (axle_fy_cap("front", fz_f0, mid, t_f) >= m * mid * front_share_cg) & (
+            axle_fy_cap("rear", fz_r0, mid, t_r) >= m * mid * (1.0 - front_share_cg)
+        )
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     ay_max = lo
 
@@ -174,8 +177,9 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
         mid = 0.5 * (lo + hi)
         fz_f = fz_f0 + m * mid * h / l
         fz_r = fz_r0 - m * mid * h / l
-        ok = (beta * m * mid <= mux("front", 0.5 * np.maximum(fz_f, 0)) * np.maximum(fz_f, 0)) & \
-             ((1 - beta) * m * mid <= mux("rear", 0.5 * np.maximum(fz_r, 0)) * np.maximum(fz_r, 0))
+        ok = (beta * m * mid <= mux("front", 0.5 * np.maximum(fz_f, 0)) * np.maximum(fz_f, 0)) & (
+            (1 - beta) * m * mid <= mux("rear", 0.5 * np.maximum(fz_r, 0)) * np.maximum(fz_r, 0)
+        )
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     ax_brake = lo + drag / m
 
@@ -185,14 +189,20 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     return env
 
 
-def point_mass_envelope(mu: float, v_max: float = 60.0, ax_drive: float | None = None,
-                        ax_brake: float | None = None) -> Envelope:
+def point_mass_envelope(
+    mu: float, v_max: float = 60.0, ax_drive: float | None = None, ax_brake: float | None = None
+) -> Envelope:
     """A friction circle of ``mu g`` (no aero, no powertrain limit unless given): the analytic check's envelope."""
     v = np.arange(0.0, v_max + 0.01, 0.5)
     a = mu * G
-    env = Envelope(v=v, ay_max=np.full_like(v, a), ax_drive_max=np.full_like(v, a if ax_drive is None else ax_drive),
-                   ax_brake_max=np.full_like(v, a if ax_brake is None else ax_brake), v_max=v_max,
-                   source=f"point mass, friction circle mu = {mu:g}")
+    env = Envelope(
+        v=v,
+        ay_max=np.full_like(v, a),
+        ax_drive_max=np.full_like(v, a if ax_drive is None else ax_drive),
+        ax_brake_max=np.full_like(v, a if ax_brake is None else ax_brake),
+        v_max=v_max,
+        source=f"point mass, friction circle mu = {mu:g}",
+    )
     env._drag = np.zeros_like(v)
     env._motor = np.full_like(v, 1e9)
     return env

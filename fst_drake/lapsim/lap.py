@@ -51,8 +51,15 @@ def car_width(vehicle) -> float:
     return w
 
 
-def plan_lap(track: Track, vehicle, friction_scale: float = 1.0, standing_start: bool | None = None,
-             margin_m: float | None = None, staging_m: float = STAGING_M, envelope: Envelope | None = None) -> LapPlan:
+def plan_lap(
+    track: Track,
+    vehicle,
+    friction_scale: float = 1.0,
+    standing_start: bool | None = None,
+    margin_m: float | None = None,
+    staging_m: float = STAGING_M,
+    envelope: Envelope | None = None,
+) -> LapPlan:
     """The racing line (minimum curvature, half the car's width plus EDGE_CLEARANCE_M inside each edge),
     the car's envelope and the QSS lap. ``standing_start`` defaults to an open track's."""
     if standing_start is None:
@@ -64,8 +71,9 @@ def plan_lap(track: Track, vehicle, friction_scale: float = 1.0, standing_start:
     return plan_on_line(track, line, env, standing_start, staging_m)
 
 
-def plan_on_line(track: Track, line: RacingLine, env: Envelope, standing_start: bool,
-                 staging_m: float = STAGING_M) -> LapPlan:
+def plan_on_line(
+    track: Track, line: RacingLine, env: Envelope, standing_start: bool, staging_m: float = STAGING_M
+) -> LapPlan:
     """The QSS lap on a given line and envelope."""
     cs = np.maximum.accumulate(line.centre_s)
     start = float(np.interp(track.start_s, cs, line.s))
@@ -81,12 +89,25 @@ def plan_on_line(track: Track, line: RacingLine, env: Envelope, standing_start: 
         prof = solve(s, line.curvature[keep], env, False, v_start=0.0 if standing_start else None)
         if track.closed:
             finish = start + line.length  # once round, from the start line back to it
-            prof = solve(np.concatenate([s, line.s + line.length]),
-                         np.concatenate([line.curvature[keep], line.curvature]), env, False,
-                         v_start=0.0 if standing_start else None)
+            prof = solve(
+                np.concatenate([s, line.s + line.length]),
+                np.concatenate([line.curvature[keep], line.curvature]),
+                env,
+                False,
+                v_start=0.0 if standing_start else None,
+            )
         lap = prof.time_between(start, finish)
-    return LapPlan(track=track, line=line, envelope=env, profile=prof, standing_start=standing_start,
-                   start_line_s=start, finish_line_s=finish, stage_s=stage, lap_time_s=float(lap))
+    return LapPlan(
+        track=track,
+        line=line,
+        envelope=env,
+        profile=prof,
+        standing_start=standing_start,
+        start_line_s=start,
+        finish_line_s=finish,
+        stage_s=stage,
+        lap_time_s=float(lap),
+    )
 
 
 def centre_distance(plan: LapPlan, line_s: np.ndarray) -> np.ndarray:

@@ -15,8 +15,9 @@ from fst_drake.constants import G  # noqa: E402
 from fst_drake.output import save_figure  # noqa: E402
 
 
-def track_map(path: Path, track, line_xy: np.ndarray, xy: np.ndarray, speed_mps: np.ndarray, title: str,
-              note: str = "") -> None:
+def track_map(
+    path: Path, track, line_xy: np.ndarray, xy: np.ndarray, speed_mps: np.ndarray, title: str, note: str = ""
+) -> None:
     """The track's edges and cones, the racing line, and a path coloured by speed."""
     fig, ax = plt.subplots(figsize=(8, 7))
     left, right = track.edges()
@@ -40,8 +41,13 @@ def track_map(path: Path, track, line_xy: np.ndarray, xy: np.ndarray, speed_mps:
     save_figure(fig, path)
 
 
-def speed_distance(path: Path, curves: list[tuple[str, np.ndarray, np.ndarray]], title: str,
-                   limit: tuple[np.ndarray, np.ndarray] | None = None, note: str = "") -> None:
+def speed_distance(
+    path: Path,
+    curves: list[tuple[str, np.ndarray, np.ndarray]],
+    title: str,
+    limit: tuple[np.ndarray, np.ndarray] | None = None,
+    note: str = "",
+) -> None:
     """Speed against distance along the centre line, one curve per (label, distance_m, speed_mps)."""
     fig, ax = plt.subplots(figsize=(10, 4.5))
     if limit is not None:
@@ -57,8 +63,9 @@ def speed_distance(path: Path, curves: list[tuple[str, np.ndarray, np.ndarray]],
     save_figure(fig, path)
 
 
-def gg_envelope(path: Path, env, points: list[tuple[str, np.ndarray, np.ndarray]], title: str,
-                speeds_mps=(10.0, 20.0, 30.0)) -> None:
+def gg_envelope(
+    path: Path, env, points: list[tuple[str, np.ndarray, np.ndarray]], title: str, speeds_mps=(10.0, 20.0, 30.0)
+) -> None:
     """Measured or planned (ay, ax) points against the envelope's friction ellipses at a few speeds."""
     fig, ax = plt.subplots(figsize=(6.5, 6))
     for v in speeds_mps:

@@ -62,8 +62,15 @@ def corner_limit(kappa: np.ndarray, env: Envelope) -> np.ndarray:
     return np.minimum(out, env.v_max)
 
 
-def solve(s: np.ndarray, kappa: np.ndarray, env: Envelope, closed: bool, v_start: float | None = 0.0,
-          lap_length: float | None = None, v_end: float | None = None) -> Profile:
+def solve(
+    s: np.ndarray,
+    kappa: np.ndarray,
+    env: Envelope,
+    closed: bool,
+    v_start: float | None = 0.0,
+    lap_length: float | None = None,
+    v_end: float | None = None,
+) -> Profile:
     """The QSS speed profile on points at arc lengths ``s`` with curvature ``kappa`` (see the module docstring).
 
     ``lap_length`` (closed lines) is the length round the loop, for the step
@@ -92,7 +99,7 @@ def solve(s: np.ndarray, kappa: np.ndarray, env: Envelope, closed: bool, v_start
             break
         vk = float(v[k])
         vn = vk * vk + 2.0 * step[k] * drive(vk, vk * vk * kk[k])
-        v[j] = min(lim[j], vn ** 0.5 if vn > 0.0 else 0.0)
+        v[j] = min(lim[j], vn**0.5 if vn > 0.0 else 0.0)
     if not closed and v_end is not None:
         v[-1] = min(v[-1], v_end)
     end = float(v[0] if closed else v[-1])
@@ -110,8 +117,7 @@ def solve(s: np.ndarray, kappa: np.ndarray, env: Envelope, closed: bool, v_start
         ax = np.where(dsn > 0, (vn * vn - out * out) / (2.0 * np.where(dsn > 0, dsn, 1.0)), 0.0)
     dt = np.where(dsn > 0, 2.0 * dsn / np.maximum(out + vn, 1e-9), 0.0)
     t = np.concatenate([[0.0], np.cumsum(dt)])[:n]
-    return Profile(s=s, v=out, ax=ax, ay=out * out * kappa, t=t, v_corner=vc, closed=closed,
-                   lap_time=float(np.sum(dt)))
+    return Profile(s=s, v=out, ax=ax, ay=out * out * kappa, t=t, v_corner=vc, closed=closed, lap_time=float(np.sum(dt)))
 
 
 def _scalar_limits(env: Envelope):
@@ -141,7 +147,7 @@ def _scalar_limits(env: Envelope):
     def ellipse(i, f, ay):
         r = ay / max(at(ay_t, i, f), 1e-9)
         r = 1.0 - r * r
-        return r ** 0.5 if r > 0.0 else 0.0
+        return r**0.5 if r > 0.0 else 0.0
 
     def drive(v, ay):
         i, f = where(v)

@@ -51,19 +51,26 @@ def compliance_rows(vehicle) -> list[dict]:
             T = link_tensions(lines, wrench_about(lines.reference, F, p, M))
             d = corner_deflection(g, lines, T / k)
             h = corner_deflection(g, lines, T / k, hold_patch=held)
-            row = {"corner": c, "load": name, "camber_change_deg": math.degrees(d.camber_change_rad),
-                   "toe_change_deg": math.degrees(d.toe_change_rad), "toe_change_with_column_deg": math.nan,
-                   "patch_dz_mm": float(point_motion(d.twist, lines.reference, p)[2]) * 1e3,
-                   "patch_held_camber_change_deg": math.degrees(h.camber_change_rad),
-                   "patch_held_toe_change_deg": math.degrees(h.toe_change_rad),
-                   "patch_held_toe_change_with_column_deg": math.nan}
+            row = {
+                "corner": c,
+                "load": name,
+                "camber_change_deg": math.degrees(d.camber_change_rad),
+                "toe_change_deg": math.degrees(d.toe_change_rad),
+                "toe_change_with_column_deg": math.nan,
+                "patch_dz_mm": float(point_motion(d.twist, lines.reference, p)[2]) * 1e3,
+                "patch_held_camber_change_deg": math.degrees(h.camber_change_rad),
+                "patch_held_toe_change_deg": math.degrees(h.toe_change_rad),
+                "patch_held_toe_change_with_column_deg": math.nan,
+            }
             if c[0] == "f":
                 st = steering_twist(vehicle, {c: T[i_steer]}, {c: lines.directions[i_steer]})
                 motion = np.zeros((6, 3))
                 motion[i_steer, 1] = st.rack_m
                 row["toe_change_with_column_deg"] = math.degrees(
-                    corner_deflection(g, lines, T / k, motion).toe_change_rad)
+                    corner_deflection(g, lines, T / k, motion).toe_change_rad
+                )
                 row["patch_held_toe_change_with_column_deg"] = math.degrees(
-                    corner_deflection(g, lines, T / k, motion, hold_patch=held).toe_change_rad)
+                    corner_deflection(g, lines, T / k, motion, hold_patch=held).toe_change_rad
+                )
             rows.append(row)
     return rows

@@ -112,9 +112,14 @@ def rotation_of(w: np.ndarray) -> np.ndarray:
     return RotationMatrix(AngleAxis(angle, w / angle)).matrix()
 
 
-def corner_deflection(g: CornerGeometry, lines: LinkLines, stretches: np.ndarray,
-                      inboard_motion: np.ndarray | None = None, R_wheel: np.ndarray | None = None,
-                      hold_patch: tuple[np.ndarray, np.ndarray] | None = None) -> CornerDeflection:
+def corner_deflection(
+    g: CornerGeometry,
+    lines: LinkLines,
+    stretches: np.ndarray,
+    inboard_motion: np.ndarray | None = None,
+    R_wheel: np.ndarray | None = None,
+    hold_patch: tuple[np.ndarray, np.ndarray] | None = None,
+) -> CornerDeflection:
     """Camber and toe change from the six link ``stretches`` (m, in ``lines`` order).
 
     ``inboard_motion`` (6, 3), optional: displacements of the inboard ends (the
@@ -138,8 +143,12 @@ def corner_deflection(g: CornerGeometry, lines: LinkLines, stretches: np.ndarray
     R1 = rotation_of(twist[3:]) @ R0
     c0, t0 = wheel_angles(R0, g.left)
     c1, t1 = wheel_angles(R1, g.left)
-    return CornerDeflection(twist=twist, camber_change_rad=c1 - c0, toe_change_rad=t1 - t0,
-                            wheel_centre_m=point_motion(twist, lines.reference, lines.reference))
+    return CornerDeflection(
+        twist=twist,
+        camber_change_rad=c1 - c0,
+        toe_change_rad=t1 - t0,
+        wheel_centre_m=point_motion(twist, lines.reference, lines.reference),
+    )
 
 
 @dc.dataclass(frozen=True)
@@ -153,7 +162,9 @@ class SteeringTwist:
     rack_m: float  # rack travel, along +y
 
 
-def steering_twist(vehicle, tie_rod_forces: dict[str, float], tie_rod_directions: dict[str, np.ndarray]) -> SteeringTwist:
+def steering_twist(
+    vehicle, tie_rod_forces: dict[str, float], tie_rod_directions: dict[str, np.ndarray]
+) -> SteeringTwist:
     """Shaft twist and rack travel from the front tie rods' tensions and directions (in -> out)."""
     st = vehicle.steering
     # A tie rod in tension pulls its inboard end (on the rack) outboard: +T u.
@@ -162,5 +173,10 @@ def steering_twist(vehicle, tie_rod_forces: dict[str, float], tie_rod_directions
     torque = f_rack * lever
     k_shaft = shaft_torsional_stiffness(st.shaft)
     k_column = 1.0 / (1.0 / k_shaft + 1.0 / st.column_other_stiffness)
-    return SteeringTwist(rack_force_N=f_rack, pinion_torque_Nm=torque, shaft_twist_rad=torque / k_shaft,
-                         column_twist_rad=torque / k_column, rack_m=f_rack * lever * lever / k_column)
+    return SteeringTwist(
+        rack_force_N=f_rack,
+        pinion_torque_Nm=torque,
+        shaft_twist_rad=torque / k_shaft,
+        column_twist_rad=torque / k_column,
+        rack_m=f_rack * lever * lever / k_column,
+    )

@@ -48,8 +48,16 @@ class ClosureResult:
         return float(np.max(np.abs(self.from_constraints)))
 
 
-def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_rows: np.ndarray,
-                    tire_names: list[str], steps, drive_torques=None, road=None) -> ClosureResult:
+def upright_closure(
+    car,
+    full_times: np.ndarray,
+    full_states: np.ndarray,
+    tire_rows: np.ndarray,
+    tire_names: list[str],
+    steps,
+    drive_torques=None,
+    road=None,
+) -> ClosureResult:
     """Both link-force reconstructions at full-rate steps ``steps`` (each >= 1).
 
     ``tire_rows[k]`` are the tire channels logged with ``full_states[k]``: the
@@ -61,15 +69,20 @@ def upright_closure(car, full_times: np.ndarray, full_states: np.ndarray, tire_r
     steps = np.asarray([int(k) for k in steps if 1 <= int(k) < len(full_states)], dtype=int)
     a = lf.from_constraints_many(full_states[steps - 1, :nq], full_states[steps, nq:])
     w = tire_wrenches_many(car, full_states[steps - 1], np.asarray(tire_rows)[steps - 1], tire_names, road)
-    m = None if drive_torques is None else reaction_moments_many(car, full_states[steps - 1],
-                                                                  np.asarray(drive_torques)[steps - 1])
+    m = (
+        None
+        if drive_torques is None
+        else reaction_moments_many(car, full_states[steps - 1], np.asarray(drive_torques)[steps - 1])
+    )
     b = lf.from_upright_balance_many(full_states[steps - 1], full_states[steps], w, m)
-    return ClosureResult(steps=steps, times=np.asarray(full_times)[steps], names=list(lf.names),
-                         from_constraints=a, from_balance=b)
+    return ClosureResult(
+        steps=steps, times=np.asarray(full_times)[steps], names=list(lf.names), from_constraints=a, from_balance=b
+    )
 
 
-def force_residuals(car, full_states: np.ndarray, tire_rows: np.ndarray, tire_names: list[str], steps,
-                    tensions: np.ndarray, road=None) -> np.ndarray:
+def force_residuals(
+    car, full_states: np.ndarray, tire_rows: np.ndarray, tire_names: list[str], steps, tensions: np.ndarray, road=None
+) -> np.ndarray:
     """Newton's second law for each upright + wheel, by hand: (n, 4, 3) residuals in N.
 
     The upright's and the wheel's mass centres both sit at the upright's origin
@@ -96,7 +109,7 @@ def force_residuals(car, full_states: np.ndarray, tire_rows: np.ndarray, tire_na
             u = ci.upright
             m = u.default_mass() + ci.wheel.default_mass()
             vi = nq + u.floating_velocities_start_in_v() + 3
-            dv = full_states[k, vi:vi + 3] - full_states[k - 1, vi:vi + 3]
+            dv = full_states[k, vi : vi + 3] - full_states[k - 1, vi : vi + 3]
             links = np.zeros(3)
             for link in ci.links.values():
                 li = lf.links.index(link)

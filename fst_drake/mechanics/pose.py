@@ -77,8 +77,9 @@ class PoseReader:
         q = x[lay.chassis_q[:4]]
         R = RotationMatrix(Quaternion(q / np.linalg.norm(q))).matrix()
         w_W = x[lay.chassis_v[0:3]]
-        return ChassisPose(R_WC=R, p_WC=np.array(x[lay.chassis_q[4:7]]), omega_C=R.T @ w_W,
-                           gravity_C=R.T @ self.gravity_W)
+        return ChassisPose(
+            R_WC=R, p_WC=np.array(x[lay.chassis_q[4:7]]), omega_C=R.T @ w_W, gravity_C=R.T @ self.gravity_W
+        )
 
     def _point(self, body, p_B) -> np.ndarray:
         return self.plant.EvalBodyPoseInWorld(self.context, body).multiply(np.asarray(p_B, float))
@@ -87,7 +88,7 @@ class PoseReader:
         """Every corner at state ``x`` with the sample's channels ``row``."""
         from fst_drake.plant.tire_wrench import tire_wrenches
 
-        car, plant, lay = self.car, self.plant, self.car.layout
+        car, plant, _lay = self.car, self.plant, self.car.layout
         ch = self.chassis(x)
         plant.SetPositionsAndVelocities(self.context, x)
         tires = tire_wrenches(car, x, row, self.road)
@@ -95,9 +96,12 @@ class PoseReader:
         for c in CORNERS:
             ci = car.corners[c]
             g = ci.geometry
-            inb = np.array([ch.to_chassis_point(self._point(ci.links[n].body_in, ci.links[n].p_in)) for n in LINK_NAMES])
-            outb = np.array([ch.to_chassis_point(self._point(ci.links[n].body_out, ci.links[n].p_out))
-                             for n in LINK_NAMES])
+            inb = np.array(
+                [ch.to_chassis_point(self._point(ci.links[n].body_in, ci.links[n].p_in)) for n in LINK_NAMES]
+            )
+            outb = np.array(
+                [ch.to_chassis_point(self._point(ci.links[n].body_out, ci.links[n].p_out)) for n in LINK_NAMES]
+            )
             X_WU = plant.EvalBodyPoseInWorld(self.context, ci.upright)
             wc = ch.to_chassis_point(X_WU.translation())
             hub = ci.wheel_joint.frame_on_parent().CalcPoseInWorld(self.context)
@@ -111,16 +115,28 @@ class PoseReader:
             coil_force = sum(row.get(f"{c}_{k}", 0.0) for k in ("spring_N", "damper_N", "bumpstop_N"))
             drop_bar = np.asarray(g.points["arb_droplink_bar"], float)
             out[c] = CornerPose(
-                corner=c, lines=LinkLines(LINK_NAMES, inb, outb, wc), wheel_centre=wc, spin_axis=spin, R_wheel=R_hub,
-                contact_point=ch.to_chassis_point(p_W), tire_force=ch.to_chassis_vector(F_W),
-                tire_moment=ch.to_chassis_vector(M_W), rocker_pivot=pivot, rocker_axis=np.asarray(g.rocker_axis),
-                coilover_rocker=coil_r, coilover_chassis=np.asarray(g.points["coilover_chassis"], float),
-                coilover_force_N=float(coil_force), droplink_rocker=drop_r, droplink_bar=drop_bar,
-                droplink_force_N=self._droplink_force(c, x, drop_r, drop_bar, pivot, np.asarray(g.rocker_axis)))
+                corner=c,
+                lines=LinkLines(LINK_NAMES, inb, outb, wc),
+                wheel_centre=wc,
+                spin_axis=spin,
+                R_wheel=R_hub,
+                contact_point=ch.to_chassis_point(p_W),
+                tire_force=ch.to_chassis_vector(F_W),
+                tire_moment=ch.to_chassis_vector(M_W),
+                rocker_pivot=pivot,
+                rocker_axis=np.asarray(g.rocker_axis),
+                coilover_rocker=coil_r,
+                coilover_chassis=np.asarray(g.points["coilover_chassis"], float),
+                coilover_force_N=float(coil_force),
+                droplink_rocker=drop_r,
+                droplink_bar=drop_bar,
+                droplink_force_N=self._droplink_force(c, x, drop_r, drop_bar, pivot, np.asarray(g.rocker_axis)),
+            )
         return out
 
-    def _droplink_force(self, c: str, x: np.ndarray, D: np.ndarray, A: np.ndarray, pivot: np.ndarray,
-                        axis: np.ndarray) -> float:
+    def _droplink_force(
+        self, c: str, x: np.ndarray, D: np.ndarray, A: np.ndarray, pivot: np.ndarray, axis: np.ndarray
+    ) -> float:
         """Axial force of the drop link from the bar torque the suspension system applies.
 
         :mod:`fst_drake.forces.suspension` puts ``-T r_L`` on the left rocker and

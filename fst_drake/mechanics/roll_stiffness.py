@@ -74,8 +74,9 @@ def corner_ride(vehicle, g: CornerGeometry) -> CornerRide:
     _, dl_dtheta = rk.coilover_length(0.0)
     ir = -dl_dtheta * dtheta  # coilover shortens in bump
     k_s = vehicle.axle(g.corner).coilover.spring.rate
-    return CornerRide(corner=g.corner, dtheta_dz=dtheta, installation_ratio=ir, wheel_rate=k_s * ir * ir,
-                      arb_ratio=rk.arb_ratio)
+    return CornerRide(
+        corner=g.corner, dtheta_dz=dtheta, installation_ratio=ir, wheel_rate=k_s * ir * ir, arb_ratio=rk.arb_ratio
+    )
 
 
 @dc.dataclass(frozen=True)
@@ -119,13 +120,20 @@ def roll_stiffness(vehicle, include_tires: bool = True) -> RollStiffness:
         a = getattr(vehicle, axle)
         k_bar = arb_rate(a) if a.anti_roll_bar.enabled else 0.0
         # Roll phi: left patch up t/2 phi, right patch down t/2 phi.
-        twist_per_phi = (rides[l].arb_ratio * rides[l].dtheta_dz * t / 2.0
-                         + rides[r].arb_ratio * rides[r].dtheta_dz * t / 2.0)
+        twist_per_phi = (
+            rides[l].arb_ratio * rides[l].dtheta_dz * t / 2.0 + rides[r].arb_ratio * rides[r].dtheta_dz * t / 2.0
+        )
         bar = k_bar * twist_per_phi**2
         k_t = tire_vertical_stiffness(vehicle, axle) if include_tires else math.inf
         tires = k_t * t * t / 2.0
         susp = springs + bar
         total = 1.0 / (1.0 / susp + 1.0 / tires) if math.isfinite(tires) else susp
-        axles[axle] = AxleRoll(axle=axle, track_m=t, springs_Nm_per_rad=springs, arb_Nm_per_rad=bar,
-                               tires_Nm_per_rad=tires, total_Nm_per_rad=total)
+        axles[axle] = AxleRoll(
+            axle=axle,
+            track_m=t,
+            springs_Nm_per_rad=springs,
+            arb_Nm_per_rad=bar,
+            tires_Nm_per_rad=tires,
+            total_Nm_per_rad=total,
+        )
     return RollStiffness(front=axles["front"], rear=axles["rear"], corners=rides)

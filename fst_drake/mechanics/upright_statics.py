@@ -78,8 +78,9 @@ def design_lines(g: CornerGeometry) -> LinkLines:
     return LinkLines(names=LINK_NAMES, inboard=inb, outboard=outb, reference=np.array(g.wheel_center, float))
 
 
-def wrench_about(reference: np.ndarray, force: np.ndarray, point: np.ndarray,
-                 moment: np.ndarray | None = None) -> np.ndarray:
+def wrench_about(
+    reference: np.ndarray, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None = None
+) -> np.ndarray:
     """``[F; M_o]`` of a force ``F`` acting at ``point`` (plus a free moment), about ``reference``."""
     F = np.asarray(force, float)
     M = np.cross(np.asarray(point, float) - reference, F)
@@ -113,10 +114,18 @@ def point_motion(twist: np.ndarray, reference: np.ndarray, point: np.ndarray) ->
     return twist[:3] + np.cross(twist[3:], np.asarray(point, float) - reference)
 
 
-def corner_wrench(lines: LinkLines, force: np.ndarray, point: np.ndarray, moment: np.ndarray | None,
-                  unsprung_mass: float, gravity: np.ndarray, acceleration: np.ndarray,
-                  spin_axis: np.ndarray | None = None, drive_torque: float = 0.0,
-                  angular_momentum_rate: np.ndarray | None = None) -> np.ndarray:
+def corner_wrench(
+    lines: LinkLines,
+    force: np.ndarray,
+    point: np.ndarray,
+    moment: np.ndarray | None,
+    unsprung_mass: float,
+    gravity: np.ndarray,
+    acceleration: np.ndarray,
+    spin_axis: np.ndarray | None = None,
+    drive_torque: float = 0.0,
+    angular_momentum_rate: np.ndarray | None = None,
+) -> np.ndarray:
     """The wrench ``[F; M]`` the links must balance on the upright + wheel, about ``lines.reference``.
 
     ``gravity`` and ``acceleration`` (m/s^2) in the same axes as the lines; the

@@ -35,11 +35,10 @@ import math
 
 import numpy as np
 
+from fst_drake.constants import G  # noqa: F401 (the plant's gravity; re-exported)
 from fst_drake.mechanics.contact import design_contact_frame
 from fst_drake.plant.geometry import all_corners
 from fst_drake.plant.layout import CORNERS
-
-from fst_drake.constants import G  # noqa: F401 (the plant's gravity; re-exported)
 
 
 @dc.dataclass(frozen=True)
@@ -130,8 +129,13 @@ class WeightTransfer:
     ``brake_share`` None: from brakes.yaml.
     """
 
-    def __init__(self, vehicle, front_roll_share: float | None = None, brake_share: float | None = None,
-                 friction_scale: float = 1.0):
+    def __init__(
+        self,
+        vehicle,
+        front_roll_share: float | None = None,
+        brake_share: float | None = None,
+        friction_scale: float = 1.0,
+    ):
         from fst_drake.tires.magic_formula import TireModel
 
         self.vehicle = vehicle
@@ -145,8 +149,10 @@ class WeightTransfer:
             front_roll_share = roll_stiffness(vehicle).front_share
         self.front_roll_share = float(front_roll_share)
         self.brake_share = float(brake_front_share(vehicle) if brake_share is None else brake_share)
-        self.tires = {c: TireModel.from_file(vehicle.tire_path("front" if c[0] == "f" else "rear"),
-                                             friction_scale=friction_scale) for c in CORNERS}
+        self.tires = {
+            c: TireModel.from_file(vehicle.tire_path("front" if c[0] == "f" else "rear"), friction_scale=friction_scale)
+            for c in CORNERS
+        }
         self._mu: dict[tuple[str, float], tuple[float, float]] = {}
 
     def peak_mu(self, corner: str, Fz: float) -> tuple[float, float]:
@@ -157,8 +163,9 @@ class WeightTransfer:
             self._mu[key] = (pf.mu_x, pf.mu_y)
         return self._mu[key]
 
-    def solve(self, ax_g: float, ay_g: float, az_g: float = 1.0, speed_mps: float = 0.0,
-              tire_limit: bool = True) -> ContactLoads:
+    def solve(
+        self, ax_g: float, ay_g: float, az_g: float = 1.0, speed_mps: float = 0.0, tire_limit: bool = True
+    ) -> ContactLoads:
         m, cg = self.mass.mass, self.mass.cg
         h = float(cg[2])
         ax, ay = ax_g * G, ay_g * G
@@ -181,8 +188,12 @@ class WeightTransfer:
         # Longitudinal: brakes by their balance, traction on the driven rear axle.
         Fx_total = m * ax + D
         if Fx_total < 0.0:
-            Fx = {"fl": 0.5 * self.brake_share * Fx_total, "fr": 0.5 * self.brake_share * Fx_total,
-                  "rl": 0.5 * (1 - self.brake_share) * Fx_total, "rr": 0.5 * (1 - self.brake_share) * Fx_total}
+            Fx = {
+                "fl": 0.5 * self.brake_share * Fx_total,
+                "fr": 0.5 * self.brake_share * Fx_total,
+                "rl": 0.5 * (1 - self.brake_share) * Fx_total,
+                "rr": 0.5 * (1 - self.brake_share) * Fx_total,
+            }
         else:
             Fx = {"fl": 0.0, "fr": 0.0, "rl": 0.5 * Fx_total, "rr": 0.5 * Fx_total}
         # Lateral: no yaw moment about the CG, then in proportion to the load.
@@ -211,5 +222,14 @@ class WeightTransfer:
             # force times the loaded radius (the contact point's distance in the wheel plane).
             drive = fx * self.frames[c].loaded_radius if (c[0] == "r" and fx > 0.0) else 0.0
             tires[c] = TireForce(c, p[c], np.array([fx, fy, fz]), mux, muy, util, limited, drive)
-        return ContactLoads(ax_mps2=ax, ay_mps2=ay, az_g=az_g, speed_mps=speed_mps, drag_N=D, downforce_N=L,
-                            front_roll_share=self.front_roll_share, brake_front_share=self.brake_share, tires=tires)
+        return ContactLoads(
+            ax_mps2=ax,
+            ay_mps2=ay,
+            az_g=az_g,
+            speed_mps=speed_mps,
+            drag_N=D,
+            downforce_N=L,
+            front_roll_share=self.front_roll_share,
+            brake_front_share=self.brake_share,
+            tires=tires,
+        )

@@ -36,7 +36,6 @@ import math
 import numpy as np
 from pydrake.geometry import Box, Cylinder, Sphere
 from pydrake.math import RigidTransform, RotationMatrix
-from fst_drake.constants import G
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import (
     FixedOffsetFrame,
@@ -44,11 +43,12 @@ from pydrake.multibody.tree import (
     PrismaticJoint,
     RevoluteJoint,
     RigidBody,
-    SpatialInertia,
     RotationalInertia,
+    SpatialInertia,
     WeldJoint,
 )
 
+from fst_drake.constants import G
 from fst_drake.plant.geometry import (
     LINK_NAMES,
     CornerGeometry,
@@ -141,8 +141,14 @@ def _spatial_inertia(mass: float, p_cm, inertia_diag) -> SpatialInertia:
     return SpatialInertia.MakeFromCentralInertia(mass, np.asarray(p_cm, float), I)
 
 
-def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: bool = True,
-              visuals: bool = True, fixed_chassis: bool = False) -> CarModel:
+def build_car(
+    builder,
+    vehicle: Vehicle,
+    time_step: float = 1e-3,
+    compliant: bool = True,
+    visuals: bool = True,
+    fixed_chassis: bool = False,
+) -> CarModel:
     """Add the car's plant (and scene graph) to ``builder``; the plant is finalized.
 
     ``fixed_chassis`` welds the chassis to the world at its design pose (the
@@ -153,8 +159,9 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     # on demand rather than stored after each step, which saves a copy per step
     # (about 10 % of a step here); the force systems work in either mode.
     plant, scene_graph = AddMultibodyPlant(
-        MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap",
-                             use_sampled_output_ports=False), builder)
+        MultibodyPlantConfig(time_step=time_step, discrete_contact_approximation="sap", use_sampled_output_ports=False),
+        builder,
+    )
     # Standard gravity, the number every hand model and every result in g uses
     # (Drake's default is 9.81).
     plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -G])
@@ -171,22 +178,31 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     driver = plant.AddRigidBody("driver", car, _spatial_inertia(d.mass, [0, 0, 0], d.inertia))
     if fixed_chassis:
         plant.WeldFrames(plant.world_frame(), chassis.body_frame(), RigidTransform())
-    plant.AddJoint(WeldJoint("driver_seat", chassis.body_frame(), driver.body_frame(),
-                             RigidTransform(np.asarray(d.cg, float))))
+    plant.AddJoint(
+        WeldJoint("driver_seat", chassis.body_frame(), driver.body_frame(), RigidTransform(np.asarray(d.cg, float)))
+    )
 
     # --- steering: rack, pinion, column --------------------------------------
     st = vehicle.steering
     fl, fr = geo["fl"], geo["fr"]
     rack_origin = 0.5 * (fl.points["steer_inboard"] + fr.points["steer_inboard"])
     rack = plant.AddRigidBody("rack", car, _spatial_inertia(st.rack_mass, [0, 0, 0], [1e-4, 1e-5, 1e-4]))
-    rack_joint = plant.AddJoint(PrismaticJoint(
-        "rack_slide", _frame(plant, chassis, "rack_mount", rack_origin), rack.body_frame(),
-        [0.0, 1.0, 0.0], -st.rack_travel_limit, st.rack_travel_limit))
-    pinion = plant.AddRigidBody("pinion", steering_inst,
-                                _spatial_inertia(1e-3, [0, 0, 0], [st.pinion_inertia] * 3))
-    pinion_joint = plant.AddJoint(RevoluteJoint(
-        "steering_column", _frame(plant, chassis, "pinion_mount", rack_origin), pinion.body_frame(),
-        [1.0, 0.0, 0.0]))
+    rack_joint = plant.AddJoint(
+        PrismaticJoint(
+            "rack_slide",
+            _frame(plant, chassis, "rack_mount", rack_origin),
+            rack.body_frame(),
+            [0.0, 1.0, 0.0],
+            -st.rack_travel_limit,
+            st.rack_travel_limit,
+        )
+    )
+    pinion = plant.AddRigidBody("pinion", steering_inst, _spatial_inertia(1e-3, [0, 0, 0], [st.pinion_inertia] * 3))
+    pinion_joint = plant.AddJoint(
+        RevoluteJoint(
+            "steering_column", _frame(plant, chassis, "pinion_mount", rack_origin), pinion.body_frame(), [1.0, 0.0, 0.0]
+        )
+    )
     # Positive steering-wheel angle turns the car left (ISO 8855). With the
     # steering arm ahead of the axle, turning left moves the rack to +y.
     arm_ahead = fl.points["steer_outboard"][0] > fl.wheel_center[0]
@@ -204,30 +220,39 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
         axle = vehicle.axle(c)
         u = axle.unsprung
         # A hub motor's stator, housing and gear ride on the upright (unsprung).
-        upright = plant.AddRigidBody(f"{c}_upright", car, _spatial_inertia(
-            vehicle.upright_mass(c), [0, 0, 0], vehicle.upright_inertia(c)))
-        wheel = plant.AddRigidBody(f"{c}_wheel", car,
-                                   _spatial_inertia(u.wheel_mass, [0, 0, 0], u.wheel_inertia))
+        upright = plant.AddRigidBody(
+            f"{c}_upright", car, _spatial_inertia(vehicle.upright_mass(c), [0, 0, 0], vehicle.upright_inertia(c))
+        )
+        wheel = plant.AddRigidBody(f"{c}_wheel", car, _spatial_inertia(u.wheel_mass, [0, 0, 0], u.wheel_inertia))
         # Upright frame: vehicle-aligned at design, origin at the wheel centre.
         X_UW = RigidTransform(RotationMatrix(g.R_wheel), [0.0, 0.0, 0.0])
-        wheel_joint = plant.AddJoint(RevoluteJoint(
-            f"{c}_spin", _frame(plant, upright, f"{c}_hub", X=X_UW), wheel.body_frame(),
-            [0.0, 1.0, 0.0]))
+        wheel_joint = plant.AddJoint(
+            RevoluteJoint(f"{c}_spin", _frame(plant, upright, f"{c}_hub", X=X_UW), wheel.body_frame(), [0.0, 1.0, 0.0])
+        )
         if c in driven:
             # Motor actuators; the powertrain sets rotor inertia and gear ratio.
             plant.AddJointActuator(f"{c}_motor", wheel_joint)
 
         rk = rocker_kinematics(g)
-        rocker = plant.AddRigidBody(f"{c}_rocker", car, _spatial_inertia(
-            axle.rocker.mass, [0, 0, 0], [axle.rocker.inertia_about_axis] * 3))
+        rocker = plant.AddRigidBody(
+            f"{c}_rocker", car, _spatial_inertia(axle.rocker.mass, [0, 0, 0], [axle.rocker.inertia_about_axis] * 3)
+        )
         # Implicit part of the damper: its low-speed slope seen at the rocker.
         _, dl = rk.coilover_length(0.0)
-        c_low = min(axle.coilover.damper.bump[1][1] / axle.coilover.damper.bump[1][0],
-                    axle.coilover.damper.rebound[1][1] / axle.coilover.damper.rebound[1][0])
+        c_low = min(
+            axle.coilover.damper.bump[1][1] / axle.coilover.damper.bump[1][0],
+            axle.coilover.damper.rebound[1][1] / axle.coilover.damper.rebound[1][0],
+        )
         rocker_damping = c_low * dl * dl
-        rocker_joint = plant.AddJoint(RevoluteJoint(
-            f"{c}_rocker_pivot", _frame(plant, chassis, f"{c}_rocker_mount", g.points["rocker_pivot"]),
-            rocker.body_frame(), g.rocker_axis, rocker_damping))
+        rocker_joint = plant.AddJoint(
+            RevoluteJoint(
+                f"{c}_rocker_pivot",
+                _frame(plant, chassis, f"{c}_rocker_mount", g.points["rocker_pivot"]),
+                rocker.body_frame(),
+                g.rocker_axis,
+                rocker_damping,
+            )
+        )
 
         links: dict[str, LinkInfo] = {}
         for name in LINK_NAMES:
@@ -249,12 +274,32 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
             else:
                 k, damping = math.inf, 0.0
             cid = plant.AddDistanceConstraint(body_in, p_in, upright, p_out, length, k, damping)
-            links[name] = LinkInfo(corner=c, link=name, label=link_label(c, name), constraint_id=cid,
-                                   body_in=body_in, p_in=np.asarray(p_in), body_out=upright,
-                                   p_out=np.asarray(p_out), length=length, stiffness=ks, k=k, c=damping)
-        corners[c] = CornerInfo(corner=c, geometry=g, upright=upright, wheel=wheel, wheel_joint=wheel_joint,
-                                rocker=rocker, rocker_joint=rocker_joint, rocker_kin=rk,
-                                rocker_damping=rocker_damping, links=links)
+            links[name] = LinkInfo(
+                corner=c,
+                link=name,
+                label=link_label(c, name),
+                constraint_id=cid,
+                body_in=body_in,
+                p_in=np.asarray(p_in),
+                body_out=upright,
+                p_out=np.asarray(p_out),
+                length=length,
+                stiffness=ks,
+                k=k,
+                c=damping,
+            )
+        corners[c] = CornerInfo(
+            corner=c,
+            geometry=g,
+            upright=upright,
+            wheel=wheel,
+            wheel_joint=wheel_joint,
+            rocker=rocker,
+            rocker_joint=rocker_joint,
+            rocker_kin=rk,
+            rocker_damping=rocker_damping,
+            links=links,
+        )
 
     if visuals and scene_graph is not None:
         _add_visuals(plant, vehicle, chassis, driver, rack, corners)
@@ -264,7 +309,7 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
     # Design pose: chassis at the origin, uprights at their wheel centres.
     if not fixed_chassis:
         plant.SetDefaultFloatingBaseBodyPose(chassis, RigidTransform())
-    for c, ci in corners.items():
+    for ci in corners.values():
         plant.SetDefaultFloatingBaseBodyPose(ci.upright, RigidTransform(ci.geometry.wheel_center))
 
     arb_rates = {}
@@ -272,11 +317,24 @@ def build_car(builder, vehicle: Vehicle, time_step: float = 1e-3, compliant: boo
         a = getattr(vehicle, axle_name)
         arb_rates[axle_name] = arb_rate(a) if a.anti_roll_bar.enabled else 0.0
     layout = _layout(plant, chassis, corners, rack_joint, pinion_joint)
-    return CarModel(vehicle=vehicle, plant=plant, scene_graph=scene_graph, time_step=time_step,
-                    compliant=compliant, chassis=chassis, corners=corners, rack_joint=rack_joint,
-                    pinion_joint=pinion_joint, rack_ratio=rack_ratio, column_stiffness=k_column,
-                    arb_rates=arb_rates, layout=layout, car_instance=car, steering_instance=steering_inst,
-                    driven_corners=tuple(driven))
+    return CarModel(
+        vehicle=vehicle,
+        plant=plant,
+        scene_graph=scene_graph,
+        time_step=time_step,
+        compliant=compliant,
+        chassis=chassis,
+        corners=corners,
+        rack_joint=rack_joint,
+        pinion_joint=pinion_joint,
+        rack_ratio=rack_ratio,
+        column_stiffness=k_column,
+        arb_rates=arb_rates,
+        layout=layout,
+        car_instance=car,
+        steering_instance=steering_inst,
+        driven_corners=tuple(driven),
+    )
 
 
 def _layout(plant, chassis, corners, rack_joint, pinion_joint) -> CarLayout:
@@ -345,8 +403,9 @@ def _add_visuals(plant, vehicle, chassis, driver, rack, corners) -> None:
         a, b = np.asarray(a, float), np.asarray(b, float)
         d = b - a
         R = RotationMatrix.MakeFromOneVector(d / np.linalg.norm(d), 2)
-        plant.RegisterVisualGeometry(body, RigidTransform(R, 0.5 * (a + b)), Cylinder(radius, float(np.linalg.norm(d))),
-                                     name, rgba)
+        plant.RegisterVisualGeometry(
+            body, RigidTransform(R, 0.5 * (a + b)), Cylinder(radius, float(np.linalg.norm(d))), name, rgba
+        )
 
     def both_sides(p):
         p = np.asarray(p, float)
@@ -386,13 +445,24 @@ def _add_visuals(plant, vehicle, chassis, driver, rack, corners) -> None:
     for side, s in (("left", 1.0), ("right", -1.0)):
         box(chassis, [0.40, s * 0.68, 0.04], [0.75, s * 0.70, 0.22], f"front_endplate_{side}", _RED)
         box(chassis, [-wb - 0.50, s * 0.50, 0.78], [-wb - 0.10, s * 0.52, 1.12], f"rear_endplate_{side}", _RED)
-        rod(chassis, [-wb - 0.20, s * 0.10, 0.29], [-wb - 0.33, s * 0.10, 0.96], 0.012, f"rear_wing_pylon_{side}",
-            _CARBON)
+        rod(
+            chassis,
+            [-wb - 0.20, s * 0.10, 0.29],
+            [-wb - 0.33, s * 0.10, 0.96],
+            0.012,
+            f"rear_wing_pylon_{side}",
+            _CARBON,
+        )
 
     # --- steering wheel, rack, anti-roll bars ----------------------------------
     rod(chassis, [-0.46, 0.0, 0.52], [-0.44, 0.0, 0.53], 0.12, "steering_wheel", _CARBON)
-    plant.RegisterVisualGeometry(rack, RigidTransform(RotationMatrix.MakeXRotation(math.pi / 2), [0, 0, 0]),
-                                 Cylinder(0.012, 0.40), "rack", _METAL)
+    plant.RegisterVisualGeometry(
+        rack,
+        RigidTransform(RotationMatrix.MakeXRotation(math.pi / 2), [0, 0, 0]),
+        Cylinder(0.012, 0.40),
+        "rack",
+        _METAL,
+    )
     for axle_name in ("front", "rear"):
         axle = getattr(vehicle, axle_name)
         if axle.anti_roll_bar.enabled:
@@ -410,8 +480,7 @@ def _add_visuals(plant, vehicle, chassis, driver, rack, corners) -> None:
         wc = g.wheel_center
         # The upright frame is vehicle-aligned at design with its origin at the
         # wheel centre, so hardpoint - wheel centre is the point on the upright.
-        rel = {k: g.points[k] - wc for k in ("lower_outboard", "upper_outboard", "steer_outboard",
-                                              "pushrod_outboard")}
+        rel = {k: g.points[k] - wc for k in ("lower_outboard", "upper_outboard", "steer_outboard", "pushrod_outboard")}
         rod(ci.upright, rel["lower_outboard"], rel["upper_outboard"], 0.015, f"{c}_upright", _METAL)
         rod(ci.upright, [0, 0, 0], rel["steer_outboard"], 0.010, f"{c}_steering_arm", _METAL)
         rod(ci.upright, [0, 0, 0], rel["pushrod_outboard"] + [0, 0, 1e-3], 0.008, f"{c}_pushrod_mount", _METAL)
@@ -423,13 +492,14 @@ def _add_visuals(plant, vehicle, chassis, driver, rack, corners) -> None:
         # Wheel: the cylinder's axis is z; the wheel's spin axis is its y.
         X_spin = RigidTransform(RotationMatrix.MakeXRotation(math.pi / 2), [0, 0, 0])
         plant.RegisterVisualGeometry(ci.wheel, X_spin, Cylinder(_TIRE_RADIUS, _TIRE_WIDTH), f"{c}_tire", _TIRE)
-        plant.RegisterVisualGeometry(ci.wheel, X_spin, Cylinder(_RIM_RADIUS, _TIRE_WIDTH + 0.004), f"{c}_rim",
-                                     _METAL)
+        plant.RegisterVisualGeometry(ci.wheel, X_spin, Cylinder(_RIM_RADIUS, _TIRE_WIDTH + 0.004), f"{c}_rim", _METAL)
         # Two spokes across the rim so the wheel's spin can be seen.
-        plant.RegisterVisualGeometry(ci.wheel, RigidTransform(), Box(2 * _RIM_RADIUS - 0.01, _TIRE_WIDTH + 0.01, 0.03),
-                                     f"{c}_spoke_x", _RED)
-        plant.RegisterVisualGeometry(ci.wheel, RigidTransform(), Box(0.03, _TIRE_WIDTH + 0.01, 2 * _RIM_RADIUS - 0.01),
-                                     f"{c}_spoke_z", _RED)
+        plant.RegisterVisualGeometry(
+            ci.wheel, RigidTransform(), Box(2 * _RIM_RADIUS - 0.01, _TIRE_WIDTH + 0.01, 0.03), f"{c}_spoke_x", _RED
+        )
+        plant.RegisterVisualGeometry(
+            ci.wheel, RigidTransform(), Box(0.03, _TIRE_WIDTH + 0.01, 2 * _RIM_RADIUS - 0.01), f"{c}_spoke_z", _RED
+        )
 
         # Rocker: its frame is at the pivot, vehicle-aligned at design; one arm
         # to each of the pushrod, coilover and ARB drop-link ends.

@@ -34,7 +34,7 @@ class ChassisIndex:
         self.indices = np.array([int(i) for i in q] + [int(i) for i in v], dtype=np.intp)
 
     @staticmethod
-    def from_layout(layout: CarLayout) -> "ChassisIndex":
+    def from_layout(layout: CarLayout) -> ChassisIndex:
         """Resolve the chassis indices; raises ValueError if the layout lacks them."""
         return ChassisIndex(layout.chassis_q, layout.chassis_v)
 
@@ -82,15 +82,19 @@ class ChassisState:
     def point_in_world(self, p_C: tuple[float, float, float]) -> tuple[float, float, float]:
         """Position in W of a point given in chassis (vehicle) coordinates."""
         x, y, z = p_C
-        return (self.p[0] + self.ex[0] * x + self.ey[0] * y + self.ez[0] * z,
-                self.p[1] + self.ex[1] * x + self.ey[1] * y + self.ez[1] * z,
-                self.p[2] + self.ex[2] * x + self.ey[2] * y + self.ez[2] * z)
+        return (
+            self.p[0] + self.ex[0] * x + self.ey[0] * y + self.ez[0] * z,
+            self.p[1] + self.ex[1] * x + self.ey[1] * y + self.ez[1] * z,
+            self.p[2] + self.ex[2] * x + self.ey[2] * y + self.ez[2] * z,
+        )
 
     def to_chassis(self, a_W: tuple[float, float, float]) -> tuple[float, float, float]:
         """Express a world-frame vector in chassis coordinates (R_WC^T a)."""
-        return (self.ex[0] * a_W[0] + self.ex[1] * a_W[1] + self.ex[2] * a_W[2],
-                self.ey[0] * a_W[0] + self.ey[1] * a_W[1] + self.ey[2] * a_W[2],
-                self.ez[0] * a_W[0] + self.ez[1] * a_W[1] + self.ez[2] * a_W[2])
+        return (
+            self.ex[0] * a_W[0] + self.ex[1] * a_W[1] + self.ex[2] * a_W[2],
+            self.ey[0] * a_W[0] + self.ey[1] * a_W[1] + self.ey[2] * a_W[2],
+            self.ez[0] * a_W[0] + self.ez[1] * a_W[1] + self.ez[2] * a_W[2],
+        )
 
 
 def read_chassis(x: np.ndarray, idx: ChassisIndex) -> ChassisState:

@@ -84,8 +84,13 @@ def corner_geometry(axle: AxleDef, corner: str) -> CornerGeometry:
     axis /= np.linalg.norm(axis)
     if not left:
         axis = mirror(axis)
-    return CornerGeometry(corner=corner, left=left, points=pts, rocker_axis=axis,
-                          R_wheel=wheel_rotation(axle.static_camber_deg, axle.static_toe_deg, left))
+    return CornerGeometry(
+        corner=corner,
+        left=left,
+        points=pts,
+        rocker_axis=axis,
+        R_wheel=wheel_rotation(axle.static_camber_deg, axle.static_toe_deg, left),
+    )
 
 
 def all_corners(vehicle) -> dict[str, CornerGeometry]:
@@ -148,9 +153,17 @@ def rocker_kinematics(g: CornerGeometry) -> RockerKinematics:
     c0 = float(d0 @ d0 + coil_rel @ coil_rel + 2.0 * d0 @ along)
     c1 = float(2.0 * d0 @ (coil_rel - along))
     c2 = float(2.0 * d0 @ np.cross(axis, coil_rel))
-    return RockerKinematics(pivot=pivot, axis=axis, coil_rocker_rel=coil_rel,
-                            coil_chassis=p["coilover_chassis"], design_length=design_length,
-                            arb_ratio=ratio, c0=c0, c1=c1, c2=c2)
+    return RockerKinematics(
+        pivot=pivot,
+        axis=axis,
+        coil_rocker_rel=coil_rel,
+        coil_chassis=p["coilover_chassis"],
+        design_length=design_length,
+        arb_ratio=ratio,
+        c0=c0,
+        c1=c1,
+        c2=c2,
+    )
 
 
 def wheel_angles(R_CW: np.ndarray, left: bool) -> tuple[float, float]:
@@ -219,10 +232,16 @@ def check_ball_joints_in_wheel(vehicle) -> None:
             out = float(p[1] - wc[1])  # + outboard of the wheel centre plane (left corner)
             radial = float(math.hypot(p[0] - wc[0], p[2] - wc[2]))
             if out > 0.5 * width:
-                raise InputError(vehicle.file_of(part), f"hardpoints.{key}",
-                                 f"expected a ball joint inside the wheel (at most {500 * width:.0f} mm outboard of "
-                                 f"the wheel centre, the rim's outer edge), got {1000 * out:.0f} mm outboard")
+                raise InputError(
+                    vehicle.file_of(part),
+                    f"hardpoints.{key}",
+                    f"expected a ball joint inside the wheel (at most {500 * width:.0f} mm outboard of "
+                    f"the wheel centre, the rim's outer edge), got {1000 * out:.0f} mm outboard",
+                )
             if rim_r and abs(out) <= 0.5 * width and radial > rim_r:
-                raise InputError(vehicle.file_of(part), f"hardpoints.{key}",
-                                 f"expected a ball joint within the rim ({1000 * rim_r:.0f} mm from the wheel's axis), "
-                                 f"got {1000 * radial:.0f} mm (inside the tire)")
+                raise InputError(
+                    vehicle.file_of(part),
+                    f"hardpoints.{key}",
+                    f"expected a ball joint within the rim ({1000 * rim_r:.0f} mm from the wheel's axis), "
+                    f"got {1000 * radial:.0f} mm (inside the tire)",
+                )

@@ -132,9 +132,13 @@ class LinkForces:
         return out
 
     # -- method 2 ---------------------------------------------------------------
-    def from_upright_balance(self, x_prev: np.ndarray, x_next: np.ndarray,
-                             tire_wrenches: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
-                             upright_moments: dict[str, np.ndarray] | None = None) -> np.ndarray:
+    def from_upright_balance(
+        self,
+        x_prev: np.ndarray,
+        x_next: np.ndarray,
+        tire_wrenches: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+        upright_moments: dict[str, np.ndarray] | None = None,
+    ) -> np.ndarray:
         """Tensions (N) from the upright's discrete equations of motion.
 
         ``tire_wrenches[corner] = (p_W, F_W, M_W)``: the point where the tire
@@ -143,6 +147,7 @@ class LinkForces:
         moment applied to the upright (world axes), such as the driveshafts'
         reaction (:func:`fst_drake.forces.drive_reaction.reaction_moments`).
         """
+
         def one(a):  # a row of one sample
             return np.asarray(a, float)[None]
 
@@ -150,9 +155,13 @@ class LinkForces:
         m = {c: one(v) for c, v in (upright_moments or {}).items()}
         return self.from_upright_balance_many(one(x_prev), one(x_next), w, m)[0]
 
-    def from_upright_balance_many(self, x_prev: np.ndarray, x_next: np.ndarray,
-                                  tire_wrenches: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
-                                  upright_moments: dict[str, np.ndarray] | None = None) -> np.ndarray:
+    def from_upright_balance_many(
+        self,
+        x_prev: np.ndarray,
+        x_next: np.ndarray,
+        tire_wrenches: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+        upright_moments: dict[str, np.ndarray] | None = None,
+    ) -> np.ndarray:
         """:meth:`from_upright_balance` for every row of ``x_prev``, ``x_next`` (n, nq + nv): (n, n_links).
 
         Here ``tire_wrenches[corner] = (p_W, F_W, M_W)`` and ``upright_moments[corner]``
@@ -172,10 +181,13 @@ class LinkForces:
         for i in range(n):
             self._set(x_prev[i, :nq], x_prev[i, nq:])
             M = plant.CalcMassMatrix(ctx)
-            full = M @ ((x_next[i, nq:] - x_prev[i, nq:]) / dt) + plant.CalcBiasTerm(ctx) \
+            full = (
+                M @ ((x_next[i, nq:] - x_prev[i, nq:]) / dt)
+                + plant.CalcBiasTerm(ctx)
                 - plant.CalcGravityGeneralizedForces(ctx)
+            )
             for j, s in enumerate(starts):
-                lhs[i, j] = full[s:s + 6]
+                lhs[i, j] = full[s : s + 6]
         R, p = self.body_motion(x_prev[:, :nq])
         p_in, p_out = self._ends(R, p)
         d = p_out - p_in

@@ -31,10 +31,10 @@ import dataclasses as dc
 import numpy as np
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 from fst_drake.plant.builder import CarModel
 from fst_drake.plant.geometry import LINK_NAMES
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.wheel_measures import WheelPose, read_wheel
 
 _TOL_M = 1e-12
 _MAX_ITER = 30
@@ -125,12 +125,13 @@ class MechanismSolver:
             u = d / length
             g[i] = length - link.length
             J_out = self.plant.CalcJacobianTranslationalVelocity(
-                self.ctx, JacobianWrtVariable.kV, U, link.p_out, self._world, self._world)
+                self.ctx, JacobianWrtVariable.kV, U, link.p_out, self._world, self._world
+            )
             row = u @ J_out
             if link.body_in is ci.rocker:
                 J_in = self.plant.CalcJacobianTranslationalVelocity(
-                    self.ctx, JacobianWrtVariable.kV, ci.rocker.body_frame(), link.p_in, self._world,
-                    self._world)
+                    self.ctx, JacobianWrtVariable.kV, ci.rocker.body_frame(), link.p_in, self._world, self._world
+                )
                 row = row - u @ J_in
             J[i] = row[cols]
         w = self.wheel_pose(corner)
@@ -140,7 +141,8 @@ class MechanismSolver:
         X_U = self.plant.EvalBodyPoseInWorld(self.ctx, ci.upright)
         p_U = X_U.inverse().multiply(w.contact)
         J_c = self.plant.CalcJacobianTranslationalVelocity(
-            self.ctx, JacobianWrtVariable.kV, U, p_U, self._world, self._world)
+            self.ctx, JacobianWrtVariable.kV, U, p_U, self._world, self._world
+        )
         J[6] = J_c[2, cols]
         return g, J
 
@@ -152,7 +154,7 @@ class MechanismSolver:
         q = self.plant.GetPositions(self.ctx) + qdot
         ci = self.car.corners[corner]
         i = ci.upright.floating_positions_start()
-        q[i:i + 4] /= np.linalg.norm(q[i:i + 4])  # keep the quaternion a rotation
+        q[i : i + 4] /= np.linalg.norm(q[i : i + 4])  # keep the quaternion a rotation
         self.plant.SetPositions(self.ctx, q)
 
     def solve_corner(self, corner: str, pad_z: float) -> None:
@@ -170,8 +172,9 @@ class MechanismSolver:
             if n > 0.05:
                 dx *= 0.05 / n
             self._step(corner, dx)
-        raise AssemblyError(corner, f"no pose with the pad at z = {pad_z:.4f} m (links bind); "
-                                    f"residual {np.max(np.abs(g)):.2e} m")
+        raise AssemblyError(
+            corner, f"no pose with the pad at z = {pad_z:.4f} m (links bind); residual {np.max(np.abs(g)):.2e} m"
+        )
 
     def solve(self, pad_z: dict[str, float], steering_wheel: float = 0.0) -> None:
         """Pose every corner in ``pad_z`` (corner -> pad height, m) with the steering wheel at an angle."""
@@ -197,9 +200,9 @@ class MechanismSolver:
         dv[self._dofs[corner]] = n
         ci = self.car.corners[corner]
         J_U = self.plant.CalcJacobianSpatialVelocity(
-            self.ctx, JacobianWrtVariable.kV, ci.upright.body_frame(), np.zeros(3), self._world, self._world)
+            self.ctx, JacobianWrtVariable.kV, ci.upright.body_frame(), np.zeros(3), self._world, self._world
+        )
         V = J_U @ dv
         # The upright's origin is the wheel centre (build_car), so V's
         # translational part is the wheel centre's velocity.
-        return CornerMotion(corner=corner, dv=dv, omega=V[:3].copy(), v_center=V[3:].copy(),
-                            rocker_rate=float(n[6]))
+        return CornerMotion(corner=corner, dv=dv, omega=V[:3].copy(), v_center=V[3:].copy(), rocker_rate=float(n[6]))

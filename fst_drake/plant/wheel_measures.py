@@ -70,10 +70,15 @@ def read_wheel(car, context, corner: str) -> WheelPose:
     R = X_hub.rotation().matrix()
     center = X_hub.translation()
     X_U = plant.EvalBodyPoseInWorld(context, ci.upright)
-    return WheelPose(corner=corner, left=ci.geometry.left, R_hub=R, center=center,
-                     contact=contact_point(center, R[:, 1], loaded_radius(car.vehicle, corner)),
-                     upper_ball=X_U.multiply(ci.links["upper_front"].p_out),
-                     lower_ball=X_U.multiply(ci.links["lower_front"].p_out))
+    return WheelPose(
+        corner=corner,
+        left=ci.geometry.left,
+        R_hub=R,
+        center=center,
+        contact=contact_point(center, R[:, 1], loaded_radius(car.vehicle, corner)),
+        upper_ball=X_U.multiply(ci.links["upper_front"].p_out),
+        lower_ball=X_U.multiply(ci.links["lower_front"].p_out),
+    )
 
 
 def contact_point(center: np.ndarray, spin_axis: np.ndarray, radius: float) -> np.ndarray:

@@ -53,11 +53,13 @@ def reduced_stiffness(p: PlyProperties) -> np.ndarray:
     """The ply's plane-stress stiffness Q in its own axes (1 along the fibre)."""
     nu21 = p.nu12 * p.E2 / p.E1
     d = 1.0 - p.nu12 * nu21
-    return np.array([
-        [p.E1 / d, p.nu12 * p.E2 / d, 0.0],
-        [p.nu12 * p.E2 / d, p.E2 / d, 0.0],
-        [0.0, 0.0, p.G12],
-    ])
+    return np.array(
+        [
+            [p.E1 / d, p.nu12 * p.E2 / d, 0.0],
+            [p.nu12 * p.E2 / d, p.E2 / d, 0.0],
+            [0.0, 0.0, p.G12],
+        ]
+    )
 
 
 def rotated_stiffness(Q: np.ndarray, angle_deg: float) -> np.ndarray:

@@ -33,8 +33,9 @@ def tube_polar_moment(outer_diameter: float, wall: float) -> float:
     return 2.0 * tube_second_moment(outer_diameter, wall)
 
 
-def bonded_joint_stiffness(insert_diameter: float, bond_length: float, adhesive_thickness: float,
-                           adhesive_shear_modulus: float) -> float:
+def bonded_joint_stiffness(
+    insert_diameter: float, bond_length: float, adhesive_thickness: float, adhesive_shear_modulus: float
+) -> float:
     """Axial stiffness (N/m) of an adhesive layer in shear between insert and tube."""
     return adhesive_shear_modulus * math.pi * insert_diameter * bond_length / adhesive_thickness
 
@@ -81,13 +82,22 @@ def link_stiffness(link, material, length: float) -> LinkStiffness:
     k_bond = math.inf
     if link.bond is not None and link.bonded_ends > 0:
         b = link.bond
-        k_bond = bonded_joint_stiffness(b.insert_diameter, b.bond_length, b.adhesive_thickness,
-                                        b.adhesive_shear_modulus)
+        k_bond = bonded_joint_stiffness(
+            b.insert_diameter, b.bond_length, b.adhesive_thickness, b.adhesive_shear_modulus
+        )
         compliance += link.bonded_ends / k_bond
     if math.isfinite(link.end_fitting_stiffness):
         compliance += 2.0 / link.end_fitting_stiffness
-    return LinkStiffness(length=length, modulus=E, area=A, second_moment=I, tube=k_tube, bond=k_bond,
-                         fitting=link.end_fitting_stiffness, total=1.0 / compliance)
+    return LinkStiffness(
+        length=length,
+        modulus=E,
+        area=A,
+        second_moment=I,
+        tube=k_tube,
+        bond=k_bond,
+        fitting=link.end_fitting_stiffness,
+        total=1.0 / compliance,
+    )
 
 
 def shaft_torsional_stiffness(shaft) -> float:

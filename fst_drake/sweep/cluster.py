@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import logging
 import os
+from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Iterator
 
 from fst_drake.errors import InputError
 
@@ -28,8 +28,13 @@ LOCALHOST = "127.0.0.1"
 WORKER_WAIT_S = 60.0
 # Set in each local worker's environment before it starts (Dask's nanny sets the
 # first three by default too; the rest it does not know about).
-THREAD_LIMITS = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-                 "DRAKE_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
+THREAD_LIMITS = {
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "DRAKE_NUM_THREADS": "1",
+    "NUMBA_NUM_THREADS": "1",
+}
 
 
 def default_workers() -> int:
@@ -41,8 +46,9 @@ def default_workers() -> int:
 
 
 @contextmanager
-def dask_client(workers: int | None = None, scheduler: str | None = None, dashboard: bool = False,
-                log=None) -> Iterator["distributed.Client"]:  # noqa: F821
+def dask_client(
+    workers: int | None = None, scheduler: str | None = None, dashboard: bool = False, log=None
+) -> Iterator[distributed.Client]:  # noqa: F821
     """A connected ``distributed.Client``; the local cluster is shut down on exit.
 
     ``scheduler``: address of a running scheduler (``tcp://host:8786``); its
@@ -63,8 +69,9 @@ def dask_client(workers: int | None = None, scheduler: str | None = None, dashbo
                 try:
                     client.wait_for_workers(1, timeout=WORKER_WAIT_S)
                 except TimeoutError:
-                    raise InputError("--scheduler", scheduler, f"has no workers (none joined in "
-                                                               f"{WORKER_WAIT_S:.0f} s)") from None
+                    raise InputError(
+                        "--scheduler", scheduler, f"has no workers (none joined in {WORKER_WAIT_S:.0f} s)"
+                    ) from None
             yield client
         return
 
@@ -73,7 +80,10 @@ def dask_client(workers: int | None = None, scheduler: str | None = None, dashbo
         raise InputError("--workers", str(n), "expected at least one worker")
     http = f"{LOCALHOST}:0"
     cluster = LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, host=LOCALHOST,
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        host=LOCALHOST,
         # The dashboard proper needs bokeh (not a dependency); without it this
         # still pins the scheduler's HTTP routes to localhost on a free port.
         dashboard_address=http if dashboard else None,

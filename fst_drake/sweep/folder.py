@@ -11,9 +11,10 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 from fst_drake.errors import InputError
 from fst_drake.sweep.design import point_name
@@ -64,17 +65,21 @@ class SweepFolder:
                 raise InputError(self.json_path, None, f"is not a readable sweep definition ({exc})") from None
             diff = definition.differences(other)
             if diff:
-                raise InputError(self.json_path, None,
-                                 f"holds a different sweep ({'; '.join(diff)}); use another --out, or repeat "
-                                 "that sweep's command to continue it")
+                raise InputError(
+                    self.json_path,
+                    None,
+                    f"holds a different sweep ({'; '.join(diff)}); use another --out, or repeat "
+                    "that sweep's command to continue it",
+                )
             return points
         if self.root.exists():
             if not self.root.is_dir():
                 raise InputError(self.root, None, "exists and is not a folder; choose another --out")
             foreign = sorted(p.name for p in self.root.iterdir() if p.name not in _OWN_ENTRIES)
             if foreign or self.points_dir.exists():
-                raise InputError(self.root, None, "exists and is not a sweep folder (no sweep.json); "
-                                                  "choose another --out")
+                raise InputError(
+                    self.root, None, "exists and is not a sweep folder (no sweep.json); choose another --out"
+                )
         return None
 
     def create(self, definition: SweepDefinition, params: list[dict[str, float]]) -> list[dict[str, Any]]:
@@ -83,9 +88,13 @@ class SweepFolder:
 
         points = [{"point": point_name(i, len(params)), "params": p} for i, p in enumerate(params)]
         self.points_dir.mkdir(parents=True, exist_ok=True)
-        doc = {"format": FORMAT, "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-               "fst_drake_version": fst_drake.__version__, "definition": definition.to_json(),
-               "points": points}
+        doc = {
+            "format": FORMAT,
+            "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+            "fst_drake_version": fst_drake.__version__,
+            "definition": definition.to_json(),
+            "points": points,
+        }
         write_text_atomic(self.json_path, json.dumps(doc, indent=2) + "\n")
         return points
 

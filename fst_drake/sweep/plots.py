@@ -63,10 +63,28 @@ def numeric_result_columns(rows: list[dict[str, Any]], keys: list[str]) -> list[
 
 
 # Name suffixes and the units they stand for (the project's key names carry their unit).
-_UNITS = (("_deg_per_g", "deg/g"), ("_N_per_mm", "N/mm"), ("_Nm_per_deg", "N m/deg"), ("_deg_per_mm", "deg/mm"),
-          ("_mps2", "m/s^2"), ("_radps", "rad/s"), ("_kmh", "km/h"), ("_mps", "m/s"), ("_Nm", "N m"),
-          ("_rad", "rad"), ("_deg", "deg"), ("_pct", "%"), ("_frac", "fraction"), ("_s", "s"), ("_m", "m"),
-          ("_N", "N"), ("_g", "g"), ("_W", "W"), ("_Pa", "Pa"), ("_kg", "kg"))
+_UNITS = (
+    ("_deg_per_g", "deg/g"),
+    ("_N_per_mm", "N/mm"),
+    ("_Nm_per_deg", "N m/deg"),
+    ("_deg_per_mm", "deg/mm"),
+    ("_mps2", "m/s^2"),
+    ("_radps", "rad/s"),
+    ("_kmh", "km/h"),
+    ("_mps", "m/s"),
+    ("_Nm", "N m"),
+    ("_rad", "rad"),
+    ("_deg", "deg"),
+    ("_pct", "%"),
+    ("_frac", "fraction"),
+    ("_s", "s"),
+    ("_m", "m"),
+    ("_N", "N"),
+    ("_g", "g"),
+    ("_W", "W"),
+    ("_Pa", "Pa"),
+    ("_kg", "kg"),
+)
 
 
 def label(name: str) -> str:
@@ -116,14 +134,13 @@ def plot_sweep(rows: list[dict[str, Any]], keys: list[str], plots_dir: Path, is_
     heat = len(keys) == 2
     n_panels = len(keys) + (1 if heat else 0)
     fig = plt.figure(figsize=(5.5 * n_panels + (0.8 if heat else 0.0), 4.4))
-    fig.subplots_adjust(left=0.14 / n_panels ** 0.5, right=0.97 if not heat else 0.92, bottom=0.14, top=0.88,
-                        wspace=0.35)
+    fig.subplots_adjust(left=0.14 / n_panels**0.5, right=0.97 if not heat else 0.92, bottom=0.14, top=0.88, wspace=0.35)
     axes = fig.subplots(1, n_panels, squeeze=False)[0]
     title = fig.suptitle("", fontsize=11)
     lines = []
     for ax, k in zip(axes, keys):
-        good, = ax.plot([], [], "o", color="C0", ms=5, label="ok")
-        bad, = ax.plot([], [], "x", color="C3", ms=6, label="diverged / off track")
+        (good,) = ax.plot([], [], "o", color="C0", ms=5, label="ok")
+        (bad,) = ax.plot([], [], "x", color="C3", ms=6, label="diverged / off track")
         lines.append((ax, params[k], good, bad))
         if (~ok).any():
             ax.legend(fontsize=8, loc="best")
@@ -164,11 +181,11 @@ class _HeatMap:
         if self.cells:
             self.shape = (len(ys), len(xs))
             self.at = (np.searchsorted(ys, y), np.searchsorted(xs, x))
-            self.mappable = ax.pcolormesh(_edges(xs), _edges(ys), np.ma.masked_all(self.shape), cmap="viridis",
-                                          shading="flat")
+            self.mappable = ax.pcolormesh(
+                _edges(xs), _edges(ys), np.ma.masked_all(self.shape), cmap="viridis", shading="flat"
+            )
         else:
-            self.mappable = ax.scatter(x, y, c=np.zeros(len(x)), cmap="viridis", s=40, edgecolors="k",
-                                       linewidths=0.3)
+            self.mappable = ax.scatter(x, y, c=np.zeros(len(x)), cmap="viridis", s=40, edgecolors="k", linewidths=0.3)
         self.colorbar = fig.colorbar(self.mappable, ax=ax)
         self.colorbar.ax.tick_params(labelsize=8)
         ax.set_xlabel(label(keys[0]), fontsize=9)

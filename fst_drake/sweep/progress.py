@@ -27,8 +27,7 @@ def _clock(seconds: float) -> str:
 class SweepProgress:
     """``[#####-----] 7/12 done, 1 failed, 4 left  1m20s, ~1m05s to go``."""
 
-    def __init__(self, total: int, done: int = 0, failed: int = 0, enabled: bool = True,
-                 stream: TextIO | None = None):
+    def __init__(self, total: int, done: int = 0, failed: int = 0, enabled: bool = True, stream: TextIO | None = None):
         self.stream = stream or sys.stderr
         self.enabled = enabled and hasattr(self.stream, "isatty") and self.stream.isatty()
         self.total, self.done, self.failed = total, done, failed
@@ -69,8 +68,10 @@ class SweepProgress:
             eta = ""
             if self.finished_here and self.remaining:
                 eta = f", ~{_clock(elapsed / self.finished_here * self.remaining)} to go"
-            line = (f"\r[{bar:<{WIDTH}}] {self.done}/{self.total} done, {self.failed} failed, "
-                    f"{self.remaining} left  {_clock(elapsed)}{eta}")
+            line = (
+                f"\r[{bar:<{WIDTH}}] {self.done}/{self.total} done, {self.failed} failed, "
+                f"{self.remaining} left  {_clock(elapsed)}{eta}"
+            )
             self.stream.write(f"{line:<100}")
             self.stream.flush()
 

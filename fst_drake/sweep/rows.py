@@ -51,8 +51,9 @@ def result_columns(results: dict[str, Any], reserved: set[str]) -> dict[str, Any
     return {(f"results.{k}" if k in reserved else k): v for k, v in flat.items()}
 
 
-def row_from_summary(point: str, params: dict[str, float], summary: dict[str, Any],
-                     wall_time_s: float | None, worker: str) -> dict[str, Any]:
+def row_from_summary(
+    point: str, params: dict[str, float], summary: dict[str, Any], wall_time_s: float | None, worker: str
+) -> dict[str, Any]:
     """A row from a run folder's ``summary.json``.
 
     ``wall_time_s`` is the point's whole time in its worker (load, build,
@@ -72,12 +73,24 @@ def row_from_summary(point: str, params: dict[str, float], summary: dict[str, An
     return row
 
 
-def failed_row(point: str, params: dict[str, float], reason: str, wall_time_s: float | None = None,
-               worker: str = "", status: str = FAILED) -> dict[str, Any]:
+def failed_row(
+    point: str,
+    params: dict[str, float],
+    reason: str,
+    wall_time_s: float | None = None,
+    worker: str = "",
+    status: str = FAILED,
+) -> dict[str, Any]:
     """A row for a point that produced no run folder: bad input for this point, a crash, a dead
     worker (``failed``), or a car that diverged before its event began (``diverged``)."""
-    row: dict[str, Any] = {"point": point, "status": status, "reason": one_line(reason),
-                           "wall_time_s": wall_time_s, "sim_time_s": None, "worker": worker}
+    row: dict[str, Any] = {
+        "point": point,
+        "status": status,
+        "reason": one_line(reason),
+        "wall_time_s": wall_time_s,
+        "sim_time_s": None,
+        "worker": worker,
+    }
     row.update(params)
     return row
 

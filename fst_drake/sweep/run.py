@@ -18,13 +18,14 @@ The order of work:
 from __future__ import annotations
 
 import uuid
+from collections.abc import Callable
 from contextlib import nullcontext
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from fst_drake.sweep import design
-from fst_drake.sweep.cluster import default_workers, dask_client
+from fst_drake.sweep.cluster import dask_client, default_workers
 from fst_drake.sweep.folder import SweepFolder
 from fst_drake.sweep.progress import SweepProgress
 from fst_drake.sweep.rows import FAILED, INTERRUPTED, failed_row, one_line, read_finished_summary, row_from_summary
@@ -78,16 +79,27 @@ def describe_failure(fut) -> str:
         if name == "KilledWorker":  # Dask's message is a paragraph; the facts fit in a cell
             tries = getattr(exc, "allowed_failures", None)
             last = getattr(getattr(exc, "last_worker", None), "address", None)
-            return ("the worker process died running this point"
-                    + (f", on all {tries + 1} attempts" if tries is not None else "")
-                    + (f" (last on {last})" if last else ""))
+            return (
+                "the worker process died running this point"
+                + (f", on all {tries + 1} attempts" if tries is not None else "")
+                + (f" (last on {last})" if last else "")
+            )
         return f"{name}: {one_line(exc)}"
     return f"the task was {fut.status} (the scheduler lost it or was restarted)"
 
 
-def run_sweep(definition: SweepDefinition, out: Path, workers: int | None = None, scheduler: str | None = None,
-              client=None, retries: int = DEFAULT_RETRIES, plots: bool = True, progress: bool = True,
-              dashboard: bool = False, log: Callable[[str], None] | None = None) -> SweepOutcome:
+def run_sweep(
+    definition: SweepDefinition,
+    out: Path,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    client=None,
+    retries: int = DEFAULT_RETRIES,
+    plots: bool = True,
+    progress: bool = True,
+    dashboard: bool = False,
+    log: Callable[[str], None] | None = None,
+) -> SweepOutcome:
     """Run (or continue) the sweep into ``out``; see the module docstring.
 
     ``client``: an existing ``distributed.Client`` to use (tests, notebooks);
@@ -108,8 +120,20 @@ def run_sweep(definition: SweepDefinition, out: Path, workers: int | None = None
         if skipped:
             log(f"{skipped} of {len(points)} points already done in {folder.root}; running the other {len(todo)}")
         if todo:
-            _run_points(definition, folder, table, todo, len(points), workers, scheduler, client, retries,
-                        progress, dashboard, log)
+            _run_points(
+                definition,
+                folder,
+                table,
+                todo,
+                len(points),
+                workers,
+                scheduler,
+                client,
+                retries,
+                progress,
+                dashboard,
+                log,
+            )
         rows = [table.rows[p["point"]] for p in points if p["point"] in table.rows]
         outcome = SweepOutcome(folder=folder.root, total=len(points), skipped=skipped, ran=len(todo))
         for r in rows:
@@ -146,9 +170,20 @@ def _collect_done(folder: SweepFolder, table: SweepTable, points: list[dict[str,
     return todo
 
 
-def _run_points(definition: SweepDefinition, folder: SweepFolder, table: SweepTable, todo: list[dict[str, Any]],
-                total: int, workers: int | None, scheduler: str | None, client, retries: int, progress: bool,
-                dashboard: bool, log: Callable[[str], None]) -> None:
+def _run_points(
+    definition: SweepDefinition,
+    folder: SweepFolder,
+    table: SweepTable,
+    todo: list[dict[str, Any]],
+    total: int,
+    workers: int | None,
+    scheduler: str | None,
+    client,
+    retries: int,
+    progress: bool,
+    dashboard: bool,
+    log: Callable[[str], None],
+) -> None:
     from distributed import as_completed
 
     if client is None and scheduler is None and workers is None:
@@ -163,8 +198,14 @@ def _run_points(definition: SweepDefinition, folder: SweepFolder, table: SweepTa
         try:
             for p in todo:
                 name = p["point"]
-                args = (definition.scenario, definition.vehicle, str(folder.point_dir(name)),
-                        definition.overrides + design.point_overrides(p["params"]), name, p["params"])
+                args = (
+                    definition.scenario,
+                    definition.vehicle,
+                    str(folder.point_dir(name)),
+                    definition.overrides + design.point_overrides(p["params"]),
+                    name,
+                    p["params"],
+                )
                 fut = c.submit(run_point, *args, key=f"fst-sweep-{tag}-{name}", retries=retries, pure=False)
                 futures[fut] = p
             # Every point not to do is done (it has a finished run folder); an old
@@ -205,8 +246,12 @@ def _check_workers(client, definition: SweepDefinition, folder: SweepFolder) -> 
         raise InputError("--scheduler", None, f"a worker cannot run fst-drake ({one_line(exc)})") from None
     for addr, info in seen.items():
         if info.get("missing"):
-            raise InputError("--scheduler", None, f"worker {addr} cannot see {info['missing'][0]} (the workers "
-                                                  "need the same paths as this machine: a shared file system)")
+            raise InputError(
+                "--scheduler",
+                None,
+                f"worker {addr} cannot see {info['missing'][0]} (the workers "
+                "need the same paths as this machine: a shared file system)",
+            )
 
 
 def _plots(rows: list[dict[str, Any]], definition: SweepDefinition, folder: SweepFolder) -> list[Path]:

@@ -111,8 +111,9 @@ class SweepDefinition:
     inputs_sha256: dict[str, str] = field(default_factory=dict)
 
     @classmethod
-    def build(cls, scenario: Path, vehicle: Path | None, vary: list[str], sample: int | None,
-              seed: int, overrides: list[str]) -> "SweepDefinition":
+    def build(
+        cls, scenario: Path, vehicle: Path | None, vary: list[str], sample: int | None, seed: int, overrides: list[str]
+    ) -> SweepDefinition:
         """Check the command-line pieces and make a definition with absolute paths.
 
         Paths are resolved so that the same sweep started from another working
@@ -140,9 +141,15 @@ class SweepDefinition:
                 raise InputError("--set", o, "expected KEY=VALUE")
             if o.split("=", 1)[0].strip() in keys:
                 raise InputError("--set", o.split("=", 1)[0].strip(), "is also varied (--vary); give it once")
-        return cls(scenario=str(scenario.resolve()), vehicle=str(vdir.resolve()), vary=specs,
-                   sample=sample, seed=seed if sample is not None else None, overrides=list(overrides),
-                   inputs_sha256=_hash_inputs(scenario.resolve(), vdir.resolve()))
+        return cls(
+            scenario=str(scenario.resolve()),
+            vehicle=str(vdir.resolve()),
+            vary=specs,
+            sample=sample,
+            seed=seed if sample is not None else None,
+            overrides=list(overrides),
+            inputs_sha256=_hash_inputs(scenario.resolve(), vdir.resolve()),
+        )
 
     @property
     def keys(self) -> list[str]:
@@ -154,12 +161,18 @@ class SweepDefinition:
         return d
 
     @classmethod
-    def from_json(cls, d: dict[str, Any]) -> "SweepDefinition":
-        return cls(scenario=d["scenario"], vehicle=d["vehicle"], vary=[VarySpec(**s) for s in d["vary"]],
-                   sample=d.get("sample"), seed=d.get("seed"), overrides=list(d.get("overrides", [])),
-                   inputs_sha256=dict(d.get("inputs_sha256", {})))
+    def from_json(cls, d: dict[str, Any]) -> SweepDefinition:
+        return cls(
+            scenario=d["scenario"],
+            vehicle=d["vehicle"],
+            vary=[VarySpec(**s) for s in d["vary"]],
+            sample=d.get("sample"),
+            seed=d.get("seed"),
+            overrides=list(d.get("overrides", [])),
+            inputs_sha256=dict(d.get("inputs_sha256", {})),
+        )
 
-    def differences(self, other: "SweepDefinition") -> list[str]:
+    def differences(self, other: SweepDefinition) -> list[str]:
         """What differs, as short phrases naming this sweep's value and the other's."""
         out = []
         if self.scenario != other.scenario:
@@ -175,8 +188,9 @@ class SweepDefinition:
         if self.seed != other.seed:
             out.append(f"--seed {self.seed} here, {other.seed} there")
         if self.overrides != other.overrides:
-            out.append(f"--set {' '.join(self.overrides) or '(none)'} here, "
-                       f"{' '.join(other.overrides) or '(none)'} there")
+            out.append(
+                f"--set {' '.join(self.overrides) or '(none)'} here, {' '.join(other.overrides) or '(none)'} there"
+            )
         for what in ("scenario", "vehicle"):
             if self.inputs_sha256.get(what) != other.inputs_sha256.get(what):
                 out.append(f"the {what} files changed since that sweep started")

@@ -52,8 +52,9 @@ def worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def run_point(scenario: str, vehicle: str | None, folder: str, overrides: list[str], point: str,
-              params: dict[str, float]) -> dict[str, Any]:
+def run_point(
+    scenario: str, vehicle: str | None, folder: str, overrides: list[str], point: str, params: dict[str, float]
+) -> dict[str, Any]:
     """Run one point into ``folder`` (its run folder) and return its ``sweep.csv`` row.
 
     ``overrides`` are the sweep's fixed ``--set`` items followed by this
@@ -82,8 +83,9 @@ def run_point(scenario: str, vehicle: str | None, folder: str, overrides: list[s
         # point's car (rerunning it gives the same), not a task to retry. The
         # runner got no further than an empty NAME.partial; remove it.
         shutil.rmtree(out.with_name(out.name + ".partial"), ignore_errors=True)
-        return failed_row(point, params, f"before the event: {exc}", time.perf_counter() - t0, worker_name(),
-                          status="diverged")
+        return failed_row(
+            point, params, f"before the event: {exc}", time.perf_counter() - t0, worker_name(), status="diverged"
+        )
     wall = time.perf_counter() - t0
     try:
         summary = RunFolder(folder).summary
@@ -99,8 +101,11 @@ def probe(paths: list[str]) -> dict[str, Any]:
     (the scenario, the vehicle folder, the sweep's points folder) it cannot find."""
     import fst_drake
 
-    return {"version": fst_drake.__version__, "missing": [p for p in paths if not Path(p).exists()],
-            "worker": worker_name()}
+    return {
+        "version": fst_drake.__version__,
+        "missing": [p for p in paths if not Path(p).exists()],
+        "worker": worker_name(),
+    }
 
 
 # ----------------------------------------------------------------------------

@@ -112,5 +112,16 @@ def contact_frame(X_WB: list, V_WB: list, road: Road) -> ContactFrame | None:
     vc = (V_WB[3] + w1 * rz - w2 * ry, V_WB[4] + w2 * rx - w0 * rz, V_WB[5] + w0 * ry - w1 * rx)
     x, y, n = (xx, xy, xz), (yx, yy, yz), (n0, n1, n2)
     vx, vy, vz = to_tire_axes(x, y, n, vc)
-    return ContactFrame(c, x, y, n, (rx, ry, rz), math.sqrt(rx * rx + ry * ry + rz * rz),
-                        math.asin(an if -1.0 < an < 1.0 else (1.0 if an > 0.0 else -1.0)), vx, vy, vz, spin)
+    return ContactFrame(
+        c,
+        x,
+        y,
+        n,
+        (rx, ry, rz),
+        math.sqrt(rx * rx + ry * ry + rz * rz),
+        math.asin(an if -1.0 < an < 1.0 else (1.0 if an > 0.0 else -1.0)),
+        vx,
+        vy,
+        vz,
+        spin,
+    )

@@ -26,10 +26,39 @@ from fst_drake.tires.tir_file import TirFile
 
 __all__ = ["MFCoefficients", "SCALING_FACTORS", "MF_COEFFICIENTS"]
 
-SCALING_FACTORS = (
-    "LFZO LCX LMUX LEX LKX LHX LVX LCY LMUY LEY LKY LHY LVY LTR LRES LXAL LYKA LVYKA LS LKYC LKZC "
-    "LVMX LMX LMY LMP LGAX LGAY LGAZ LSGKP LSGAL LGYR"
-).split()
+SCALING_FACTORS = [
+    "LFZO",
+    "LCX",
+    "LMUX",
+    "LEX",
+    "LKX",
+    "LHX",
+    "LVX",
+    "LCY",
+    "LMUY",
+    "LEY",
+    "LKY",
+    "LHY",
+    "LVY",
+    "LTR",
+    "LRES",
+    "LXAL",
+    "LYKA",
+    "LVYKA",
+    "LS",
+    "LKYC",
+    "LKZC",
+    "LVMX",
+    "LMX",
+    "LMY",
+    "LMP",
+    "LGAX",
+    "LGAY",
+    "LGAZ",
+    "LSGKP",
+    "LSGAL",
+    "LGYR",
+]
 
 # Every model coefficient the formula reads (default zero unless listed in _SPECIAL_DEFAULTS).
 MF_COEFFICIENTS = (
@@ -105,23 +134,33 @@ class MFCoefficients:
         def required(key: str, section: str) -> float:
             value = coeffs.get(key)
             if value is None or not value > 0.0:
-                raise InputError(tir.path, tir._where(section, key),
-                                 f"{key}: expected a positive number, got {value!r}" if value is not None
-                                 else f"{key} missing from [{section}]")
+                raise InputError(
+                    tir.path,
+                    tir._where(section, key),
+                    f"{key}: expected a positive number, got {value!r}"
+                    if value is not None
+                    else f"{key} missing from [{section}]",
+                )
             return float(value)
 
         self.FNOMIN = required("FNOMIN", "VERTICAL")
         self.UNLOADED_RADIUS = required("UNLOADED_RADIUS", "DIMENSION")
         self.VXLOW = float(coeffs.get("VXLOW", 1.0))
         if not self.VXLOW > 0.0:
-            raise InputError(tir.path, tir._where("MODEL", "VXLOW"), f"VXLOW: expected a positive speed, got {self.VXLOW}")
+            raise InputError(
+                tir.path, tir._where("MODEL", "VXLOW"), f"VXLOW: expected a positive speed, got {self.VXLOW}"
+            )
         longvl = coeffs.get("LONGVL")
         if longvl is None:
             if any(getattr(self, k) != 0.0 for k in ("QSY3", "QSY4", "Q_V1", "Q_V2")):
-                raise InputError(tir.path, "[MODEL] LONGVL", "LONGVL missing, but the speed terms (QSY3, QSY4, Q_V1, Q_V2) need it")
+                raise InputError(
+                    tir.path, "[MODEL] LONGVL", "LONGVL missing, but the speed terms (QSY3, QSY4, Q_V1, Q_V2) need it"
+                )
             longvl = 1.0
         if not longvl > 0.0:
-            raise InputError(tir.path, tir._where("MODEL", "LONGVL"), f"LONGVL: expected a positive speed, got {longvl}")
+            raise InputError(
+                tir.path, tir._where("MODEL", "LONGVL"), f"LONGVL: expected a positive speed, got {longvl}"
+            )
         self.LONGVL = float(longvl)
 
         # Pressure: MF 6.x only. Without NOMPRES the pressure terms are off.
@@ -172,16 +211,23 @@ class MFCoefficients:
         self.x_combined = self.RCX1 != 0.0 and self.LXAL != 0.0 and (self.RBX1 != 0.0 or self.RBX3 != 0.0)
         self.y_combined = self.RCY1 != 0.0 and self.LYKA != 0.0 and (self.RBY1 != 0.0 or self.RBY4 != 0.0)
         self.has_shyk = self.RHY1 != 0.0 or self.RHY2 != 0.0
-        self.has_svyk = (self.LVYKA != 0.0 and self.RVY5 != 0.0 and self.RVY6 != 0.0
-                         and (self.RVY1 != 0.0 or self.RVY2 != 0.0 or self.RVY3 != 0.0))
+        self.has_svyk = (
+            self.LVYKA != 0.0
+            and self.RVY5 != 0.0
+            and self.RVY6 != 0.0
+            and (self.RVY1 != 0.0 or self.RVY2 != 0.0 or self.RVY3 != 0.0)
+        )
         self.has_mzr = any(getattr(self, k) != 0.0 for k in ("QDZ6", "QDZ7", "QDZ8", "QDZ9", "QDZ10", "QDZ11"))
         self.has_s = any(getattr(self, k) != 0.0 for k in ("SSZ1", "SSZ2", "SSZ3", "SSZ4")) and self.LS != 0.0
         # Vertical model: Q_FZ1 follows from the stiffness at nominal load (MFeval; Besselink et al. 2010, eq. 4).
         if self.VERTICAL_STIFFNESS > 0.0:
             disc = (self.VERTICAL_STIFFNESS * self.R0 / self.FNOMIN) ** 2 - 4.0 * self.Q_FZ2
             if disc < 0.0:
-                raise InputError(self.source, "[VERTICAL] Q_FZ2",
-                                 f"Q_FZ2 = {self.Q_FZ2:g} is too large for VERTICAL_STIFFNESS (no real Q_FZ1)")
+                raise InputError(
+                    self.source,
+                    "[VERTICAL] Q_FZ2",
+                    f"Q_FZ2 = {self.Q_FZ2:g} is too large for VERTICAL_STIFFNESS (no real Q_FZ1)",
+                )
             self.Q_FZ1_eff = math.sqrt(disc)
         else:
             self.Q_FZ1_eff = 0.0
@@ -189,9 +235,13 @@ class MFCoefficients:
     def range_text(self) -> dict[str, tuple[float, float]]:
         """The file's validity ranges that are given, name -> (min, max)."""
         out = {}
-        for label, lo, hi in (("Fz_N", self.FZMIN, self.FZMAX), ("kappa", self.KPUMIN, self.KPUMAX),
-                              ("alpha_rad", self.ALPMIN, self.ALPMAX), ("gamma_rad", self.CAMMIN, self.CAMMAX),
-                              ("P_Pa", self.PRESMIN, self.PRESMAX)):
+        for label, lo, hi in (
+            ("Fz_N", self.FZMIN, self.FZMAX),
+            ("kappa", self.KPUMIN, self.KPUMAX),
+            ("alpha_rad", self.ALPMIN, self.ALPMAX),
+            ("gamma_rad", self.CAMMIN, self.CAMMAX),
+            ("P_Pa", self.PRESMIN, self.PRESMAX),
+        ):
             if lo is not None or hi is not None:
                 out[label] = (lo if lo is not None else -math.inf, hi if hi is not None else math.inf)
         return out
@@ -206,7 +256,10 @@ def _check_required(tir: TirFile) -> None:
         for key in keys:
             value = tir.number(section, key)
             if value is None:
-                raise InputError(tir.path, f"[{section}] {key}", f"expected a non-zero coefficient ({fit} needs it), "
-                                                                 "got none")
+                raise InputError(
+                    tir.path, f"[{section}] {key}", f"expected a non-zero coefficient ({fit} needs it), got none"
+                )
             if value == 0.0 or not math.isfinite(value):
-                raise InputError(tir.path, tir._where(section, key), f"{key}: expected a non-zero coefficient, got {value}")
+                raise InputError(
+                    tir.path, tir._where(section, key), f"{key}: expected a non-zero coefficient, got {value}"
+                )

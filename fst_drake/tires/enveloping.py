@@ -39,7 +39,7 @@ def effective_profile(z: np.ndarray, dx_m: float, radius_m: float, half_contact_
         if abs(s) > radius_m:
             continue
         lift = np.sqrt(radius_m * radius_m - s * s) - radius_m
-        np.maximum(env, pad[m + j:m + j + len(z)] + lift, out=env)
+        np.maximum(env, pad[m + j : m + j + len(z)] + lift, out=env)
     w = max(1, int(round(2.0 * half_contact_m / dx_m)) | 1)  # odd window, centred
     if w > 1:
         h = w // 2

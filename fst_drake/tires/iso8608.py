@@ -25,7 +25,7 @@ __all__ = ["CLASS_LEVELS_M3", "N0_CYCLE_PER_M", "psd", "isotropic_coherence", "t
 N0_CYCLE_PER_M = 0.1
 WAVINESS = 2.0
 # ISO 8608 Table: Gd(n0) geometric mean of each class, m^3 (m^2 per cycle/m).
-CLASS_LEVELS_M3 = {c: 16e-6 * 4.0 ** i for i, c in enumerate("ABCDEFGH")}
+CLASS_LEVELS_M3 = {c: 16e-6 * 4.0**i for i, c in enumerate("ABCDEFGH")}
 # The band generated: wavelengths 100 m down to 0.1 m (ISO 8608's range of n).
 N_MIN_CYCLE_PER_M = 0.01
 N_MAX_CYCLE_PER_M = 10.0
@@ -43,8 +43,8 @@ def _bessel_k1(x: np.ndarray) -> np.ndarray:
     ch = np.cosh(t)
     out = np.empty_like(x)
     for i0 in range(0, len(x), 2048):  # chunks keep the (n, t) table small
-        xs = x[i0:i0 + 2048, None]
-        out[i0:i0 + 2048] = np.trapezoid(np.exp(-xs * ch) * ch, t, axis=1)
+        xs = x[i0 : i0 + 2048, None]
+        out[i0 : i0 + 2048] = np.trapezoid(np.exp(-xs * ch) * ch, t, axis=1)
     return out
 
 
@@ -62,8 +62,9 @@ def isotropic_coherence(n: np.ndarray, track_m: float) -> np.ndarray:
     return np.clip(out, 0.0, 1.0)
 
 
-def two_track_profile(road_class: str, length_m: float, dx_m: float, seed: int, left_right: str,
-                      track_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def two_track_profile(
+    road_class: str, length_m: float, dx_m: float, seed: int, left_right: str, track_m: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Left and right track heights on ``x = 0, dx, ...`` up to ``length_m``: (x, z_left, z_right), m.
 
     ``left_right``: ``correlated`` (isotropic coherence over ``track_m``),
@@ -92,7 +93,7 @@ def two_track_profile(road_class: str, length_m: float, dx_m: float, seed: int, 
     # irfft(c) = sum_k Re(c_k e^{i 2 pi k j / N}) * 2 / N for 0 < k < N/2: c_k = N/2 * A_k e^{i phi_k}.
     scale = 0.5 * n_fft
     c_left = scale * amp * np.exp(1j * phase_l)
-    c_right = scale * amp * (rho * np.exp(1j * phase_l) + np.sqrt(1.0 - rho ** 2) * np.exp(1j * phase_i))
+    c_right = scale * amp * (rho * np.exp(1j * phase_l) + np.sqrt(1.0 - rho**2) * np.exp(1j * phase_i))
     z_left = np.fft.irfft(c_left, n=n_fft)[:n_pts]
     z_right = np.fft.irfft(c_right, n=n_fft)[:n_pts]
     x = np.arange(n_pts) * dx_m

@@ -68,8 +68,15 @@ class TireModel:
     the inflation pressure (default: the file's INFLPRES).
     """
 
-    def __init__(self, tir: TirFile | str | Path, mount_side: str | None = None, *, tan_alpha: bool = False,
-                 friction_scale: float = 1.0, pressure_Pa: float | None = None):
+    def __init__(
+        self,
+        tir: TirFile | str | Path,
+        mount_side: str | None = None,
+        *,
+        tan_alpha: bool = False,
+        friction_scale: float = 1.0,
+        pressure_Pa: float | None = None,
+    ):
         self.tir = tir if isinstance(tir, TirFile) else read_tir(tir)
         self.c = MFCoefficients(self.tir, friction_scale=friction_scale, tan_alpha=tan_alpha)
         side = (mount_side or self.c.tyreside).lower()
@@ -86,17 +93,26 @@ class TireModel:
 
     # -- construction of variants -----------------------------------------------------
     @classmethod
-    def from_file(cls, path: str | Path, mount_side: str | None = None, **kwargs) -> "TireModel":
+    def from_file(cls, path: str | Path, mount_side: str | None = None, **kwargs) -> TireModel:
         """Read ``path`` and build the model (see the class for the keyword arguments)."""
         return cls(read_tir(path), mount_side, **kwargs)
 
-    def variant(self, *, mount_side: str | None = None, tan_alpha: bool | None = None,
-                friction_scale: float | None = None, pressure_Pa: float | None = None) -> "TireModel":
+    def variant(
+        self,
+        *,
+        mount_side: str | None = None,
+        tan_alpha: bool | None = None,
+        friction_scale: float | None = None,
+        pressure_Pa: float | None = None,
+    ) -> TireModel:
         """The same file with some settings changed (the file is not re-read)."""
-        return TireModel(self.tir, mount_side or self.mount_side,
-                         tan_alpha=self.tan_alpha if tan_alpha is None else tan_alpha,
-                         friction_scale=self.friction_scale if friction_scale is None else friction_scale,
-                         pressure_Pa=self.pressure_Pa if pressure_Pa is None else pressure_Pa)
+        return TireModel(
+            self.tir,
+            mount_side or self.mount_side,
+            tan_alpha=self.tan_alpha if tan_alpha is None else tan_alpha,
+            friction_scale=self.friction_scale if friction_scale is None else friction_scale,
+            pressure_Pa=self.pressure_Pa if pressure_Pa is None else pressure_Pa,
+        )
 
     # -- properties ---------------------------------------------------------------------
     @property
@@ -133,8 +149,9 @@ class TireModel:
         c = self.c
         Vx = c.LONGVL if Vx is None else Vx
         P = self.pressure_Pa if P is None else P
-        Fz, kappa, alpha, gamma, Vx, P = (np.asarray(a, dtype=float) for a in
-                                          np.broadcast_arrays(Fz, kappa, alpha, gamma, Vx, P))
+        Fz, kappa, alpha, gamma, Vx, P = (
+            np.asarray(a, dtype=float) for a in np.broadcast_arrays(Fz, kappa, alpha, gamma, Vx, P)
+        )
         m = self._m
         alpha = alpha * m
         gamma = gamma * m
@@ -157,12 +174,24 @@ class TireModel:
         with np.errstate(divide="ignore", invalid="ignore"):
             out = mf_array(c, Fz, kappa, alpha, gamma, Vx, P, w, omega_re, Fz_low, Fz_u, Vx)
         out = [np.asarray(o, dtype=float) * np.ones_like(Fz) for o in out]
-        return MFResult(out[0], m * out[1], m * out[2], m * out[3], out[4], out[5], np.abs(out[6]), out[7], out[8],
-                        out[9], m * out[10])
+        return MFResult(
+            out[0],
+            m * out[1],
+            m * out[2],
+            m * out[3],
+            out[4],
+            out[5],
+            np.abs(out[6]),
+            out[7],
+            out[8],
+            out[9],
+            m * out[10],
+        )
 
     # -- one point, plain floats (the simulation loop) ----------------------------------------
-    def forces(self, Fz: float, kappa: float, alpha: float, gamma: float, Vx: float, p: float,
-               w: float, omega_re: float) -> tuple:
+    def forces(
+        self, Fz: float, kappa: float, alpha: float, gamma: float, Vx: float, p: float, w: float, omega_re: float
+    ) -> tuple:
         """Combined-slip outputs at one operating point, as a tuple of floats.
 
         For the simulation (the formula partially evaluated for this file's
@@ -205,8 +234,9 @@ class TireModel:
         fast = self._mf_fast
         if fast is None:
             fast = self._mf_fast = specialize(mf_scalar, c, SCALAR_OPS)
-        Fx, Fy, Mz, Mx, My, mux, muy, Kxk, Kya, t, Mzr = fast(c, Fz, kappa, alpha, gamma, Vx, p, w, omega_re,
-                                                                Fz_low, Fz_u, 1.0)
+        Fx, Fy, Mz, Mx, My, mux, muy, Kxk, Kya, t, Mzr = fast(
+            c, Fz, kappa, alpha, gamma, Vx, p, w, omega_re, Fz_low, Fz_u, 1.0
+        )
         return Fx, m * Fy, m * Mz, m * Mx, My, mux, abs(muy), Kxk, Kya, t, m * Mzr
 
     # -- characteristic numbers -------------------------------------------------------------------
@@ -257,5 +287,7 @@ class TireModel:
         return PeakFriction(Fz, fxm / Fz, km, fym / Fz, am)
 
     def __repr__(self) -> str:
-        return (f"TireModel({Path(self.path).name!r}, {self.version}, mounted {self.mount_side}"
-                f"{' (mirrored)' if self.mirrored else ''}, friction_scale={self.friction_scale:g})")
+        return (
+            f"TireModel({Path(self.path).name!r}, {self.version}, mounted {self.mount_side}"
+            f"{' (mirrored)' if self.mirrored else ''}, friction_scale={self.friction_scale:g})"
+        )

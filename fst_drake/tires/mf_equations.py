@@ -34,7 +34,8 @@ Terms whose coefficients are all zero are skipped on flags of
 from __future__ import annotations
 
 import math
-from typing import Callable, NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 
@@ -60,9 +61,21 @@ class MFResult(NamedTuple):
     Mzr: float  # residual torque, N m (4.E75)
 
 
-def make_mf(atan: Callable, sin: Callable, cos: Callable, tan: Callable, sqrt: Callable, exp: Callable,
-            fabs: Callable, min1: Callable, sgn: Callable, sign0: Callable, neg_if_negative: Callable,
-            power: Callable, sin_pi2_clip: Callable) -> Callable:
+def make_mf(
+    atan: Callable,
+    sin: Callable,
+    cos: Callable,
+    tan: Callable,
+    sqrt: Callable,
+    exp: Callable,
+    fabs: Callable,
+    min1: Callable,
+    sgn: Callable,
+    sign0: Callable,
+    neg_if_negative: Callable,
+    power: Callable,
+    sin_pi2_clip: Callable,
+) -> Callable:
     """Build the combined-slip Magic Formula for one set of elementary operations.
 
     ``min1(x)`` is ``min(x, 1)``; ``sgn`` is the sign with ``sgn(0) = 1`` (MFeval's
@@ -136,8 +149,14 @@ def make_mf(atan: Callable, sin: Callable, cos: Callable, tan: Callable, sqrt: C
         pky_p = 1.0 + c.PPY1 * dpi
         pky2_p = 1.0 + c.PPY2 * dpi
         fz_n = Fz * c.inv_Fz0p
-        Kya = (c.PKY1 * Fz0p * pky_p * (1.0 - c.PKY3 * fabs(gy))
-               * sin(c.PKY4 * atan(fz_n / ((c.PKY2 + c.PKY5 * gy * gy) * pky2_p))) * c.LKY)
+        Kya = (
+            c.PKY1
+            * Fz0p
+            * pky_p
+            * (1.0 - c.PKY3 * fabs(gy))
+            * sin(c.PKY4 * atan(fz_n / ((c.PKY2 + c.PKY5 * gy * gy) * pky2_p)))
+            * c.LKY
+        )
         Kya_p = Kya + EPS * sgn(Kya)  # (4.E39)
         SVyg = Fz * (c.PVY3 + c.PVY4 * dfz) * gy * c.LKYC * LMUY_p  # (4.E28)
         SHy_0 = (c.PHY1 + c.PHY2 * dfz) * c.LHY
@@ -200,18 +219,38 @@ def make_mf(atan: Callable, sin: Callable, cos: Callable, tan: Callable, sqrt: C
         SHt = c.QHZ1 + c.QHZ2 * dfz + (c.QHZ3 + c.QHZ4 * dfz) * gz  # (4.E35)
         ar = a_s + SHy + SVy / Kya_p  # (4.E37, 4.E38)
         at = a_s + SHt  # (4.E34)
-        Dt = ((c.QDZ1 + c.QDZ2 * dfz) * (1.0 - c.PPZ1 * dpi) * (1.0 + c.QDZ3 * gzr + c.QDZ4 * gzr * gzr)
-              * Fz_low * c.R0_over_Fz0p * c.LTR)  # (A60)
-        Bt = (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) * (1.0 + c.QBZ4 * gzr + c.QBZ5 * fabs(gzr)) * c.LKY / LMUY_s  # (A58)
+        Dt = (
+            (c.QDZ1 + c.QDZ2 * dfz)
+            * (1.0 - c.PPZ1 * dpi)
+            * (1.0 + c.QDZ3 * gzr + c.QDZ4 * gzr * gzr)
+            * Fz_low
+            * c.R0_over_Fz0p
+            * c.LTR
+        )  # (A60)
+        Bt = (
+            (c.QBZ1 + c.QBZ2 * dfz + c.QBZ3 * dfz * dfz) * (1.0 + c.QBZ4 * gzr + c.QBZ5 * fabs(gzr)) * c.LKY / LMUY_s
+        )  # (A58)
         Ct = c.QCZ1
-        Et = min1((c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz) * (1.0 + (c.QEZ4 + c.QEZ5 * gz) * _TWO_OVER_PI * atan(Bt * Ct * at)))
+        Et = min1(
+            (c.QEZ1 + c.QEZ2 * dfz + c.QEZ3 * dfz * dfz)
+            * (1.0 + (c.QEZ4 + c.QEZ5 * gz) * _TWO_OVER_PI * atan(Bt * Ct * at))
+        )
         kk = Kxk / Kya_p * kappa
         at_eq = atan(sqrt(tan(at) ** 2 + kk * kk)) * sign0(at)  # (A55)
         if c.has_mzr:
-            Dr = (Fz_low * c.R0 * ((c.QDZ6 + c.QDZ7 * dfz) * c.LRES
-                                   + ((c.QDZ8 + c.QDZ9 * dfz) * (1.0 + c.PPZ2 * dpi)
-                                      + (c.QDZ10 + c.QDZ11 * dfz) * fabs(gz)) * gz * c.LKZC)
-                  * LMUY_s * sign0(Vx) * cos(a_s))  # (4.E47)
+            Dr = (
+                Fz_low
+                * c.R0
+                * (
+                    (c.QDZ6 + c.QDZ7 * dfz) * c.LRES
+                    + ((c.QDZ8 + c.QDZ9 * dfz) * (1.0 + c.PPZ2 * dpi) + (c.QDZ10 + c.QDZ11 * dfz) * fabs(gz))
+                    * gz
+                    * c.LKZC
+                )
+                * LMUY_s
+                * sign0(Vx)
+                * cos(a_s)
+            )  # (4.E47)
             Br = c.QBZ9 * c.LKY / LMUY_s + c.QBZ10 * By * Cy  # (4.E45)
             ar_eq = atan(sqrt(tan(ar) ** 2 + kk * kk)) * sign0(ar)  # (A54)
             Mzr = Dr * cos(atan(Br * ar_eq)) * w  # (4.E75), Cr = 1 without turn slip
@@ -249,7 +288,9 @@ def make_mf(atan: Callable, sin: Callable, cos: Callable, tan: Callable, sqrt: C
         fz_x = Fz_x * c.inv_Fz0
         mx = c.QSX1 * c.LVMX - c.QSX2 * gamma * (1.0 + c.PPMX1 * dpi) - c.QSX12 * gamma * fabs(gamma) + c.QSX3 * fy_n
         if c.QSX4 != 0.0:
-            mx = mx + c.QSX4 * cos(c.QSX5 * atan((c.QSX6 * fz_x) ** 2)) * sin(c.QSX7 * gamma + c.QSX8 * atan(c.QSX9 * fy_n))
+            mx = mx + c.QSX4 * cos(c.QSX5 * atan((c.QSX6 * fz_x) ** 2)) * sin(
+                c.QSX7 * gamma + c.QSX8 * atan(c.QSX9 * fy_n)
+            )
         if c.QSX10 != 0.0:
             mx = mx + c.QSX10 * atan(c.QSX11 * fz_x) * gamma
         Mx = c.R0 * Fz_x * c.LMX * mx + c.R0 * Fy * c.LMX * (c.QSX13 + c.QSX14 * fabs(gamma))
@@ -261,10 +302,20 @@ def make_mf(atan: Callable, sin: Callable, cos: Callable, tan: Callable, sqrt: C
         if c.is_mf52:
             My = -c.R0 * Fz_u * c.LMY * (c.QSY1 + c.QSY2 * Fx * c.inv_Fz0 + c.QSY3 * fabs(vr) + c.QSY4 * vr2 * vr2)
         else:
-            My = (-c.R0 * c.FNOMIN * c.LMY
-                  * (c.QSY1 + c.QSY2 * Fx * c.inv_Fz0 + c.QSY3 * fabs(vr) + c.QSY4 * vr2 * vr2
-                     + (c.QSY5 + c.QSY6 * fz_y) * gamma * gamma)
-                  * power(fz_y, c.QSY7) * power(1.0 + dpi, c.QSY8))
+            My = (
+                -c.R0
+                * c.FNOMIN
+                * c.LMY
+                * (
+                    c.QSY1
+                    + c.QSY2 * Fx * c.inv_Fz0
+                    + c.QSY3 * fabs(vr)
+                    + c.QSY4 * vr2 * vr2
+                    + (c.QSY5 + c.QSY6 * fz_y) * gamma * gamma
+                )
+                * power(fz_y, c.QSY7)
+                * power(1.0 + dpi, c.QSY8)
+            )
         My = neg_if_negative(My, vdir)
         # Below VXLOW of rolling speed the torque fades with the wheel's rotation and
         # reverses with it (MFeval's interpolation, written in Omega*Re).
@@ -301,21 +352,43 @@ def _sin_pi2_clip_scalar(r: float) -> float:
 
 
 def _power(x: float, e: float) -> float:
-    return x ** e if x > 0.0 else 0.0
+    return x**e if x > 0.0 else 0.0
 
 
 def _sin_pi2_clip_array(r):
     return np.sin(0.5 * np.pi * np.clip(r, -1.0, 1.0))
 
 
-SCALAR_OPS = dict(atan=math.atan, sin=math.sin, cos=math.cos, tan=math.tan, sqrt=math.sqrt, exp=math.exp,
-                  fabs=abs, min1=_min1, sgn=_sgn, sign0=_sign0, neg_if_negative=_neg_if_negative, power=_power,
-                  sin_pi2_clip=_sin_pi2_clip_scalar)
-ARRAY_OPS = dict(atan=np.arctan, sin=np.sin, cos=np.cos, tan=np.tan, sqrt=np.sqrt, exp=np.exp,
-                 fabs=np.abs, min1=lambda x: np.minimum(x, 1.0), sgn=lambda x: np.where(x < 0.0, -1.0, 1.0),
-                 sign0=np.sign, neg_if_negative=lambda x, v: np.where(v < 0.0, -x, x),
-                 power=lambda x, e: np.where(x > 0.0, np.abs(x) ** e, 0.0),
-                 sin_pi2_clip=_sin_pi2_clip_array)
+SCALAR_OPS = dict(
+    atan=math.atan,
+    sin=math.sin,
+    cos=math.cos,
+    tan=math.tan,
+    sqrt=math.sqrt,
+    exp=math.exp,
+    fabs=abs,
+    min1=_min1,
+    sgn=_sgn,
+    sign0=_sign0,
+    neg_if_negative=_neg_if_negative,
+    power=_power,
+    sin_pi2_clip=_sin_pi2_clip_scalar,
+)
+ARRAY_OPS = dict(
+    atan=np.arctan,
+    sin=np.sin,
+    cos=np.cos,
+    tan=np.tan,
+    sqrt=np.sqrt,
+    exp=np.exp,
+    fabs=np.abs,
+    min1=lambda x: np.minimum(x, 1.0),
+    sgn=lambda x: np.where(x < 0.0, -1.0, 1.0),
+    sign0=np.sign,
+    neg_if_negative=lambda x, v: np.where(v < 0.0, -x, x),
+    power=lambda x, e: np.where(x > 0.0, np.abs(x) ** e, 0.0),
+    sin_pi2_clip=_sin_pi2_clip_array,
+)
 
 
 mf_scalar = make_mf(**SCALAR_OPS)
@@ -348,8 +421,13 @@ def load_properties(c, Fz: float, gamma: float, p: float) -> tuple[float, float,
     gy = g_s * c.gy
     mux = (c.PDX1 + c.PDX2 * dfz) * (1.0 + c.PPX3 * dpi + c.PPX4 * dpi * dpi) * (1.0 - c.PDX3 * gx * gx) * c.LMUX
     Kxk = Fz * (c.PKX1 + c.PKX2 * dfz) * exp(c.PKX3 * dfz) * (1.0 + c.PPX1 * dpi + c.PPX2 * dpi * dpi) * c.LKX
-    Kya = (c.PKY1 * c.Fz0p * (1.0 + c.PPY1 * dpi) * (1.0 - c.PKY3 * fabs(gy))
-           * sin(c.PKY4 * atan(Fz * c.inv_Fz0p / ((c.PKY2 + c.PKY5 * gy * gy) * (1.0 + c.PPY2 * dpi)))) * c.LKY)
+    Kya = (
+        c.PKY1
+        * c.Fz0p
+        * (1.0 + c.PPY1 * dpi)
+        * (1.0 - c.PKY3 * fabs(gy))
+        * sin(c.PKY4 * atan(Fz * c.inv_Fz0p / ((c.PKY2 + c.PKY5 * gy * gy) * (1.0 + c.PPY2 * dpi))))
+        * c.LKY
+    )
     muy = (c.PDY1 + c.PDY2 * dfz) * (1.0 + c.PPY3 * dpi + c.PPY4 * dpi * dpi) * (1.0 - c.PDY3 * gy * gy) * c.LMUY
     return Kxk, Kya, mux, muy
-

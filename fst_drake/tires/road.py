@@ -11,9 +11,8 @@ faster contact structure can replace their insides without touching callers.
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
-
 import math
+from abc import ABC, abstractmethod
 
 __all__ = ["Road", "FlatRoad", "GridRoad", "PadRoad", "FrictionZone", "Vec3"]
 
@@ -132,7 +131,6 @@ class FlatRoad(_ZonedFriction, Road):
         return (p[0] + t * d[0], p[1] + t * d[1], self.z0), (0.0, 0.0, 1.0)
 
 
-
 class GridRoad(_ZonedFriction, Road):
     """A height field on a regular grid along x and given columns across y, interpolated bilinearly.
 
@@ -143,8 +141,15 @@ class GridRoad(_ZonedFriction, Road):
     ``raw`` the surface as described, kept for the run folder.
     """
 
-    def __init__(self, x0: float, dx: float, ys: list[float], z: list, raw: list | None = None,
-                 zones: list[FrictionZone] | None = None):
+    def __init__(
+        self,
+        x0: float,
+        dx: float,
+        ys: list[float],
+        z: list,
+        raw: list | None = None,
+        zones: list[FrictionZone] | None = None,
+    ):
         if len(ys) < 2 or any(b <= a for a, b in zip(ys, ys[1:])):
             raise ValueError("GridRoad needs two or more ascending y columns")
         self.x0, self.dx = float(x0), float(dx)

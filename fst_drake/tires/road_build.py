@@ -55,8 +55,9 @@ def tire_envelope_lengths(vehicle) -> tuple[float, float]:
     return radius, half
 
 
-def build_road(road: Any, track_m: float = 1.2, tire_radius_m: float = 0.26, half_contact_m: float = 0.07,
-               file: str = "scenario") -> Road:
+def build_road(
+    road: Any, track_m: float = 1.2, tire_radius_m: float = 0.26, half_contact_m: float = 0.07, file: str = "scenario"
+) -> Road:
     """The scenario's road (a :class:`~fst_drake.events.scenario.RoadDef`) as a :class:`Road`.
 
     ``track_m`` (the wheel tracks' distance, for the left/right coherence),
@@ -96,8 +97,11 @@ def read_crg(path: str, file: str = "scenario"):
     try:
         import pyopencrg
     except ImportError:  # the package pins it; a bare checkout may lack it
-        raise InputError(file, "road.surface.file", "expected the pyopencrg package to read .crg files "
-                         "(pip install pyopencrg==0.2.2)") from None
+        raise InputError(
+            file,
+            "road.surface.file",
+            "expected the pyopencrg package to read .crg files (pip install pyopencrg==0.2.2)",
+        ) from None
     import warnings
 
     try:
@@ -108,12 +112,12 @@ def read_crg(path: str, file: str = "scenario"):
         lines = [l.strip() for l in str(exc).splitlines() if l.strip()]
         reasons = [l.lstrip("- ") for l in lines if l.startswith("-")]  # pyopencrg lists its findings so
         first = reasons[0] if reasons else (lines[0] if lines else type(exc).__name__)
-        raise InputError(path, None, f"expected a valid OpenCRG file, got one that cannot be read ({first})") \
-            from None
+        raise InputError(path, None, f"expected a valid OpenCRG file, got one that cannot be read ({first})") from None
 
 
-def _crg_road(path: str, obstacles: list[Obstacle], zones: list[FrictionZone], radius: float, half: float,
-              file: str) -> GridRoad:
+def _crg_road(
+    path: str, obstacles: list[Obstacle], zones: list[FrictionZone], radius: float, half: float, file: str
+) -> GridRoad:
     """An OpenCRG file (read by pyopencrg) as a grid: u along +x from x = 0, v along y.
 
     The reference line is straightened (the car drives along it as along x):
@@ -133,8 +137,11 @@ def _crg_road(path: str, obstacles: list[Obstacle], zones: list[FrictionZone], r
     x = uu - u[0]
     for o in obstacles:
         if o.x_m < x[0] or o.x_end_m > x[-1]:
-            raise InputError(file, "road.obstacles", f"expected obstacles on the CRG road (0 to {x[-1]:g} m), got "
-                             f"one at {o.x_m:g} to {o.x_end_m:g} m")
+            raise InputError(
+                file,
+                "road.obstacles",
+                f"expected obstacles on the CRG road (0 to {x[-1]:g} m), got one at {o.x_m:g} to {o.x_end_m:g} m",
+            )
         h = obstacle_height(o, x)
         for j, vj in enumerate(v):
             if o.side == "both" or (o.side == "left" and vj > 0) or (o.side == "right" and vj < 0):

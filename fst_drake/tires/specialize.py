@@ -22,16 +22,27 @@ import ast
 import inspect
 import math
 import textwrap
-from typing import Callable
+from collections.abc import Callable
 
 __all__ = ["specialize"]
 
-_PURE = {"atan": math.atan, "sin": math.sin, "cos": math.cos, "tan": math.tan, "sqrt": math.sqrt,
-         "exp": math.exp, "fabs": abs}
+_PURE = {
+    "atan": math.atan,
+    "sin": math.sin,
+    "cos": math.cos,
+    "tan": math.tan,
+    "sqrt": math.sqrt,
+    "exp": math.exp,
+    "fabs": abs,
+}
 
 
 def _const(node: ast.AST) -> bool:
-    return isinstance(node, ast.Constant) and isinstance(node.value, (int, float, bool)) and not isinstance(node.value, str)
+    return (
+        isinstance(node, ast.Constant)
+        and isinstance(node.value, (int, float, bool))
+        and not isinstance(node.value, str)
+    )
 
 
 def _is(node: ast.AST, value: float) -> bool:
@@ -111,8 +122,12 @@ class _Fold(ast.NodeTransformer):
 
     def visit_Call(self, node: ast.Call) -> ast.AST:
         self.generic_visit(node)
-        if (isinstance(node.func, ast.Name) and node.func.id in self.pure and not node.keywords
-                and all(_const(a) for a in node.args)):
+        if (
+            isinstance(node.func, ast.Name)
+            and node.func.id in self.pure
+            and not node.keywords
+            and all(_const(a) for a in node.args)
+        ):
             return ast.copy_location(ast.Constant(self.pure[node.func.id](*[a.value for a in node.args])), node)
         return node
 
@@ -180,8 +195,12 @@ def specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     the returned function keeps the template's signature, ``c`` included, so
     that it is a drop-in replacement.
     """
-    key = (template.__module__, template.__qualname__, repr(sorted(vars(coeffs).items())),
-           tuple(sorted((k, id(v)) for k, v in namespace.items())))
+    key = (
+        template.__module__,
+        template.__qualname__,
+        repr(sorted(vars(coeffs).items())),
+        tuple(sorted((k, id(v)) for k, v in namespace.items())),
+    )
     if key not in _COMPILED:
         _COMPILED[key] = _specialize(template, coeffs, namespace)
     return _COMPILED[key]

@@ -92,8 +92,11 @@ class TirFile:
             return _to_float(raw)
         except ValueError:
             line = self.key_lines.get((section.upper(), key.upper()))
-            raise InputError(self.path, f"line {line}" if line else f"[{section.upper()}] {key.upper()}",
-                             f"{key.upper()}: expected a number, got '{raw}'") from None
+            raise InputError(
+                self.path,
+                f"line {line}" if line else f"[{section.upper()}] {key.upper()}",
+                f"{key.upper()}: expected a number, got '{raw}'",
+            ) from None
 
     def text(self, section: str, key: str, default: str | None = None) -> str | None:
         """``[section] key`` as a string (numbers are returned as written by ``repr``)."""
@@ -126,8 +129,11 @@ class TirFile:
         if value is None:
             raise InputError(self.path, "[MODEL] FITTYP", "missing: the Magic Formula version (6, 21, 61 or 62)")
         if value != int(value) or int(value) not in MF_VERSIONS:
-            raise InputError(self.path, self._where("MODEL", "FITTYP"),
-                             f"FITTYP: expected 6 or 21 (MF 5.2), 61 (MF 6.1) or 62 (MF 6.2), got {value:g}")
+            raise InputError(
+                self.path,
+                self._where("MODEL", "FITTYP"),
+                f"FITTYP: expected 6 or 21 (MF 5.2), 61 (MF 6.1) or 62 (MF 6.2), got {value:g}",
+            )
         return int(value)
 
     @property
@@ -152,7 +158,9 @@ class TirFile:
             return "left"
         if side in ("RIGHT", "R"):
             return "right"
-        raise InputError(self.path, self._where("MODEL", "TYRESIDE"), f"TYRESIDE: expected 'LEFT' or 'RIGHT', got '{side}'")
+        raise InputError(
+            self.path, self._where("MODEL", "TYRESIDE"), f"TYRESIDE: expected 'LEFT' or 'RIGHT', got '{side}'"
+        )
 
     def check_si_units(self) -> None:
         """Raise :class:`InputError` unless ``[UNITS]`` is SI (or absent).
@@ -167,8 +175,11 @@ class TirFile:
                 continue
             name = str(unit).strip().lower()
             if name not in allowed:
-                raise InputError(self.path, self._where("UNITS", key),
-                                 f"{key} = '{unit}': only SI units ({allowed[0]}) are supported; convert the file")
+                raise InputError(
+                    self.path,
+                    self._where("UNITS", key),
+                    f"{key} = '{unit}': only SI units ({allowed[0]}) are supported; convert the file",
+                )
 
     def _where(self, section: str, key: str) -> str:
         line = self.key_lines.get((section.upper(), key.upper()))
@@ -208,14 +219,15 @@ def _parse_value(raw: str, source: str, lineno: int, key: str) -> float | str | 
         end = raw.find(q, 1)
         if end < 0:
             raise InputError(source, f"line {lineno}", f"{key}: unterminated quoted string {raw}")
-        if raw[end + 1:].strip():
+        if raw[end + 1 :].strip():
             raise InputError(source, f"line {lineno}", f"{key}: unexpected text after the quoted string: {raw}")
         return raw[1:end]
     try:
         return _to_float(raw)
     except ValueError:
-        raise InputError(source, f"line {lineno}",
-                         f"{key}: expected a number or a quoted string, got '{raw}'") from None
+        raise InputError(
+            source, f"line {lineno}", f"{key}: expected a number or a quoted string, got '{raw}'"
+        ) from None
 
 
 def parse_tir(text: str, source: str = "<string>") -> TirFile:
@@ -248,7 +260,9 @@ def parse_tir(text: str, source: str = "<string>") -> TirFile:
         if body.startswith("{"):
             # Header of a table section: {col col ...}.
             if not body.endswith("}"):
-                raise InputError(source, f"line {lineno}", f"malformed table header {body!r}, expected {{name name ...}}")
+                raise InputError(
+                    source, f"line {lineno}", f"malformed table header {body!r}, expected {{name name ...}}"
+                )
             columns = body[1:-1].split()
             table = TirTable(name=section, columns=columns)
             tir.tables[section] = table
@@ -272,13 +286,18 @@ def parse_tir(text: str, source: str = "<string>") -> TirFile:
         try:
             row = [_to_float(p) for p in parts]
         except ValueError:
-            raise InputError(source, f"line {lineno}", f"expected KEY = value, [SECTION] or a comment, got {stripped!r}") from None
+            raise InputError(
+                source, f"line {lineno}", f"expected KEY = value, [SECTION] or a comment, got {stripped!r}"
+            ) from None
         if table is None:
             table = TirTable(name=section, columns=[f"c{i}" for i in range(len(row))])
             tir.tables[section] = table
         if table.rows and len(row) != len(table.rows[0]) or (table.columns and len(row) != len(table.columns)):
-            raise InputError(source, f"line {lineno}",
-                             f"table [{section}] row has {len(row)} values, expected {len(table.columns) or len(table.rows[0])}")
+            raise InputError(
+                source,
+                f"line {lineno}",
+                f"table [{section}] row has {len(row)} values, expected {len(table.columns) or len(table.rows[0])}",
+            )
         table.rows.append(row)
     # Table sections are kept as tables only.
     for name in list(tir.tables):

@@ -33,7 +33,7 @@ dominates at n = 4.
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -45,16 +45,28 @@ from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 from fst_drake.tires.axes import contact_frame
 from fst_drake.tires.magic_formula import TireModel
 from fst_drake.tires.mf_equations import SCALAR_OPS, load_properties
-from fst_drake.tires.specialize import specialize
 from fst_drake.tires.road import FlatRoad, Road
+from fst_drake.tires.specialize import specialize
 from fst_drake.tires.transient import SlipDynamics
 from fst_drake.tires.vertical import VerticalModel
 
 __all__ = ["TireSystem", "CHANNELS", "DEFLECTIONS_PER_WHEEL", "corner_side"]
 
 # Per-corner output channels, in order. Forces and moments in the tire's ISO-W axes.
-CHANNELS = ("Fx_N", "Fy_N", "Fz_N", "Mz_Nm", "Mx_Nm", "My_Nm", "slip_ratio", "slip_angle_rad",
-            "inclination_rad", "loaded_radius_m", "contact_speed_mps", "effective_radius_m")
+CHANNELS = (
+    "Fx_N",
+    "Fy_N",
+    "Fz_N",
+    "Mz_Nm",
+    "Mx_Nm",
+    "My_Nm",
+    "slip_ratio",
+    "slip_angle_rad",
+    "inclination_rad",
+    "loaded_radius_m",
+    "contact_speed_mps",
+    "effective_radius_m",
+)
 # Deflection state per wheel: u, v (m) and the last Fx, Fy (N, for the load's Q_FCX/Q_FCY terms).
 DEFLECTIONS_PER_WHEEL = 4
 # Applied force per wheel in the sampled mode's state: torque and force in W at the contact point, and the point in B.
@@ -83,8 +95,16 @@ class _Wheel:
         self.vertical = VerticalModel(tire.c, tire.tir, tire.pressure_Pa)
         inertia = body.default_spatial_inertia().CalcRotationalInertia().get_moments()
         kxk, kya, _, _ = load_properties(tire.c, tire.c.FNOMIN, 0.0, tire.pressure_Pa)
-        self.slip = SlipDynamics(tire.c, time_step, spin_inertia=float(inertia[1]), mass=body.default_mass(),
-                                 zeta=zeta, pressure_Pa=tire.pressure_Pa, Kxk_nominal=kxk, Kya_nominal=kya)
+        self.slip = SlipDynamics(
+            tire.c,
+            time_step,
+            spin_inertia=float(inertia[1]),
+            mass=body.default_mass(),
+            zeta=zeta,
+            pressure_Pa=tire.pressure_Pa,
+            Kxk_nominal=kxk,
+            Kya_nominal=kya,
+        )
         self.m = -1.0 if tire.mirrored else 1.0  # file-side inclination for load_properties
         self.load_properties = specialize(load_properties, tire.c, SCALAR_OPS)
         self.free_radius = self.vertical.free_radius(0.0)
@@ -129,9 +149,16 @@ class TireSystem(LeafSystem):
     sampled output ports the outputs are valid after ``Simulator.Initialize()``.
     """
 
-    def __init__(self, plant: MultibodyPlant, wheel_bodies: Mapping[str, object], tires: Mapping[str, TireModel],
-                 road: Road | None = None, friction_scale: float = 1.0, time_step: float = 1e-3,
-                 low_speed_damping_ratio: float = 0.5):
+    def __init__(
+        self,
+        plant: MultibodyPlant,
+        wheel_bodies: Mapping[str, object],
+        tires: Mapping[str, TireModel],
+        road: Road | None = None,
+        friction_scale: float = 1.0,
+        time_step: float = 1e-3,
+        low_speed_damping_ratio: float = 0.5,
+    ):
         LeafSystem.__init__(self)
         if set(wheel_bodies) != set(tires):
             raise ValueError(f"wheel_bodies {sorted(wheel_bodies)} and tires {sorted(tires)} name different corners")
@@ -161,17 +188,18 @@ class TireSystem(LeafSystem):
 
         self._poses_port = self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform()]))
         self._velocities_port = self.DeclareAbstractInputPort(
-            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()]))
+            "body_spatial_velocities", AbstractValue.Make([SpatialVelocity()])
+        )
         alloc_forces = lambda: AbstractValue.Make([_ExternalForce()])  # noqa: E731
         if self._sampled:
             # State: deflections | applied forces | channels, all computed in the update.
             self._state_index = self.DeclareDiscreteState(self._nd + self._nf + self._nc)
             self._memo_key: list[float] | None = None
             self._memo_forces: list = []
-            self.DeclareAbstractOutputPort("spatial_forces", alloc_forces, self._forces_from_state,
-                                           {self.xd_ticket()})
-            self.DeclareVectorOutputPort("channels", BasicVector(self._nc), self._channels_from_state,
-                                         {self.xd_ticket()})
+            self.DeclareAbstractOutputPort("spatial_forces", alloc_forces, self._forces_from_state, {self.xd_ticket()})
+            self.DeclareVectorOutputPort(
+                "channels", BasicVector(self._nc), self._channels_from_state, {self.xd_ticket()}
+            )
             self.DeclareInitializationDiscreteUpdateEvent(self._update_sampled)
             self.DeclarePeriodicDiscreteUpdateEvent(self._time_step, 0.0, self._update_sampled)
         else:
@@ -181,12 +209,16 @@ class TireSystem(LeafSystem):
                 return AbstractValue.Make(([], np.zeros(self._nc), np.zeros(self._nd)))
 
             self._step_cache = self.DeclareCacheEntry(
-                "tire forces, channels and next deflections", ValueProducer(allocate=allocate, calc=self._calc_live),
-                {self.all_input_ports_ticket(), self.xd_ticket()})
-            self.DeclareAbstractOutputPort("spatial_forces", alloc_forces, self._forces_live,
-                                           {self._step_cache.ticket()})
-            self.DeclareVectorOutputPort("channels", BasicVector(self._nc), self._channels_live,
-                                         {self._step_cache.ticket()})
+                "tire forces, channels and next deflections",
+                ValueProducer(allocate=allocate, calc=self._calc_live),
+                {self.all_input_ports_ticket(), self.xd_ticket()},
+            )
+            self.DeclareAbstractOutputPort(
+                "spatial_forces", alloc_forces, self._forces_live, {self._step_cache.ticket()}
+            )
+            self.DeclareVectorOutputPort(
+                "channels", BasicVector(self._nc), self._channels_live, {self._step_cache.ticket()}
+            )
             self.DeclarePeriodicDiscreteUpdateEvent(self._time_step, 0.0, self._update_live)
 
     # -- public helpers ------------------------------------------------------------------
@@ -225,7 +257,7 @@ class TireSystem(LeafSystem):
         and the last ``Fx, Fy`` (N). Call before ``Simulator.Initialize()``.
         """
         value = context.get_discrete_state(self._state_index).value().copy()
-        value[:self._nd] = 0.0 if deflections is None else np.asarray(deflections, dtype=float)
+        value[: self._nd] = 0.0 if deflections is None else np.asarray(deflections, dtype=float)
         context.SetDiscreteState(self._state_index, value)
 
     def refresh(self, context) -> None:
@@ -257,7 +289,7 @@ class TireSystem(LeafSystem):
         next_state: list[float] = []
         k = 0
         for wheel in self._wheels:
-            u, v, fx_prev, fy_prev = deflections[k:k + DEFLECTIONS_PER_WHEEL]
+            u, v, fx_prev, fy_prev = deflections[k : k + DEFLECTIONS_PER_WHEEL]
             k += DEFLECTIONS_PER_WHEEL
             X = poses[wheel.index].GetAsMatrix34().tolist()
             frame = contact_frame(X, velocities[wheel.index].get_coeffs().tolist(), road)
@@ -284,14 +316,15 @@ class TireSystem(LeafSystem):
             vsy = frame.vy
             kxk, kya, mux, muy = props(c, fz, gamma * wheel.m, wheel.pressure)
             u, v, kappa_mf, alpha_mf, w = wheel.slip.step(u, v, vx, vsx, vsy, fz, kxk, kya, mux, muy, gamma)
-            Fx, Fy, Mz, Mx, My = tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w,
-                                                    omega * re)[:5]
+            Fx, Fy, Mz, Mx, My = tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w, omega * re)[:5]
             r = frame.r_wc
             r0, r1, r2 = X
             # Contact point in the wheel body frame: R_WB^T (C - p).
-            p_B = (r0[0] * r[0] + r1[0] * r[1] + r2[0] * r[2],
-                   r0[1] * r[0] + r1[1] * r[1] + r2[1] * r[2],
-                   r0[2] * r[0] + r1[2] * r[1] + r2[2] * r[2])
+            p_B = (
+                r0[0] * r[0] + r1[0] * r[1] + r2[0] * r[2],
+                r0[1] * r[0] + r1[1] * r[1] + r2[1] * r[2],
+                r0[2] * r[0] + r1[2] * r[1] + r2[2] * r[2],
+            )
             forces.append((frame.to_world(Mx, My, Mz), frame.to_world(Fx, Fy, fz), p_B))
             channels.extend((Fx, Fy, fz, Mz, Mx, My, kappa_mf, alpha_mf, gamma, frame.loaded_radius, vx, re))
             next_state.extend((u, v, Fx, Fy))
@@ -331,7 +364,7 @@ class TireSystem(LeafSystem):
 
     # -- sampled plant outputs: the update computes, the outputs read the state -----------------------
     def _update_sampled(self, context, discrete_state) -> None:
-        deflections = context.get_discrete_state(self._state_index).value()[:self._nd].tolist()
+        deflections = context.get_discrete_state(self._state_index).value()[: self._nd].tolist()
         forces, channels, next_state = self._evaluate(context, deflections)
         flat = []
         for f in forces:
@@ -347,17 +380,17 @@ class TireSystem(LeafSystem):
         self._memo_forces = self._external_forces(forces)
 
     def _forces_from_state(self, context, output) -> None:
-        flat = context.get_discrete_state(self._state_index).value()[self._nd:self._nd + self._nf].tolist()
+        flat = context.get_discrete_state(self._state_index).value()[self._nd : self._nd + self._nf].tolist()
         if flat != self._memo_key:
             # Another context, or a state set by hand: rebuild from the state (NaN never compares equal,
             # so a wheel off the ground forces a rebuild; that costs a few microseconds).
             forces = []
             for i in range(self._n):
-                f = flat[i * _FORCE_PER_WHEEL:(i + 1) * _FORCE_PER_WHEEL]
+                f = flat[i * _FORCE_PER_WHEEL : (i + 1) * _FORCE_PER_WHEEL]
                 forces.append(None if math.isnan(f[0]) else (f[0:3], f[3:6], f[6:9]))
             self._memo_key = flat
             self._memo_forces = self._external_forces(forces)
         output.set_value(self._memo_forces)
 
     def _channels_from_state(self, context, output) -> None:
-        output.SetFromVector(context.get_discrete_state(self._state_index).value()[self._nd + self._nf:])
+        output.SetFromVector(context.get_discrete_state(self._state_index).value()[self._nd + self._nf :])

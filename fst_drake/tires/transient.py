@@ -54,8 +54,8 @@ from __future__ import annotations
 
 import math
 
-from fst_drake.tires.coefficients import MFCoefficients
 from fst_drake.constants import G
+from fst_drake.tires.coefficients import MFCoefficients
 
 __all__ = ["SlipDynamics"]
 
@@ -72,9 +72,17 @@ class SlipDynamics:
     size the low-speed damping; ``time_step`` is the update period (s).
     """
 
-    def __init__(self, c: MFCoefficients, time_step: float, spin_inertia: float, mass: float,
-                 zeta: float = 0.5, pressure_Pa: float | None = None,
-                 Kxk_nominal: float | None = None, Kya_nominal: float | None = None):
+    def __init__(
+        self,
+        c: MFCoefficients,
+        time_step: float,
+        spin_inertia: float,
+        mass: float,
+        zeta: float = 0.5,
+        pressure_Pa: float | None = None,
+        Kxk_nominal: float | None = None,
+        Kya_nominal: float | None = None,
+    ):
         self.c = c
         self.h = float(time_step)
         p = c.INFLPRES if pressure_Pa is None else float(pressure_Pa)
@@ -123,7 +131,9 @@ class SlipDynamics:
         cy = self._cy0 * (1.0 + c.PCFY1 * dfz + c.PCFY2 * dfz * dfz) * self._py
         return max(cx, 1.0), max(cy, 1.0)
 
-    def relaxation_lengths(self, Fz: float, Kxk: float, Kya: float, gamma: float = 0.0) -> tuple[float, float, float, float]:
+    def relaxation_lengths(
+        self, Fz: float, Kxk: float, Kya: float, gamma: float = 0.0
+    ) -> tuple[float, float, float, float]:
         """``(sigma_kappa, sigma_alpha, Cx, Cy)`` at load ``Fz``: lengths in m, stiffnesses in N/m.
 
         For MF 5.2's PTX/PTY forms the stiffness is the one they imply, K / sigma.
@@ -139,7 +149,11 @@ class SlipDynamics:
             sk = max(abs(Kxk) / cx, _SIGMA_MIN)
         if self.kind_y == "PTY":
             fzn = c.PTY2 * c.Fz0p
-            sa = c.PTY1 * math.sin(2.0 * math.atan(Fz / fzn)) * (1.0 - c.PKY3 * abs(gamma)) * c.R0 * c.LFZO * c.LSGAL if fzn else 0.0
+            sa = (
+                c.PTY1 * math.sin(2.0 * math.atan(Fz / fzn)) * (1.0 - c.PKY3 * abs(gamma)) * c.R0 * c.LFZO * c.LSGAL
+                if fzn
+                else 0.0
+            )
             sa = max(sa, _SIGMA_MIN)
             cy = max(abs(Kya) / sa, 1.0)
         else:
@@ -155,8 +169,20 @@ class SlipDynamics:
             return 1.0
         return 0.5 * (1.0 - math.cos(math.pi * a / vlow))
 
-    def step(self, u: float, v: float, vx: float, vsx: float, vsy: float, Fz: float, Kxk: float, Kya: float,
-             mux: float, muy: float, gamma: float) -> tuple[float, float, float, float, float]:
+    def step(
+        self,
+        u: float,
+        v: float,
+        vx: float,
+        vsx: float,
+        vsy: float,
+        Fz: float,
+        Kxk: float,
+        Kya: float,
+        mux: float,
+        muy: float,
+        gamma: float,
+    ) -> tuple[float, float, float, float, float]:
         """Advance the deflections by one step and return the slips to evaluate the formula at.
 
         ``(u, v)`` are the deflections (m) before the step; ``vx`` the forward

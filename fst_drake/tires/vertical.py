@@ -41,8 +41,11 @@ class VerticalModel:
     def __init__(self, c: MFCoefficients, tir: TirFile, pressure_Pa: float | None = None):
         self.c = c
         if not c.VERTICAL_STIFFNESS > 0.0:
-            raise InputError(tir.path, tir._where("VERTICAL", "VERTICAL_STIFFNESS"),
-                             "VERTICAL_STIFFNESS missing or not positive: the simulation needs the vertical model")
+            raise InputError(
+                tir.path,
+                tir._where("VERTICAL", "VERTICAL_STIFFNESS"),
+                "VERTICAL_STIFFNESS missing or not positive: the simulation needs the vertical model",
+            )
         p = c.INFLPRES if pressure_Pa is None else float(pressure_Pa)
         dpi = (p - c.NOMPRES) * c.inv_NOMPRES
         self.pressure_factor = 1.0 + c.PFZ1 * dpi
@@ -90,7 +93,9 @@ class VerticalModel:
         fy = self._fcy * Fy
         return (1.0 + self._speed * abs(omega) - fx * fx - fy * fy) * self.pressure_factor * base
 
-    def load(self, loaded_radius: float, rho_dot: float, omega: float, Fx: float, Fy: float) -> tuple[float, float, float]:
+    def load(
+        self, loaded_radius: float, rho_dot: float, omega: float, Fx: float, Fy: float
+    ) -> tuple[float, float, float]:
         """``(Fz, rho, Re)`` at a loaded radius: vertical force (N, >= 0), deflection and effective rolling radius (m).
 
         ``rho_dot`` is the rate of deflection (m/s, positive compressing),

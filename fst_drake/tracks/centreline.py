@@ -144,7 +144,7 @@ def smooth(p: np.ndarray, sigma_pts: float, closed: bool) -> np.ndarray:
         ext = np.vstack([p[-half:], p, p[:half]])
     else:
         # Reflect through the end points, so a straight end stays straight.
-        ext = np.vstack([2 * p[0] - p[half:0:-1], p, 2 * p[-1] - p[-2:-half - 2:-1]])
+        ext = np.vstack([2 * p[0] - p[half:0:-1], p, 2 * p[-1] - p[-2 : -half - 2 : -1]])
     out = np.column_stack([np.convolve(ext[:, i], k, mode="valid") for i in range(p.shape[1])])
     return out
 
@@ -209,10 +209,16 @@ def centre_line(cm: ConeMap, spacing_m: float = 1.0, name: str = "") -> Track:
     right, rlab, rrep = _dedupe(cm.right, cm.right_labels)
     for side, p in (("left (blue)", left), ("right (yellow)", right)):
         if len(p) < MIN_CONES_PER_EDGE:
-            raise InputError(cm.file, None, f"expected at least {MIN_CONES_PER_EDGE} cones on the {side} edge, "
-                             f"got {len(p)}")
-    ref = (cm.timing.mean(axis=0) if len(cm.timing) else
-           np.asarray(cm.start_xy, float) if cm.start_xy is not None else left[0])
+            raise InputError(
+                cm.file, None, f"expected at least {MIN_CONES_PER_EDGE} cones on the {side} edge, got {len(p)}"
+            )
+    ref = (
+        cm.timing.mean(axis=0)
+        if len(cm.timing)
+        else np.asarray(cm.start_xy, float)
+        if cm.start_xy is not None
+        else left[0]
+    )
     if not cm.ordered:
         lo, _ = order_edge(left, ref)
         ro, _ = order_edge(right, ref)
@@ -223,8 +229,9 @@ def centre_line(cm: ConeMap, spacing_m: float = 1.0, name: str = "") -> Track:
         if lrep or rrep:
             closed = True
         else:
-            closed = all(np.hypot(*(p[-1] - p[0])) < GAP_FACTOR * _median_spacing(p) and len(p) > 4
-                         for p in (left, right))
+            closed = all(
+                np.hypot(*(p[-1] - p[0])) < GAP_FACTOR * _median_spacing(p) and len(p) > 4 for p in (left, right)
+            )
     # Driving direction: the right edge lies to the right of the left edge.
     tl = np.gradient(left, axis=0)
     near = _nearest_on_polyline(right, _polyline(left, closed))
@@ -241,8 +248,11 @@ def centre_line(cm: ConeMap, spacing_m: float = 1.0, name: str = "") -> Track:
     L, R = _polyline(left, closed), _polyline(right, closed)
     hit = segments_cross(L, R)
     if hit is not None:
-        raise InputError(cm.file, llab[hit[0] % len(llab)],
-                         f"expected the left and right edges not to cross, got a crossing with {rlab[hit[1] % len(rlab)]}")
+        raise InputError(
+            cm.file,
+            llab[hit[0] % len(llab)],
+            f"expected the left and right edges not to cross, got a crossing with {rlab[hit[1] % len(rlab)]}",
+        )
 
     # First centre line: midpoints of the left edge and the nearest right-edge point.
     ls = resample(left, 0.5 * spacing_m, closed)
@@ -280,11 +290,24 @@ def centre_line(cm: ConeMap, spacing_m: float = 1.0, name: str = "") -> Track:
     if abs(len_c - len_e) > EDGE_LENGTH_MISMATCH * len_e:
         # A lane's centre line is about as long as the mean of its edges; a
         # figure of eight (a skid pad) or edges that do not face each other are not.
-        raise InputError(cm.file, None, f"expected the edges to face each other along one lane, got a centre line "
-                         f"of {len_c:.1f} m between edges of {len_e:.1f} m mean length (a skid pad's figure of eight "
-                         "is no lap)")
-    track = Track(name=name, centre=c, width_left=wl, width_right=wr, closed=bool(closed),
-                  cones_left=left, cones_right=right, cones_timing=cm.timing, source=cm.file)
+        raise InputError(
+            cm.file,
+            None,
+            f"expected the edges to face each other along one lane, got a centre line "
+            f"of {len_c:.1f} m between edges of {len_e:.1f} m mean length (a skid pad's figure of eight "
+            "is no lap)",
+        )
+    track = Track(
+        name=name,
+        centre=c,
+        width_left=wl,
+        width_right=wr,
+        closed=bool(closed),
+        cones_left=left,
+        cones_right=right,
+        cones_timing=cm.timing,
+        source=cm.file,
+    )
     track.labels_left, track.labels_right = llab, rlab
     _place_timing(track, cm)
     return track

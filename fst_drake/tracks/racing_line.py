@@ -80,8 +80,9 @@ def _project_s(points: np.ndarray, centre: np.ndarray, s_centre: np.ndarray) -> 
     return s_centre[j], d[np.arange(n), k]
 
 
-def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m: float = SPACING_M,
-                      qp_spacing_m: float = 2.0) -> RacingLine:
+def minimum_curvature(
+    track: Track, margin_m: float, passes: int = 3, spacing_m: float = SPACING_M, qp_spacing_m: float = 2.0
+) -> RacingLine:
     """The minimum-curvature line of ``track`` at least ``margin_m`` inside each edge (see the module docstring).
 
     The program is solved on points ``qp_spacing_m`` apart (FS corners are 9 m across and more) and the
@@ -115,7 +116,7 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
         # Row r of M: w / du^2 at columns idx-1, idx, idx+1 (plus k0^2 on idx); H = M'M built band by
         # band (np.add.at), never the dense product.
         cols = [(idx - 1) % n, idx, (idx + 1) % n]
-        vals = [np.full(len(idx), 1.0 / du ** 2), -2.0 / du ** 2 + k0[idx] ** 2, np.full(len(idx), 1.0 / du ** 2)]
+        vals = [np.full(len(idx), 1.0 / du**2), -2.0 / du**2 + k0[idx] ** 2, np.full(len(idx), 1.0 / du**2)]
         H = np.zeros((n, n))
         g = np.zeros(n)
         for ca, va in zip(cols, vals):
@@ -141,8 +142,12 @@ def minimum_curvature(track: Track, margin_m: float, passes: int = 3, spacing_m:
     # the chords between the program's points).
     c1 = resample(track.centre, spacing_m, closed)
     s1 = _arc_length(np.vstack([c1, c1[:1]]) if closed else c1)[: len(c1)]
-    off = np.interp(s1 * (s0[-1] / s1[-1]) if not closed else s1, s0, np.clip(total, lo, hi),
-                    period=(s0[-1] + float(np.hypot(*(c0[0] - c0[-1])))) if closed else None)
+    off = np.interp(
+        s1 * (s0[-1] / s1[-1]) if not closed else s1,
+        s0,
+        np.clip(total, lo, hi),
+        period=(s0[-1] + float(np.hypot(*(c0[0] - c0[-1])))) if closed else None,
+    )
     pts = c1 + _normals(c1, closed) * off[:, None]
     s = _arc_length(pts)
     k = curvature(pts, closed, spacing=float(np.mean(np.diff(s))))
@@ -154,5 +159,12 @@ def centre_as_line(track: Track, spacing_m: float = SPACING_M) -> RacingLine:
     """The centre line itself as the line to drive (no optimisation)."""
     c = resample(track.centre, spacing_m, track.closed)
     s = _arc_length(c)
-    return RacingLine(points=c, s=s, curvature=curvature(c, track.closed, spacing=float(np.mean(np.diff(s)))),
-                      closed=track.closed, centre_s=s.copy(), offset=np.zeros(len(c)), method="centre line")
+    return RacingLine(
+        points=c,
+        s=s,
+        curvature=curvature(c, track.closed, spacing=float(np.mean(np.diff(s)))),
+        closed=track.closed,
+        centre_s=s.copy(),
+        offset=np.zeros(len(c)),
+        method="centre line",
+    )

@@ -31,12 +31,11 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from fst_drake.errors import InputError
 from fst_drake.tracks.centreline import ConeMap, centre_line
 from fst_drake.tracks.track import Track
-import yaml
-
 from fst_drake.vehicle.yaml_io import _FLOAT_12
 
 # Cone maps run to thousands of lines: libyaml's safe loader when there is one,
@@ -55,6 +54,7 @@ def parse_yaml(text: str):
     """Parse YAML safely (no tag constructs Python objects)."""
     return yaml.load(text, Loader=_TrackLoader)
 
+
 CONE_CSV_TAGS = {"blue": "left", "yellow": "right", "orange": "timing", "big_orange": "timing"}
 # USM-Lap files give no width: the FS rules' minimum track width, m.
 USM_WIDTH_M = 3.0
@@ -63,8 +63,9 @@ USM_WIDTH_M = 3.0
 def _warn_ignored(file: str, counts: dict[str, int]) -> None:
     if counts:
         what = ", ".join(f"{n} {c}" for c, n in sorted(counts.items()))
-        print(f"fst-drake: {file}: ignored cones of a colour that marks no edge or timing line: {what}",
-              file=sys.stderr)
+        print(
+            f"fst-drake: {file}: ignored cones of a colour that marks no edge or timing line: {what}", file=sys.stderr
+        )
 
 
 def detect(path: Path, text: str) -> tuple[str, object]:
@@ -77,8 +78,11 @@ def detect(path: Path, text: str) -> tuple[str, object]:
     if head.startswith("{"):
         return "usm_arcs", None
     cols = first.split(",")
-    if len(cols) >= 3 and (cols[0].strip() == "tag" or cols[0].strip() in CONE_CSV_TAGS
-                           or cols[0].strip() in ("car_start", "midpoint", "unknown")):
+    if len(cols) >= 3 and (
+        cols[0].strip() == "tag"
+        or cols[0].strip() in CONE_CSV_TAGS
+        or cols[0].strip() in ("car_start", "midpoint", "unknown")
+    ):
         return "cone_csv", None
     try:
         data = parse_yaml(text)
@@ -91,8 +95,12 @@ def detect(path: Path, text: str) -> tuple[str, object]:
             return "pacsim", data
         if "segments" in data:
             return "segments", data
-    raise InputError(path, None, "expected a track file (TUM centre-line CSV, FSDS/eufs cone CSV, fssim or "
-                     "PacSim cone YAML, USM-Lap arcs JSON, or fst-drake segments YAML), got none of these")
+    raise InputError(
+        path,
+        None,
+        "expected a track file (TUM centre-line CSV, FSDS/eufs cone CSV, fssim or "
+        "PacSim cone YAML, USM-Lap arcs JSON, or fst-drake segments YAML), got none of these",
+    )
 
 
 def read_track(path: str | Path) -> Track:
@@ -105,8 +113,14 @@ def read_track(path: str | Path) -> Track:
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(path, None, f"cannot be read ({exc})") from None
     fmt, data = detect(path, text)
-    reader = {"tum": read_tum, "cone_csv": read_cone_csv, "fssim": read_fssim, "pacsim": read_pacsim,
-              "usm_arcs": read_usm, "segments": _read_segments}[fmt]
+    reader = {
+        "tum": read_tum,
+        "cone_csv": read_cone_csv,
+        "fssim": read_fssim,
+        "pacsim": read_pacsim,
+        "usm_arcs": read_usm,
+        "segments": _read_segments,
+    }[fmt]
     track = reader(path, text if data is None else data)
     track.source = str(path)
     if not track.name:
@@ -191,16 +205,26 @@ def _xy_list(data, key: str, path: Path) -> list[tuple[float, float]]:
 def read_fssim(path: Path, data) -> Track:
     left = _xy_list(data, "cones_left", path)
     right = _xy_list(data, "cones_right", path)
-    timing = _xy_list(data, "cones_orange_big", path) + _xy_list(data, "cones_orange", path) \
+    timing = (
+        _xy_list(data, "cones_orange_big", path)
+        + _xy_list(data, "cones_orange", path)
         + _xy_list(data, "tk_device", path)
-    known = {"cones_left", "cones_right", "cones_orange_big", "cones_orange", "tk_device",
-             "starting_pose_front_wing"}
+    )
+    known = {"cones_left", "cones_right", "cones_orange_big", "cones_orange", "tk_device", "starting_pose_front_wing"}
     ignored = {k: len(v) for k, v in data.items() if k.startswith("cones_") and k not in known and v}
     _warn_ignored(str(path), ignored)
     pose = data.get("starting_pose_front_wing")
     start = (float(pose[0]), float(pose[1])) if isinstance(pose, list) and len(pose) >= 2 else None
-    cm = ConeMap(str(path), left, right, timing, [f"cones_left[{i}]" for i in range(len(left))],
-                 [f"cones_right[{i}]" for i in range(len(right))], ordered=True, start_xy=start)
+    cm = ConeMap(
+        str(path),
+        left,
+        right,
+        timing,
+        [f"cones_left[{i}]" for i in range(len(left))],
+        [f"cones_right[{i}]" for i in range(len(right))],
+        ordered=True,
+        start_xy=start,
+    )
     return centre_line(cm, name=path.stem)
 
 
@@ -217,8 +241,7 @@ def read_pacsim(path: Path, data) -> Track:
     for lane in ("left", "right", "time_keeping", "unknown"):
         for i, cone in enumerate(tr.get(lane) or []):
             key = f"track.{lane}[{i}]"
-            if not isinstance(cone, dict) or not isinstance(cone.get("position"), list) \
-                    or len(cone["position"]) < 2:
+            if not isinstance(cone, dict) or not isinstance(cone.get("position"), list) or len(cone["position"]) < 2:
                 raise InputError(path, key, f"expected {{position: [x, y, z], class: ...}}, got {cone!r}")
             xy = (float(cone["position"][0]), float(cone["position"][1]))
             cls = str(cone.get("class", "unknown"))
@@ -232,9 +255,17 @@ def read_pacsim(path: Path, data) -> Track:
     _warn_ignored(str(path), ignored)
     closed = tr.get("lanesFirstWithLastConnected")
     start = tr.get("start", {}).get("position") if isinstance(tr.get("start"), dict) else None
-    cm = ConeMap(str(path), out["left"], out["right"], timing, labels["left"], labels["right"], ordered=True,
-                 closed=None if closed is None else bool(closed),
-                 start_xy=(float(start[0]), float(start[1])) if start else None)
+    cm = ConeMap(
+        str(path),
+        out["left"],
+        out["right"],
+        timing,
+        labels["left"],
+        labels["right"],
+        ordered=True,
+        closed=None if closed is None else bool(closed),
+        start_xy=(float(start[0]), float(start[1])) if start else None,
+    )
     return centre_line(cm, name=path.stem)
 
 
@@ -244,8 +275,12 @@ def read_usm(path: Path, text: str) -> Track:
     except json.JSONDecodeError as exc:
         raise InputError(path, f"line {exc.lineno}", f"expected JSON, got {exc.msg}") from None
     if not isinstance(data, dict) or not isinstance(data.get("shape"), list):
-        raise InputError(path, "shape", "expected a USM-Lap track: a list of {length, curvature} arcs, got none "
-                         "(a competition file holds times, not a track)")
+        raise InputError(
+            path,
+            "shape",
+            "expected a USM-Lap track: a list of {length, curvature} arcs, got none "
+            "(a competition file holds times, not a track)",
+        )
     arcs = []
     for i, a in enumerate(data["shape"]):
         try:
@@ -257,8 +292,7 @@ def read_usm(path: Path, text: str) -> Track:
     closed = data.get("configuration") == "closed"
     pts, kap = integrate_arcs(np.array(arcs), closed)
     w = np.full(len(pts), 0.5 * USM_WIDTH_M)
-    track = Track(name=str(data.get("print_name", path.stem)), centre=pts, width_left=w, width_right=w,
-                  closed=closed)
+    track = Track(name=str(data.get("print_name", path.stem)), centre=pts, width_left=w, width_right=w, closed=closed)
     return track
 
 

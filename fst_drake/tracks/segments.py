@@ -75,8 +75,9 @@ def arcs_of(data: dict, file: str) -> list[tuple[float, float]]:
     for i, seg in enumerate(segs):
         key = f"segments[{i}]"
         if not isinstance(seg, dict) or len(seg) != 1:
-            raise InputError(file, key, f"expected one of {{line: L}}, {{arc: [R, deg]}}, {{slalom: [n, d, R]}}, "
-                             f"got {seg!r}")
+            raise InputError(
+                file, key, f"expected one of {{line: L}}, {{arc: [R, deg]}}, {{slalom: [n, d, R]}}, got {seg!r}"
+            )
         kind, v = next(iter(seg.items()))
         if kind == "line":
             arcs.append((_num(v, file, f"{key}.line"), 0.0))
@@ -92,8 +93,9 @@ def arcs_of(data: dict, file: str) -> list[tuple[float, float]]:
             if not isinstance(v, list) or len(v) != 3:
                 raise InputError(file, f"{key}.slalom", f"expected [cones, spacing_m, radius_m], got {v!r}")
             try:
-                arcs += slalom_arcs(int(v[0]), _num(v[1], file, f"{key}.slalom[1]"),
-                                    _num(v[2], file, f"{key}.slalom[2]"))
+                arcs += slalom_arcs(
+                    int(v[0]), _num(v[1], file, f"{key}.slalom[1]"), _num(v[2], file, f"{key}.slalom[2]")
+                )
             except ValueError as exc:
                 raise InputError(file, f"{key}.slalom", f"expected {exc}, got {v!r}") from None
         else:
@@ -128,23 +130,30 @@ def track_from_segments(data, file: str) -> Track:
     if closed:
         turns = turn / (2 * math.pi)
         if abs(turns - round(turns)) > 1e-6 or round(turns) == 0 or np.hypot(*end) > CLOSE_TOLERANCE_M:
-            raise InputError(file, "segments", f"expected a closed track to end where it starts, got an end "
-                             f"{np.hypot(*end):.3f} m away turned {math.degrees(turn):.2f} deg")
+            raise InputError(
+                file,
+                "segments",
+                f"expected a closed track to end where it starts, got an end "
+                f"{np.hypot(*end):.3f} m away turned {math.degrees(turn):.2f} deg",
+            )
     pts, _ = integrate_arcs(np.array(arcs), closed=False, spacing_m=0.5)
     if closed:
         pts = pts[:-1]
     c, s_ = math.cos(math.radians(h0)), math.sin(math.radians(h0))
     pts = pts @ np.array([[c, s_], [-s_, c]]) + np.array([x0, y0])
     w = 0.5 * width
-    track = Track(name=str(data.get("name", "")), centre=pts, width_left=w, width_right=w, closed=closed,
-                  source=file)
+    track = Track(name=str(data.get("name", "")), centre=pts, width_left=w, width_right=w, closed=closed, source=file)
     if not closed:
         track.start_s = _num(data.get("start_s_m", 0.0), file, "start_s_m", positive=False)
         if "finish_s_m" in data:
             track.finish_s = _num(data["finish_s_m"], file, "finish_s_m")
             if not track.start_s < track.finish_s <= track.length + 1e-6:
-                raise InputError(file, "finish_s_m", f"expected a finish between the start line "
-                                 f"({track.start_s:g} m) and the end ({track.length:.1f} m), got {track.finish_s:g}")
+                raise InputError(
+                    file,
+                    "finish_s_m",
+                    f"expected a finish between the start line "
+                    f"({track.start_s:g} m) and the end ({track.length:.1f} m), got {track.finish_s:g}",
+                )
     _check_clearance(track, file)
     _place_cones(track)
     return track
@@ -162,8 +171,12 @@ def _check_clearance(track: Track, file: str) -> None:
     near = (d < w + 2.0) & (ds > 4.0 * (w + 2.0))
     if near.any():
         i, j = np.argwhere(near)[0]
-        raise InputError(file, "segments", f"expected the lane not to touch itself, got {d[i, j]:.1f} m between "
-                         f"the centre line at {s[i]:.0f} m and at {s[j]:.0f} m")
+        raise InputError(
+            file,
+            "segments",
+            f"expected the lane not to touch itself, got {d[i, j]:.1f} m between "
+            f"the centre line at {s[i]:.0f} m and at {s[j]:.0f} m",
+        )
 
 
 def _place_cones(track: Track) -> None:
@@ -178,7 +191,7 @@ def _place_cones(track: Track) -> None:
     kappa = np.gradient(heading, s)
     for attr, edge in (("cones_left", out_l), ("cones_right", out_r)):
         es = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(edge, axis=0).T))])
-        picks, last = [0], 0.0
+        picks, _last = [0], 0.0
         for i in range(1, len(edge)):
             gap = TURN_CONE_SPACING_M if abs(kappa[i]) > TURN_CURVATURE else STRAIGHT_CONE_SPACING_M
             if es[i] - es[picks[-1]] >= gap:

@@ -31,6 +31,8 @@ def bilinear(xs: list[float], ys: list[float], table: list[list[float]], x: floa
 def map_coefficients(m, front_ride_height_m: float, rear_ride_height_m: float) -> tuple[float, float, float]:
     """(CL A, CD A, front share of downforce) at these ride heights (m)."""
     xs, ys = m.front_ride_height_m, m.rear_ride_height_m
-    return (bilinear(xs, ys, m.cla_m2, front_ride_height_m, rear_ride_height_m),
-            bilinear(xs, ys, m.cda_m2, front_ride_height_m, rear_ride_height_m),
-            bilinear(xs, ys, m.front_share, front_ride_height_m, rear_ride_height_m))
+    return (
+        bilinear(xs, ys, m.cla_m2, front_ride_height_m, rear_ride_height_m),
+        bilinear(xs, ys, m.cda_m2, front_ride_height_m, rear_ride_height_m),
+        bilinear(xs, ys, m.front_share, front_ride_height_m, rear_ride_height_m),
+    )

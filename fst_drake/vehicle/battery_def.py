@@ -31,8 +31,7 @@ class BatteryDef:
     cells_in_parallel: int = positive(5, "", "cells in parallel in each group")
     cell_capacity_Ah: float = positive(2.6, "A h", "one cell's usable charge from full to empty")
     cell_resistance_ohm: float = positive(0.015, "ohm", "one cell's DC internal resistance")
-    interconnect_resistance_ohm: float = nonnegative(0.0, "ohm", "busbars, fuses, contactors, in series",
-                                                      optional=True)
+    interconnect_resistance_ohm: float = nonnegative(0.0, "ohm", "busbars, fuses, contactors, in series", optional=True)
     # [state of charge 0..1, cell open-circuit voltage V], SOC increasing.
     cell_ocv_V: list[list[float]] = table("V", "state of charge -> cell open-circuit voltage")
     cell_min_voltage_V: float = positive(2.5, "V", "discharge stops at this cell terminal voltage")
@@ -51,8 +50,9 @@ class BatteryDef:
     @property
     def resistance_ohm(self) -> float:
         """The pack's internal resistance: series cells add, parallel cells divide, plus the interconnects."""
-        return self.cell_resistance_ohm * self.cells_in_series / self.cells_in_parallel \
-            + self.interconnect_resistance_ohm
+        return (
+            self.cell_resistance_ohm * self.cells_in_series / self.cells_in_parallel + self.interconnect_resistance_ohm
+        )
 
 
 def validate(b: BatteryDef, file: str, key: str = "accumulator.battery") -> None:
@@ -65,8 +65,10 @@ def validate(b: BatteryDef, file: str, key: str = "accumulator.battery") -> None
     if len(table_) < 2:
         fail("cell_ocv_V", f"expected at least 2 [soc, V] pairs, got {len(table_)}")
     if table_[0][0] != 0.0 or table_[-1][0] != 1.0:
-        fail("cell_ocv_V", f"expected states of charge from 0 to 1 (first 0, last 1), "
-                           f"got {table_[0][0]!r} to {table_[-1][0]!r}")
+        fail(
+            "cell_ocv_V",
+            f"expected states of charge from 0 to 1 (first 0, last 1), got {table_[0][0]!r} to {table_[-1][0]!r}",
+        )
     for i, (_, v) in enumerate(table_):
         if not v > 0.0:
             fail(f"cell_ocv_V[{i}]", f"expected a positive voltage, got {v!r}")
@@ -74,15 +76,22 @@ def validate(b: BatteryDef, file: str, key: str = "accumulator.battery") -> None
         fail("cell_ocv_V", "expected an open-circuit voltage that never falls as the state of charge rises")
     v_lo, v_hi = table_[0][1], table_[-1][1]
     if not b.cell_min_voltage_V < v_lo:
-        fail("cell_min_voltage_V", f"expected below the empty cell's open-circuit voltage ({v_lo!r} V), "
-                                   f"got {b.cell_min_voltage_V!r}")
+        fail(
+            "cell_min_voltage_V",
+            f"expected below the empty cell's open-circuit voltage ({v_lo!r} V), got {b.cell_min_voltage_V!r}",
+        )
     if not b.cell_max_voltage_V >= v_hi:
-        fail("cell_max_voltage_V", f"expected at least the full cell's open-circuit voltage ({v_hi!r} V), "
-                                   f"got {b.cell_max_voltage_V!r}")
+        fail(
+            "cell_max_voltage_V",
+            f"expected at least the full cell's open-circuit voltage ({v_hi!r} V), got {b.cell_max_voltage_V!r}",
+        )
     pack_max = b.cell_max_voltage_V * b.cells_in_series
     if pack_max > FS_MAX_VOLTAGE_V:
-        fail("cells_in_series", f"expected at most {FS_MAX_VOLTAGE_V:g} V for the pack (FS rules), got "
-                                f"{b.cells_in_series} x {b.cell_max_voltage_V:g} V = {pack_max:g} V")
+        fail(
+            "cells_in_series",
+            f"expected at most {FS_MAX_VOLTAGE_V:g} V for the pack (FS rules), got "
+            f"{b.cells_in_series} x {b.cell_max_voltage_V:g} V = {pack_max:g} V",
+        )
     if not 0.0 <= b.initial_soc <= 1.0:
         fail("initial_soc", f"expected a state of charge from 0 to 1, got {b.initial_soc!r}")
     if not 0.0 <= b.regen_max_soc <= 1.0:

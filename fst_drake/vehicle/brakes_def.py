@@ -62,7 +62,9 @@ _RANGES = {
 def validate(d: BrakesDef, file: str) -> None:
     """Raise InputError for values that make no physical sense."""
     if not 0.0 < d.balance_front < 1.0:
-        raise InputError(file, "balance_front", f"expected a front share strictly between 0 and 1, got {d.balance_front!r}")
+        raise InputError(
+            file, "balance_front", f"expected a front share strictly between 0 and 1, got {d.balance_front!r}"
+        )
     if d.pedal_ratio > 15.0:
         raise InputError(file, "pedal_ratio", f"expected a pedal ratio below 15 (FS: 3-6), got {d.pedal_ratio!r}")
     for axle in ("front", "rear"):
@@ -72,17 +74,27 @@ def validate(d: BrakesDef, file: str) -> None:
             if not lo <= value <= hi:
                 raise InputError(file, f"{axle}.{key}", f"expected {what}, got {value!r}")
         if not 0.0 < a.pad_friction <= 1.0:
-            raise InputError(file, f"{axle}.pad_friction", f"expected a friction coefficient in (0, 1], got {a.pad_friction!r}")
+            raise InputError(
+                file, f"{axle}.pad_friction", f"expected a friction coefficient in (0, 1], got {a.pad_friction!r}"
+            )
         if a.pistons_per_side > 6:
-            raise InputError(file, f"{axle}.pistons_per_side", f"expected 1 to 6 pistons per pad, got {a.pistons_per_side!r}")
+            raise InputError(
+                file, f"{axle}.pistons_per_side", f"expected 1 to 6 pistons per pad, got {a.pistons_per_side!r}"
+            )
     # Explicit (symplectic Euler) spring-damper: stable for b < 2 and a + 2 b < 4
     # with a = k dt^2 / I, b = c dt / I. Demand half of that so a wheel up to
     # half as heavy as assumed, or extra stiffness from the tire, stays stable.
     a_num, b_num = d.stick_stiffness_number, d.stick_damping_number
     if b_num >= 1.0:
-        raise InputError(file, "stick_damping_number",
-                         f"expected below 1 (explicit stability, c dt / I < 2, with a factor-2 margin), got {b_num!r}")
+        raise InputError(
+            file,
+            "stick_damping_number",
+            f"expected below 1 (explicit stability, c dt / I < 2, with a factor-2 margin), got {b_num!r}",
+        )
     if a_num + 2.0 * b_num > 2.0:
-        raise InputError(file, "stick_damping_number",
-                         f"expected stick_stiffness_number + 2 x stick_damping_number <= 2 (explicit "
-                         f"stability with a factor-2 margin), got {a_num!r} + 2 x {b_num!r}")
+        raise InputError(
+            file,
+            "stick_damping_number",
+            f"expected stick_stiffness_number + 2 x stick_damping_number <= 2 (explicit "
+            f"stability with a factor-2 margin), got {a_num!r} + 2 x {b_num!r}",
+        )

@@ -1,8 +1,6 @@
 """Schema of the sprung mass, the driver, the steering and the materials library."""
 
-
 import dataclasses as dc
-from typing import Optional
 
 from fst_drake.vehicle.yaml_io import nonnegative, optional, point, positive, vector
 
@@ -68,8 +66,8 @@ class LaminateDef:
 class MaterialDef:
     """Isotropic (give ``youngs_modulus``) or a laminate (give ``laminate``)."""
 
-    youngs_modulus: Optional[float] = optional(None, unit="Pa")
-    yield_strength: Optional[float] = optional(None, unit="Pa")
-    laminate: Optional[LaminateDef] = optional(None)
+    youngs_modulus: float | None = optional(None, unit="Pa")
+    yield_strength: float | None = optional(None, unit="Pa")
+    laminate: LaminateDef | None = optional(None)
     # Strength along the link axis for the laminate (first-ply failure, an estimate).
-    axial_strength: Optional[float] = optional(None, unit="Pa")
+    axial_strength: float | None = optional(None, unit="Pa")

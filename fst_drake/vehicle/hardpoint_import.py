@@ -38,52 +38,234 @@ def _alias(target: str, *names: str) -> None:
         NAME_MAP[n] = target
 
 
-_alias("lower_front_inboard", "lca front", "lca fore", "lca front inboard", "lower wishbone front pivot",
-       "lower wishbone front", "lower a arm front", "lower aarm front", "lower control arm front",
-       "front lower inboard", "lower front pivot", "lower wishbone front inner")
-_alias("lower_rear_inboard", "lca rear", "lca aft", "lca rear inboard", "lower wishbone rear pivot",
-       "lower wishbone rear", "lower a arm rear", "lower aarm rear", "lower control arm rear",
-       "rear lower inboard", "lower rear pivot", "lower wishbone rear inner")
-_alias("lower_outboard", "lca outer", "lca outboard", "lca upright", "lower ball joint", "lower balljoint",
-       "lower wishbone outer ball joint", "lower wishbone outboard", "lower a arm outer", "lower upright",
-       "lower wishbone upright")
-_alias("upper_front_inboard", "uca front", "uca fore", "uca front inboard", "upper wishbone front pivot",
-       "upper wishbone front", "upper a arm front", "upper aarm front", "upper control arm front",
-       "front upper inboard", "upper front pivot", "upper wishbone front inner")
-_alias("upper_rear_inboard", "uca rear", "uca aft", "uca rear inboard", "upper wishbone rear pivot",
-       "upper wishbone rear", "upper a arm rear", "upper aarm rear", "upper control arm rear",
-       "rear upper inboard", "upper rear pivot", "upper wishbone rear inner")
-_alias("upper_outboard", "uca outer", "uca outboard", "uca upright", "upper ball joint", "upper balljoint",
-       "upper wishbone outer ball joint", "upper wishbone outboard", "upper a arm outer", "upper upright",
-       "upper wishbone upright")
-_alias("steer_inboard", "tie rod inner", "tie rod inboard", "tie rod inner ball joint", "tie rod rack",
-       "track rod inner", "toe link inner", "toe link inboard", "toe rod inner", "toe rod inboard",
-       "toe link chassis", "steering rack end")
-_alias("steer_outboard", "tie rod outer", "tie rod outboard", "tie rod outer ball joint", "tie rod upright",
-       "track rod outer", "toe link outer", "toe link outboard", "toe rod outer", "toe rod outboard",
-       "toe link upright", "steering arm")
-_alias("pushrod_outboard", "pushrod outer", "pushrod outboard", "push rod outer", "push rod outboard",
-       "pushrod upright", "pushrod wishbone", "push rod outer ball joint", "pullrod outer", "pullrod outboard",
-       "pull rod outer", "pullrod upright", "pullrod wishbone", "pull rod outer ball joint")
-_alias("pushrod_inboard", "pushrod inner", "pushrod inboard", "push rod inner", "push rod inboard",
-       "pushrod rocker", "push rod inner ball joint", "pullrod inner", "pullrod inboard", "pull rod inner",
-       "pullrod rocker", "pull rod inner ball joint", "rocker pushrod", "rocker pullrod", "bellcrank pushrod")
-_alias("rocker_pivot", "rocker pivot", "rocker centre", "rocker center", "bellcrank pivot",
-       "bell crank pivot", "rocker pivot point", "rocker axis point 1")
-_alias("rocker_axis", "rocker axis point", "rocker axis point 2", "rocker axis 2", "rocker axis end",
-       "bellcrank axis point")
-_alias("coilover_rocker", "damper rocker", "damper to rocker", "shock rocker", "spring rocker", "coilover rocker",
-       "damper outer", "rocker damper", "bellcrank damper", "shock outboard", "damper inboard rocker")
-_alias("coilover_chassis", "damper chassis", "damper to chassis", "shock chassis", "spring chassis",
-       "coilover chassis", "damper inner", "damper body", "shock inboard", "damper mount")
-_alias("arb_droplink_rocker", "arb rocker", "arb link rocker", "drop link rocker", "droplink rocker",
-       "arb drop link to rocker", "anti roll bar link rocker", "rocker arb")
-_alias("arb_droplink_bar", "arb bar", "arb link bar", "drop link bar", "droplink bar", "arb drop link to bar",
-       "anti roll bar link arm", "arb arm end", "arb lever end")
-_alias("arb_bar_pivot", "arb pivot", "arb axis", "arb bar pivot", "anti roll bar pivot", "arb centre",
-       "arb center", "arb bearing")
-_alias("wheel_center", "wheel centre", "wheel center", "hub centre", "hub center", "wheel centre point",
-       "spindle", "axle centre", "axle center")
+_alias(
+    "lower_front_inboard",
+    "lca front",
+    "lca fore",
+    "lca front inboard",
+    "lower wishbone front pivot",
+    "lower wishbone front",
+    "lower a arm front",
+    "lower aarm front",
+    "lower control arm front",
+    "front lower inboard",
+    "lower front pivot",
+    "lower wishbone front inner",
+)
+_alias(
+    "lower_rear_inboard",
+    "lca rear",
+    "lca aft",
+    "lca rear inboard",
+    "lower wishbone rear pivot",
+    "lower wishbone rear",
+    "lower a arm rear",
+    "lower aarm rear",
+    "lower control arm rear",
+    "rear lower inboard",
+    "lower rear pivot",
+    "lower wishbone rear inner",
+)
+_alias(
+    "lower_outboard",
+    "lca outer",
+    "lca outboard",
+    "lca upright",
+    "lower ball joint",
+    "lower balljoint",
+    "lower wishbone outer ball joint",
+    "lower wishbone outboard",
+    "lower a arm outer",
+    "lower upright",
+    "lower wishbone upright",
+)
+_alias(
+    "upper_front_inboard",
+    "uca front",
+    "uca fore",
+    "uca front inboard",
+    "upper wishbone front pivot",
+    "upper wishbone front",
+    "upper a arm front",
+    "upper aarm front",
+    "upper control arm front",
+    "front upper inboard",
+    "upper front pivot",
+    "upper wishbone front inner",
+)
+_alias(
+    "upper_rear_inboard",
+    "uca rear",
+    "uca aft",
+    "uca rear inboard",
+    "upper wishbone rear pivot",
+    "upper wishbone rear",
+    "upper a arm rear",
+    "upper aarm rear",
+    "upper control arm rear",
+    "rear upper inboard",
+    "upper rear pivot",
+    "upper wishbone rear inner",
+)
+_alias(
+    "upper_outboard",
+    "uca outer",
+    "uca outboard",
+    "uca upright",
+    "upper ball joint",
+    "upper balljoint",
+    "upper wishbone outer ball joint",
+    "upper wishbone outboard",
+    "upper a arm outer",
+    "upper upright",
+    "upper wishbone upright",
+)
+_alias(
+    "steer_inboard",
+    "tie rod inner",
+    "tie rod inboard",
+    "tie rod inner ball joint",
+    "tie rod rack",
+    "track rod inner",
+    "toe link inner",
+    "toe link inboard",
+    "toe rod inner",
+    "toe rod inboard",
+    "toe link chassis",
+    "steering rack end",
+)
+_alias(
+    "steer_outboard",
+    "tie rod outer",
+    "tie rod outboard",
+    "tie rod outer ball joint",
+    "tie rod upright",
+    "track rod outer",
+    "toe link outer",
+    "toe link outboard",
+    "toe rod outer",
+    "toe rod outboard",
+    "toe link upright",
+    "steering arm",
+)
+_alias(
+    "pushrod_outboard",
+    "pushrod outer",
+    "pushrod outboard",
+    "push rod outer",
+    "push rod outboard",
+    "pushrod upright",
+    "pushrod wishbone",
+    "push rod outer ball joint",
+    "pullrod outer",
+    "pullrod outboard",
+    "pull rod outer",
+    "pullrod upright",
+    "pullrod wishbone",
+    "pull rod outer ball joint",
+)
+_alias(
+    "pushrod_inboard",
+    "pushrod inner",
+    "pushrod inboard",
+    "push rod inner",
+    "push rod inboard",
+    "pushrod rocker",
+    "push rod inner ball joint",
+    "pullrod inner",
+    "pullrod inboard",
+    "pull rod inner",
+    "pullrod rocker",
+    "pull rod inner ball joint",
+    "rocker pushrod",
+    "rocker pullrod",
+    "bellcrank pushrod",
+)
+_alias(
+    "rocker_pivot",
+    "rocker pivot",
+    "rocker centre",
+    "rocker center",
+    "bellcrank pivot",
+    "bell crank pivot",
+    "rocker pivot point",
+    "rocker axis point 1",
+)
+_alias(
+    "rocker_axis",
+    "rocker axis point",
+    "rocker axis point 2",
+    "rocker axis 2",
+    "rocker axis end",
+    "bellcrank axis point",
+)
+_alias(
+    "coilover_rocker",
+    "damper rocker",
+    "damper to rocker",
+    "shock rocker",
+    "spring rocker",
+    "coilover rocker",
+    "damper outer",
+    "rocker damper",
+    "bellcrank damper",
+    "shock outboard",
+    "damper inboard rocker",
+)
+_alias(
+    "coilover_chassis",
+    "damper chassis",
+    "damper to chassis",
+    "shock chassis",
+    "spring chassis",
+    "coilover chassis",
+    "damper inner",
+    "damper body",
+    "shock inboard",
+    "damper mount",
+)
+_alias(
+    "arb_droplink_rocker",
+    "arb rocker",
+    "arb link rocker",
+    "drop link rocker",
+    "droplink rocker",
+    "arb drop link to rocker",
+    "anti roll bar link rocker",
+    "rocker arb",
+)
+_alias(
+    "arb_droplink_bar",
+    "arb bar",
+    "arb link bar",
+    "drop link bar",
+    "droplink bar",
+    "arb drop link to bar",
+    "anti roll bar link arm",
+    "arb arm end",
+    "arb lever end",
+)
+_alias(
+    "arb_bar_pivot",
+    "arb pivot",
+    "arb axis",
+    "arb bar pivot",
+    "anti roll bar pivot",
+    "arb centre",
+    "arb center",
+    "arb bearing",
+)
+_alias(
+    "wheel_center",
+    "wheel centre",
+    "wheel center",
+    "hub centre",
+    "hub center",
+    "wheel centre point",
+    "spindle",
+    "axle centre",
+    "axle center",
+)
 
 _POINT_NAMES = [f.name for f in dc.fields(Hardpoints)]
 for _n in _POINT_NAMES:
@@ -116,18 +298,23 @@ def read_table(path: Path) -> HardpointTable:
         text = path.read_text(encoding="utf-8-sig")
     except OSError as exc:
         raise InputError(file, None, f"cannot be read ({exc.strerror})") from None
-    rows = [r for r in csv.reader(line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#"))]
+    rows = [
+        r for r in csv.reader(line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#"))
+    ]
     if not rows:
         raise InputError(file, None, "expected a header row (name, x_mm, y_mm, z_mm) and one row per point")
     header = [h.strip() for h in rows[0]]
     if len(header) < 4:
-        raise InputError(file, "header", f"expected name, x, y, z columns with their unit (x_mm or x [m]), got {header}")
+        raise InputError(
+            file, "header", f"expected name, x, y, z columns with their unit (x_mm or x [m]), got {header}"
+        )
     units = []
     for h in header[1:4]:
         m = _UNIT.match(h)
         if not m:
-            raise InputError(file, "header", f"expected x, y, z columns with their unit stated (x_mm, x [mm], x_m, "
-                                             f"x (m)), got {h!r}")
+            raise InputError(
+                file, "header", f"expected x, y, z columns with their unit stated (x_mm, x [mm], x_m, x (m)), got {h!r}"
+            )
         units.append(m.group(2).lower())
     if len(set(units)) != 1:
         raise InputError(file, "header", f"expected one unit for x, y and z, got {units}")
@@ -155,8 +342,12 @@ def read_table(path: Path) -> HardpointTable:
         # the rear axle sits a wheelbase behind the origin): a unit slip shows here.
         span = max(math.dist(a, b) for a in pts for b in pts)
         if not 0.1 <= span <= 5.0:
-            raise InputError(file, "header", f"expected the points of one corner (spanning 0.1-5 m), but they span "
-                                             f"{span:.4g} m read as {units[0]}: is the unit in the header right?")
+            raise InputError(
+                file,
+                "header",
+                f"expected the points of one corner (spanning 0.1-5 m), but they span "
+                f"{span:.4g} m read as {units[0]}: is the unit in the header right?",
+            )
     ys = [p[1] for k, p in raw.items() if k not in ("arb_bar_pivot",)]
     mirrored = bool(ys) and all(y <= 0.0 for y in ys)
     if mirrored:
@@ -211,8 +402,10 @@ def render_into(text: str, table: HardpointTable, file: str) -> tuple[str, list[
         if m and m.group("key") in table.points:
             key = m.group("key")
             digits = 1 if key == "rocker_axis" else 3
-            lines[i] = (f"{m.group('lead')}{key}:{m.group('gap')}{format_point(table.points[key], digits)}"
-                        f"{m.group('tail')}{line[len(body):]}")
+            lines[i] = (
+                f"{m.group('lead')}{key}:{m.group('gap')}{format_point(table.points[key], digits)}"
+                f"{m.group('tail')}{line[len(body) :]}"
+            )
             written.append(key)
     absent = sorted(set(table.points) - set(written))
     if absent:

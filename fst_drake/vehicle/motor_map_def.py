@@ -35,12 +35,18 @@ def validate(m: EfficiencyMapDef, file: str, key: str = "motor.efficiency_map") 
         if any(b <= a for a, b in zip(axis, axis[1:])):
             raise InputError(file, f"{key}.{name}", "expected grid values in increasing order")
     if len(m.efficiency) != len(m.torque_Nm):
-        raise InputError(file, f"{key}.efficiency",
-                         f"expected one row per torque_Nm value ({len(m.torque_Nm)} rows), got {len(m.efficiency)}")
+        raise InputError(
+            file,
+            f"{key}.efficiency",
+            f"expected one row per torque_Nm value ({len(m.torque_Nm)} rows), got {len(m.efficiency)}",
+        )
     for i, row in enumerate(m.efficiency):
         if len(row) != len(m.speed_rpm):
-            raise InputError(file, f"{key}.efficiency[{i}]",
-                             f"expected one value per speed_rpm value ({len(m.speed_rpm)}), got {len(row)}")
+            raise InputError(
+                file,
+                f"{key}.efficiency[{i}]",
+                f"expected one value per speed_rpm value ({len(m.speed_rpm)}), got {len(row)}",
+            )
         for j, eta in enumerate(row):
             if not (math.isfinite(eta) and 0.0 < eta <= 1.0):
                 raise InputError(file, f"{key}.efficiency[{i}][{j}]", f"expected an efficiency in (0, 1], got {eta!r}")

@@ -12,7 +12,7 @@ MODELS = Path(__file__).resolve().parents[2] / "models"
 BUILT_IN = {"fst05e": MODELS / "fst05e", "ev4wd": MODELS / "ev4wd"}
 
 
-def new_car(folder: "Path | str", source: str = "fst05e") -> Path:
+def new_car(folder: Path | str, source: str = "fst05e") -> Path:
     """Copy the built-in car ``source`` to ``folder`` (which must not exist) and name it after the folder.
 
     Written as ``folder.partial`` and renamed when complete, so an interrupted
@@ -30,7 +30,7 @@ def new_car(folder: "Path | str", source: str = "fst05e") -> Path:
     top = partial / "vehicle.yaml"
     text = top.read_text(encoding="utf-8")
     # Only the name line changes; the comments above it still say what the car was copied from.
-    text = re.sub(r'(?m)^name:.*$', f'name: "{folder.name} (from {source})"', text, count=1)
+    text = re.sub(r"(?m)^name:.*$", f'name: "{folder.name} (from {source})"', text, count=1)
     top.write_text(text, encoding="utf-8")
     partial.rename(folder)
     return folder

@@ -21,7 +21,6 @@ motor speeds, which are in rpm as on every motor data sheet.
 
 import math
 from dataclasses import dataclass, field
-from typing import Optional
 
 from fst_drake.errors import InputError
 from fst_drake.vehicle import battery_def, motor_map_def
@@ -52,7 +51,7 @@ class MotorDef:
     rotor_inertia_kgm2: float = positive(0.005, "kg m^2", "rotor spin inertia about its own axis")
     efficiency: float = positive(0.92, "", "motor x inverter efficiency, electrical -> mechanical")
     # Efficiency against torque and speed; when given it replaces ``efficiency``.
-    efficiency_map: Optional[EfficiencyMapDef] = optional(None)
+    efficiency_map: EfficiencyMapDef | None = optional(None)
 
 
 @dataclass
@@ -75,7 +74,7 @@ class AccumulatorDef:
 
     power_limit_W: float = positive(80000.0, "W", "electrical power drawn by both inverters")
     regen_power_limit_W: float = nonnegative(20000.0, "W", "electrical power fed back by both inverters")
-    battery: Optional[BatteryDef] = optional(None)
+    battery: BatteryDef | None = optional(None)
 
 
 @dataclass
@@ -135,8 +134,9 @@ class PowertrainDef:
     # mass and inertia carried by the upright (the rotor's spin inertia is
     # motor.rotor_inertia_kgm2, reflected through the ratio). Ignored inboard.
     hub_motor_mass_kg: float = optional(0.0, unit="kg", nonnegative=True)
-    hub_motor_inertia_kgm2: list[float] = optional(lambda: [0.0, 0.0, 0.0], length=3, unit="kg m^2",
-                                                   what="[Ixx, Iyy, Izz]", nonnegative=True)
+    hub_motor_inertia_kgm2: list[float] = optional(
+        lambda: [0.0, 0.0, 0.0], length=3, unit="kg m^2", what="[Ixx, Iyy, Izz]", nonnegative=True
+    )
     torque_vectoring: TorqueVectoringDef = optional(TorqueVectoringDef)
     traction_control: TractionControlDef = optional(TractionControlDef)
     regen: RegenDef = optional(RegenDef)
@@ -158,7 +158,7 @@ class PowertrainDef:
     @property
     def reflected_rotor_inertia_kgm2(self) -> float:
         """Rotor inertia seen at the wheel: I_rotor * ratio^2."""
-        return self.motor.rotor_inertia_kgm2 * self.gearbox.ratio ** 2
+        return self.motor.rotor_inertia_kgm2 * self.gearbox.ratio**2
 
 
 def validate(d: PowertrainDef, file: str) -> None:
@@ -170,21 +170,33 @@ def validate(d: PowertrainDef, file: str) -> None:
             raise InputError(file, key, f"expected an efficiency in (0, 1], got {value!r}")
 
     if d.motor_mount not in MOUNTS:
-        raise InputError(file, "motor_mount", f"expected 'inboard' (or 'chassis': driveshafts) or 'hub' "
-                                              f"(or 'upright': hub motors), got {d.motor_mount!r}")
+        raise InputError(
+            file,
+            "motor_mount",
+            f"expected 'inboard' (or 'chassis': driveshafts) or 'hub' "
+            f"(or 'upright': hub motors), got {d.motor_mount!r}",
+        )
     bad = [c for c in d.driven_wheels if c not in CORNER_ORDER]
     if bad or not d.driven_wheels or len(set(d.driven_wheels)) != len(d.driven_wheels):
-        raise InputError(file, "driven_wheels", f"expected distinct corners from fl, fr, rl, rr, got {list(d.driven_wheels)!r}")
+        raise InputError(
+            file, "driven_wheels", f"expected distinct corners from fl, fr, rl, rr, got {list(d.driven_wheels)!r}"
+        )
     for axle, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
         if (pair[0] in d.driven_wheels) != (pair[1] in d.driven_wheels):
             # One description per axle (the right corner mirrors the left).
-            raise InputError(file, "driven_wheels", f"expected both {axle} wheels or neither (left/right pairs), "
-                                                    f"got {list(d.driven_wheels)!r}")
+            raise InputError(
+                file,
+                "driven_wheels",
+                f"expected both {axle} wheels or neither (left/right pairs), got {list(d.driven_wheels)!r}",
+            )
     if d.axle_split not in AXLE_SPLITS:
         raise InputError(file, "axle_split", f"expected one of {', '.join(AXLE_SPLITS)}, got {d.axle_split!r}")
     if d.mount == "hub" and d.hub_motor_mass_kg > 40.0:
-        raise InputError(file, "hub_motor_mass_kg",
-                         f"expected kg per wheel (an FS hub motor with its gear is ~3-6 kg), got {d.hub_motor_mass_kg!r}")
+        raise InputError(
+            file,
+            "hub_motor_mass_kg",
+            f"expected kg per wheel (an FS hub motor with its gear is ~3-6 kg), got {d.hub_motor_mass_kg!r}",
+        )
     fraction("motor.efficiency", m.efficiency)
     if m.efficiency_map is not None:
         motor_map_def.validate(m.efficiency_map, file)
@@ -192,22 +204,33 @@ def validate(d: PowertrainDef, file: str) -> None:
         battery_def.validate(d.accumulator.battery, file)
     fraction("gearbox.efficiency", g.efficiency)
     if m.base_speed_rpm >= m.max_speed_rpm:
-        raise InputError(file, "motor.base_speed_rpm",
-                         f"expected below motor.max_speed_rpm ({m.max_speed_rpm!r}), got {m.base_speed_rpm!r}")
+        raise InputError(
+            file,
+            "motor.base_speed_rpm",
+            f"expected below motor.max_speed_rpm ({m.max_speed_rpm!r}), got {m.base_speed_rpm!r}",
+        )
     corner_power = m.peak_torque_Nm * m.base_speed_rpm * RPM_TO_RADPS
     # Peak torque, base speed and peak power describe one corner of the
     # envelope; if they disagree the envelope would jump at base speed.
     if abs(corner_power - m.peak_power_W) > 0.02 * m.peak_power_W:
-        raise InputError(file, "motor.peak_power_W",
-                         f"expected peak_torque_Nm x base speed = {corner_power:.0f} W (within 2 %), "
-                         f"got {m.peak_power_W!r}")
+        raise InputError(
+            file,
+            "motor.peak_power_W",
+            f"expected peak_torque_Nm x base speed = {corner_power:.0f} W (within 2 %), got {m.peak_power_W!r}",
+        )
     if m.speed_limit_fade_rpm >= m.max_speed_rpm - m.base_speed_rpm:
-        raise InputError(file, "motor.speed_limit_fade_rpm",
-                         f"expected less than max_speed_rpm - base_speed_rpm "
-                         f"({m.max_speed_rpm - m.base_speed_rpm:g}), got {m.speed_limit_fade_rpm!r}")
+        raise InputError(
+            file,
+            "motor.speed_limit_fade_rpm",
+            f"expected less than max_speed_rpm - base_speed_rpm "
+            f"({m.max_speed_rpm - m.base_speed_rpm:g}), got {m.speed_limit_fade_rpm!r}",
+        )
     if m.rotor_inertia_kgm2 > 1.0:
-        raise InputError(file, "motor.rotor_inertia_kgm2",
-                         f"expected kg m^2 (a traction motor rotor is ~1e-3..5e-2), got {m.rotor_inertia_kgm2!r}")
+        raise InputError(
+            file,
+            "motor.rotor_inertia_kgm2",
+            f"expected kg m^2 (a traction motor rotor is ~1e-3..5e-2), got {m.rotor_inertia_kgm2!r}",
+        )
     if g.ratio > 30.0:
         raise InputError(file, "gearbox.ratio", f"expected a single-stage FS reduction (< 30), got {g.ratio!r}")
 
@@ -226,9 +249,14 @@ def validate(d: PowertrainDef, file: str) -> None:
         raise InputError(file, "torque_split", f"expected one of {', '.join(TORQUE_SPLITS)}, got {d.torque_split!r}")
     tc = d.traction_control
     if not tc.target_slip_ratio < 1.0:
-        raise InputError(file, "traction_control.target_slip_ratio",
-                         f"expected a slip ratio below 1 (peak grip is near 0.1), got {tc.target_slip_ratio!r}")
+        raise InputError(
+            file,
+            "traction_control.target_slip_ratio",
+            f"expected a slip ratio below 1 (peak grip is near 0.1), got {tc.target_slip_ratio!r}",
+        )
     if d.regen.enabled and d.regen.max_motor_torque_Nm > m.peak_torque_Nm:
-        raise InputError(file, "regen.max_motor_torque_Nm",
-                         f"expected at most motor.peak_torque_Nm ({m.peak_torque_Nm!r}), "
-                         f"got {d.regen.max_motor_torque_Nm!r}")
+        raise InputError(
+            file,
+            "regen.max_motor_torque_Nm",
+            f"expected at most motor.peak_torque_Nm ({m.peak_torque_Nm!r}), got {d.regen.max_motor_torque_Nm!r}",
+        )

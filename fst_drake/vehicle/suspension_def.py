@@ -18,9 +18,7 @@ quasi-static design-load method uses, so the dynamic and quasi-static link loads
 are directly comparable.
 """
 
-
 import dataclasses as dc
-from typing import Optional
 
 from fst_drake.vehicle.yaml_io import nonnegative, number, optional, point, positive, table, vector
 
@@ -52,8 +50,9 @@ class Hardpoints:
     pushrod_outboard: list[float] = point(doc="pushrod end on the upright")
     pushrod_inboard: list[float] = point(doc="pushrod end on the rocker")
     rocker_pivot: list[float] = point()
-    rocker_axis: list[float] = dc.field(default_factory=lambda: [1.0, 0.0, 0.0],
-                                        metadata={"length": 3, "unit": "", "what": "a direction [x, y, z]"})
+    rocker_axis: list[float] = dc.field(
+        default_factory=lambda: [1.0, 0.0, 0.0], metadata={"length": 3, "unit": "", "what": "a direction [x, y, z]"}
+    )
     coilover_rocker: list[float] = point(doc="coilover end on the rocker")
     coilover_chassis: list[float] = point(doc="coilover end on the chassis")
     arb_droplink_rocker: list[float] = point(doc="ARB drop link end on the rocker")
@@ -83,7 +82,7 @@ class LinkDef:
     # in series with the tube and the bond. An estimate; infinite if omitted.
     end_fitting_stiffness: float = optional(float("inf"), unit="N/m", allow_inf=True)
     bonded_ends: int = optional(2)
-    bond: Optional[BondedJoint] = optional(None)
+    bond: BondedJoint | None = optional(None)
 
 
 @dc.dataclass
@@ -153,8 +152,8 @@ class AntiRollBarDef:
     """The bar's torsional rate, given directly or from its geometry (G J / L)."""
 
     enabled: bool = True
-    rate: Optional[float] = optional(None, unit="N m/rad")
-    geometry: Optional[TorsionBarGeometry] = optional(None)
+    rate: float | None = optional(None, unit="N m/rad")
+    geometry: TorsionBarGeometry | None = optional(None)
 
 
 @dc.dataclass
@@ -210,7 +209,7 @@ class AxleDef:
     tire_file: str = ""
     # "pushrod" (today's default) or "pullrod": which way the rocker's rod runs.
     rod: str = optional("pushrod")
-    heave_spring: Optional[HeaveSpringDef] = optional(None)
+    heave_spring: HeaveSpringDef | None = optional(None)
 
     @property
     def has_heave_spring(self) -> bool:

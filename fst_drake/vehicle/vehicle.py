@@ -6,7 +6,6 @@ the plant is made here, and each failure is one :class:`InputError` line naming
 the file and the key.
 """
 
-
 import dataclasses as dc
 import math
 from pathlib import Path
@@ -103,8 +102,7 @@ class Vehicle:
 
     def mass_and_cg(self) -> tuple[float, np.ndarray]:
         """Total mass (kg) and CG (vehicle coordinates, m) of the car as the plant carries it."""
-        parts = [(self.chassis.sprung.mass, self.chassis.sprung.cg),
-                 (self.chassis.driver.mass, self.chassis.driver.cg)]
+        parts = [(self.chassis.sprung.mass, self.chassis.sprung.cg), (self.chassis.driver.mass, self.chassis.driver.cg)]
         for axle, corners in ((self.front, ("fl", "fr")), (self.rear, ("rl", "rr"))):
             hp = axle.hardpoints
             for c, side in zip(corners, (1.0, -1.0)):
@@ -159,8 +157,11 @@ def load_vehicle(folder: "Path | str | None" = None, overrides: "list[str] | Non
             raise InputError("--set", key, "expected vehicle.PART.KEY=VALUE for a vehicle setting")
         part = parts[1]
         if part not in {f.name for f in dc.fields(VehicleFiles)} - {"name", "description"}:
-            raise InputError("--set", key, f"unknown vehicle part {part!r} (front, rear, chassis, steering, "
-                                           "materials, aero, powertrain, brakes)")
+            raise InputError(
+                "--set",
+                key,
+                f"unknown vehicle part {part!r} (front, rear, chassis, steering, materials, aero, powertrain, brakes)",
+            )
         by_part.setdefault(part, []).append(item.split(".", 2)[2])
     top = folder / "vehicle.yaml"
     if not folder.is_dir():
@@ -180,16 +181,27 @@ def load_vehicle(folder: "Path | str | None" = None, overrides: "list[str] | Non
     rear = part("rear", AxleDef)
     steering = part("steering", SteeringDef)
     materials = part("materials", MaterialsFile).materials
-    vehicle = Vehicle(folder=folder.resolve(), files=files, chassis=chassis, front=front, rear=rear,
-                      steering=steering, materials=materials)
+    vehicle = Vehicle(
+        folder=folder.resolve(),
+        files=files,
+        chassis=chassis,
+        front=front,
+        rear=rear,
+        steering=steering,
+        materials=materials,
+    )
     for name, (cls, validate) in _CHECKED_PARTS.items():
         obj = part(name, cls)
         validate(obj, vehicle.file_of(name))
         setattr(vehicle, name, obj)
     validate_vehicle(vehicle)
     if vehicle.aero is not None:
-        aero_def.validate_map(vehicle.aero, vehicle.file_of("aero"), float(front.hardpoints.wheel_center[0]),
-                              float(rear.hardpoints.wheel_center[0]))
+        aero_def.validate_map(
+            vehicle.aero,
+            vehicle.file_of("aero"),
+            float(front.hardpoints.wheel_center[0]),
+            float(rear.hardpoints.wheel_center[0]),
+        )
     return vehicle
 
 
@@ -207,30 +219,45 @@ def validate_vehicle(v: Vehicle) -> None:
         _check_coilover(axle, file)
         _check_arb(axle, file)
         _check_rod(axle, file)
-        tire = (v.folder / axle.tire_file)
+        tire = v.folder / axle.tire_file
         if not axle.tire_file or not tire.is_file():
-            raise InputError(file, "tire_file", f"expected a .tir file next to the vehicle files, got {axle.tire_file!r}")
+            raise InputError(
+                file, "tire_file", f"expected a .tir file next to the vehicle files, got {axle.tire_file!r}"
+            )
         _check_six_links_locate_upright(axle, file)
     for name, mat in v.materials.items():
         if mat.laminate is None and mat.youngs_modulus is None:
-            raise InputError(v.file_of("materials"), f"materials.{name}",
-                             "expected youngs_modulus (isotropic) or laminate (carbon fibre)")
+            raise InputError(
+                v.file_of("materials"),
+                f"materials.{name}",
+                "expected youngs_modulus (isotropic) or laminate (carbon fibre)",
+            )
         if mat.laminate is not None:
             lam = mat.laminate
             if not lam.ply_angles_deg:
-                raise InputError(v.file_of("materials"), f"materials.{name}.laminate.ply_angles_deg",
-                                 "expected at least one ply angle in degrees")
+                raise InputError(
+                    v.file_of("materials"),
+                    f"materials.{name}.laminate.ply_angles_deg",
+                    "expected at least one ply angle in degrees",
+                )
             if not 0.0 < lam.resin_mass_fraction < 1.0:
-                raise InputError(v.file_of("materials"), f"materials.{name}.laminate.resin_mass_fraction",
-                                 f"expected a fraction between 0 and 1, got {lam.resin_mass_fraction}")
+                raise InputError(
+                    v.file_of("materials"),
+                    f"materials.{name}.laminate.resin_mass_fraction",
+                    f"expected a fraction between 0 and 1, got {lam.resin_mass_fraction}",
+                )
     s = v.steering
     if s.shaft.wall * 2 >= s.shaft.outer_diameter:
         raise InputError(v.file_of("steering"), "shaft.wall", "expected less than half the outer diameter")
     for key, m in (("sprung", v.chassis.sprung), ("driver", v.chassis.driver)):
         if any(not i > 0 for i in m.inertia):
-            raise InputError(v.file_of("chassis"), f"{key}.inertia", f"expected three positive moments of inertia, got {m.inertia}")
+            raise InputError(
+                v.file_of("chassis"), f"{key}.inertia", f"expected three positive moments of inertia, got {m.inertia}"
+            )
         if m.cg[2] <= 0:
-            raise InputError(v.file_of("chassis"), f"{key}.cg", f"expected a CG above the ground (z > 0), got z = {m.cg[2]}")
+            raise InputError(
+                v.file_of("chassis"), f"{key}.cg", f"expected a CG above the ground (z > 0), got z = {m.cg[2]}"
+            )
 
 
 def _check_axle_names(v: Vehicle) -> None:
@@ -246,28 +273,45 @@ def _check_hardpoints(hp: Hardpoints, file: str) -> None:
         if name != "wheel_center" and p[1] <= 0:
             # Left-corner points must be on the left (y > 0) so the mirror is distinct.
             if name not in ("arb_bar_pivot",):
-                raise InputError(file, f"hardpoints.{name}",
-                                 f"expected a left-corner point (y > 0 in metres), got y = {p[1]}")
+                raise InputError(
+                    file, f"hardpoints.{name}", f"expected a left-corner point (y > 0 in metres), got y = {p[1]}"
+                )
     if pts["wheel_center"][1] <= 0:
         raise InputError(file, "hardpoints.wheel_center", f"expected y > 0 (left corner), got {pts['wheel_center'][1]}")
     if pts["wheel_center"][2] <= 0:
-        raise InputError(file, "hardpoints.wheel_center",
-                         f"expected the wheel centre above the ground (z > 0), got z = {pts['wheel_center'][2]}")
+        raise InputError(
+            file,
+            "hardpoints.wheel_center",
+            f"expected the wheel centre above the ground (z > 0), got z = {pts['wheel_center'][2]}",
+        )
     axis = np.asarray(hp.rocker_axis, float)
     if np.linalg.norm(axis) < 1e-9:
         raise InputError(file, "hardpoints.rocker_axis", "expected a non-zero direction")
     # Pairs that are the two ends of one link must not coincide (a zero-length link).
-    link_ends = dict(LINK_ENDS, coilover=("coilover_rocker", "coilover_chassis"),
-                     arb_droplink=("arb_droplink_rocker", "arb_droplink_bar"))
+    link_ends = dict(
+        LINK_ENDS,
+        coilover=("coilover_rocker", "coilover_chassis"),
+        arb_droplink=("arb_droplink_rocker", "arb_droplink_bar"),
+    )
     for link, (a, b) in link_ends.items():
         if np.linalg.norm(pts[a] - pts[b]) < COINCIDENT_TOL_M:
             raise InputError(file, f"hardpoints.{b}", f"the {link} link has zero length: {b} coincides with {a}")
     # Points that must be distinct for the geometry to mean anything.
-    distinct = ["lower_front_inboard", "lower_rear_inboard", "upper_front_inboard", "upper_rear_inboard",
-                "lower_outboard", "upper_outboard", "steer_outboard", "pushrod_outboard", "rocker_pivot",
-                "pushrod_inboard", "coilover_rocker"]
+    distinct = [
+        "lower_front_inboard",
+        "lower_rear_inboard",
+        "upper_front_inboard",
+        "upper_rear_inboard",
+        "lower_outboard",
+        "upper_outboard",
+        "steer_outboard",
+        "pushrod_outboard",
+        "rocker_pivot",
+        "pushrod_inboard",
+        "coilover_rocker",
+    ]
     for i, a in enumerate(distinct):
-        for b in distinct[i + 1:]:
+        for b in distinct[i + 1 :]:
             if np.linalg.norm(pts[a] - pts[b]) < COINCIDENT_TOL_M:
                 raise InputError(file, f"hardpoints.{b}", f"coincides with hardpoints.{a} (closer than 0.5 mm)")
 
@@ -278,21 +322,35 @@ def _check_links(axle: AxleDef, materials: dict, file: str, materials_file: str)
         key = f"links.{f.name}"
         if link.material not in materials:
             known = ", ".join(sorted(materials)) or "none"
-            raise InputError(file, f"{key}.material", f"expected a material from {materials_file} ({known}), got {link.material!r}")
+            raise InputError(
+                file, f"{key}.material", f"expected a material from {materials_file} ({known}), got {link.material!r}"
+            )
         if 2 * link.wall >= link.outer_diameter:
-            raise InputError(file, f"{key}.wall", f"expected less than half the outer diameter ({link.outer_diameter} m), got {link.wall}")
+            raise InputError(
+                file,
+                f"{key}.wall",
+                f"expected less than half the outer diameter ({link.outer_diameter} m), got {link.wall}",
+            )
         mat = materials[link.material]
         if mat.laminate is not None and mat.laminate.ply_angles_deg:
             from fst_drake.structures.laminate import ply_properties
 
             t = ply_properties(mat.laminate).thickness_m * len(mat.laminate.ply_angles_deg)
             if abs(t - link.wall) > 0.15 * link.wall:
-                raise InputError(file, f"{key}.wall", f"expected the {link.material} laminate's cured thickness "
-                                 f"({t * 1000:.2f} mm from its plies) within 15 %, got {link.wall * 1000:.2f} mm")
+                raise InputError(
+                    file,
+                    f"{key}.wall",
+                    f"expected the {link.material} laminate's cured thickness "
+                    f"({t * 1000:.2f} mm from its plies) within 15 %, got {link.wall * 1000:.2f} mm",
+                )
         if link.bond is not None and link.bond.insert_diameter > link.outer_diameter:
             raise InputError(file, f"{key}.bond.insert_diameter", "expected no more than the tube's outer diameter")
         if not link.end_fitting_stiffness > 0:
-            raise InputError(file, f"{key}.end_fitting_stiffness", f"expected a positive stiffness in N/m, got {link.end_fitting_stiffness}")
+            raise InputError(
+                file,
+                f"{key}.end_fitting_stiffness",
+                f"expected a positive stiffness in N/m, got {link.end_fitting_stiffness}",
+            )
 
 
 def _check_coilover(axle: AxleDef, file: str) -> None:
@@ -300,11 +358,16 @@ def _check_coilover(axle: AxleDef, file: str) -> None:
     hp = axle.hardpoints
     design_length = float(np.linalg.norm(np.subtract(hp.coilover_rocker, hp.coilover_chassis)))
     if c.spring.free_length < design_length:
-        raise InputError(file, "coilover.spring.free_length",
-                         f"expected at least the installed length {design_length:.4f} m (a spring cannot pull), got {c.spring.free_length}")
+        raise InputError(
+            file,
+            "coilover.spring.free_length",
+            f"expected at least the installed length {design_length:.4f} m (a spring cannot pull), got {c.spring.free_length}",
+        )
     for key, curve in (("bump", c.damper.bump), ("rebound", c.damper.rebound)):
         if len(curve) < 2 or curve[0] != [0.0, 0.0]:
-            raise InputError(file, f"coilover.damper.{key}", "expected at least two [speed m/s, force N] points starting at [0, 0]")
+            raise InputError(
+                file, f"coilover.damper.{key}", "expected at least two [speed m/s, force N] points starting at [0, 0]"
+            )
         if any(p[1] < 0 for p in curve) or any(b[1] < a[1] for a, b in zip(curve, curve[1:])):
             raise InputError(file, f"coilover.damper.{key}", "expected forces >= 0 that do not fall with speed")
 
@@ -318,12 +381,18 @@ def _check_rod(axle: AxleDef, file: str) -> None:
     hp = axle.hardpoints
     rise = hp.pushrod_inboard[2] - hp.pushrod_outboard[2]
     if axle.rod == "pushrod" and rise <= 0.0:
-        raise InputError(file, "hardpoints.pushrod_inboard",
-                         f"expected a pushrod's rocker end above its upright end (rod: pushrod), got {rise:+.3f} m; "
-                         "set rod: pullrod for a rod that runs down to the rocker")
+        raise InputError(
+            file,
+            "hardpoints.pushrod_inboard",
+            f"expected a pushrod's rocker end above its upright end (rod: pushrod), got {rise:+.3f} m; "
+            "set rod: pullrod for a rod that runs down to the rocker",
+        )
     if axle.rod == "pullrod" and rise >= 0.0:
-        raise InputError(file, "hardpoints.pushrod_inboard",
-                         f"expected a pullrod's rocker end below its upright end (rod: pullrod), got {rise:+.3f} m")
+        raise InputError(
+            file,
+            "hardpoints.pushrod_inboard",
+            f"expected a pullrod's rocker end below its upright end (rod: pullrod), got {rise:+.3f} m",
+        )
 
 
 def _check_arb(axle: AxleDef, file: str) -> None:
@@ -358,15 +427,21 @@ def _check_six_links_locate_upright(axle: AxleDef, file: str) -> None:
     if ratio < MIN_LINK_LOCATION_RATIO:
         # Name the nearest two of the upright's points: the usual cause.
         outboard = sorted({b for _, b in LINK_ENDS.values()})
-        pairs = [(np.linalg.norm(np.subtract(getattr(hp, p), getattr(hp, q))), p, q)
-                 for i, p in enumerate(outboard) for q in outboard[i + 1:]]
+        pairs = [
+            (np.linalg.norm(np.subtract(getattr(hp, p), getattr(hp, q))), p, q)
+            for i, p in enumerate(outboard)
+            for q in outboard[i + 1 :]
+        ]
         d, p, q = min(pairs)
         near = d < 0.02
-        raise InputError(file, f"hardpoints.{q}" if near else "hardpoints",
-                         f"expected six links that hold the upright in every direction, got lines that leave it "
-                         f"nearly free (weakest/strongest {ratio:.3g} < {MIN_LINK_LOCATION_RATIO}"
-                         + (f"; {q} is {1000 * d:.1f} mm from {p}" if near else "")
-                         + "): the corner cannot be assembled")
+        raise InputError(
+            file,
+            f"hardpoints.{q}" if near else "hardpoints",
+            f"expected six links that hold the upright in every direction, got lines that leave it "
+            f"nearly free (weakest/strongest {ratio:.3g} < {MIN_LINK_LOCATION_RATIO}"
+            + (f"; {q} is {1000 * d:.1f} mm from {p}" if near else "")
+            + "): the corner cannot be assembled",
+        )
 
 
 def arb_rate(axle: AxleDef) -> float:
@@ -393,10 +468,18 @@ def write_resolved_vehicle(vehicle: Vehicle, folder: Path) -> None:
     folder = Path(folder)
     shutil.copytree(vehicle.folder, folder, ignore=shutil.ignore_patterns("*.yaml", "*.yml"))
     (folder / "vehicle.yaml").write_text(
-        "# The car as this run used it (after any --set overrides).\n" + yaml_dump_typed(vehicle.files))
-    parts = {"chassis": vehicle.chassis, "front": vehicle.front, "rear": vehicle.rear,
-             "steering": vehicle.steering, "materials": MaterialsFile(materials=vehicle.materials),
-             "aero": vehicle.aero, "powertrain": vehicle.powertrain, "brakes": vehicle.brakes}
+        "# The car as this run used it (after any --set overrides).\n" + yaml_dump_typed(vehicle.files)
+    )
+    parts = {
+        "chassis": vehicle.chassis,
+        "front": vehicle.front,
+        "rear": vehicle.rear,
+        "steering": vehicle.steering,
+        "materials": MaterialsFile(materials=vehicle.materials),
+        "aero": vehicle.aero,
+        "powertrain": vehicle.powertrain,
+        "brakes": vehicle.brakes,
+    }
     for name, obj in parts.items():
         if obj is not None:
             (folder / getattr(vehicle.files, name)).write_text(yaml_dump_typed(obj))

@@ -39,13 +39,13 @@ T = TypeVar("T")
 
 def point(unit: str = "metres", doc: str = "") -> Any:
     """A required [x, y, z] in vehicle coordinates."""
-    return dc.field(default_factory=lambda: [0.0, 0.0, 0.0],
-                    metadata={"length": 3, "unit": unit, "what": "[x, y, z]", "doc": doc})
+    return dc.field(
+        default_factory=lambda: [0.0, 0.0, 0.0], metadata={"length": 3, "unit": unit, "what": "[x, y, z]", "doc": doc}
+    )
 
 
 def vector(n: int, unit: str, what: str, doc: str = "") -> Any:
-    return dc.field(default_factory=lambda: [0.0] * n,
-                    metadata={"length": n, "unit": unit, "what": what, "doc": doc})
+    return dc.field(default_factory=lambda: [0.0] * n, metadata={"length": n, "unit": unit, "what": what, "doc": doc})
 
 
 def positive(default: float = 1.0, unit: str = "", doc: str = "", optional: bool = False) -> Any:
@@ -63,9 +63,9 @@ def number(default: float = 0.0, unit: str = "", doc: str = "", optional: bool =
 
 def table(unit: str, doc: str = "", positive_x: bool = False) -> Any:
     """A list of [x, y] pairs (a piecewise-linear curve)."""
-    return dc.field(default_factory=list,
-                    metadata={"pairs": True, "unit": unit, "doc": doc,
-                              "what": "a list of [x, y] pairs"})
+    return dc.field(
+        default_factory=list, metadata={"pairs": True, "unit": unit, "doc": doc, "what": "a list of [x, y] pairs"}
+    )
 
 
 # ----------------------------------------------------------------------------
@@ -146,8 +146,7 @@ class _Walker:
                 self.fail(key, f"expected {what or f'{n} numbers'}{unit_txt}, got {len(value)} {noun}")
             if meta.get("pairs"):
                 for i, pair in enumerate(value):
-                    if (not isinstance(pair, list) or len(pair) != 2
-                            or not all(_is_number(p) for p in pair)):
+                    if not isinstance(pair, list) or len(pair) != 2 or not all(_is_number(p) for p in pair):
                         self.fail(f"{key}[{i}]", f"expected [x, y] ({unit}), got {_describe(pair)}")
                     if not all(math.isfinite(p) for p in pair):
                         self.fail(f"{key}[{i}]", "expected finite numbers")

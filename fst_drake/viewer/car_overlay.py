@@ -158,8 +158,9 @@ class CarOverlay:
     def heave_axles(self) -> dict[str, tuple[str, str]]:
         """The axles that have a heave spring, with their (left, right) corners."""
         v = self.car.vehicle
-        return {a: pair for a, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr")))
-                if getattr(v, a).has_heave_spring}
+        return {
+            a: pair for a, pair in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))) if getattr(v, a).has_heave_spring
+        }
 
     def _heave_ends_design_length(self, cl: str, cr: str) -> float:
         gl, gr = self.car.corners[cl].geometry.points, self.car.corners[cr].geometry.points
@@ -241,13 +242,20 @@ class CarOverlay:
             if frame is None:
                 out[c] = TireArrow(RigidTransform(X.translation()), 1e-3, False)
                 continue
-            out[c] = self.arrow(self.outboard(c, np.array(frame.point), np.array(frame.y)),
-                                np.array(frame.to_world(*f_iso)))
+            out[c] = self.arrow(
+                self.outboard(c, np.array(frame.point), np.array(frame.y)), np.array(frame.to_world(*f_iso))
+            )
         return out
 
     # --- sending -----------------------------------------------------------------------
-    def send(self, ctx, time: float | None = None, link_forces: Mapping[str, float] | None = None,
-             force_scale: float = 0.0, tire_forces: Mapping[str, tuple[float, float, float]] | None = None) -> None:
+    def send(
+        self,
+        ctx,
+        time: float | None = None,
+        link_forces: Mapping[str, float] | None = None,
+        force_scale: float = 0.0,
+        tire_forces: Mapping[str, tuple[float, float, float]] | None = None,
+    ) -> None:
         """Place every object for the state in ``ctx`` (recorded at ``time`` when recording).
 
         ``link_forces`` maps link channels to their axial force (N, + tension),
@@ -262,8 +270,9 @@ class CarOverlay:
         if link_forces is not None and time is not None:
             for channel, path in self.link_channels().items():
                 if channel in link_forces:
-                    mc.SetProperty(f"{path}/<object>", "material.color",
-                                   colors.force_rgb(link_forces[channel], force_scale), time)
+                    mc.SetProperty(
+                        f"{path}/<object>", "material.color", colors.force_rgb(link_forces[channel], force_scale), time
+                    )
         if tire_forces is not None:
             self.send_arrows(self.tire_arrows(ctx, tire_forces), time)
 
@@ -275,6 +284,9 @@ class CarOverlay:
             mc.SetTransform(a, arrow.X_WA, time)
             mc.SetProperty(f"{a}/shaft", "scale", [1.0, 1.0, arrow.shaft_length], time)
             # The cone opens along +z from its apex: turned over, apex at the tip.
-            mc.SetTransform(f"{a}/head", RigidTransform(RotationMatrix.MakeXRotation(math.pi),
-                                                        [0.0, 0.0, arrow.shaft_length + h]), time)
+            mc.SetTransform(
+                f"{a}/head",
+                RigidTransform(RotationMatrix.MakeXRotation(math.pi), [0.0, 0.0, arrow.shaft_length + h]),
+                time,
+            )
             mc.SetProperty(a, "visible", arrow.visible, time)

@@ -11,8 +11,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from fst_drake.viewer.replay import DEFAULT_FPS, Replay, record_replay
 from fst_drake.events.run_folder import RunFolder
+from fst_drake.viewer.replay import DEFAULT_FPS, Replay, record_replay
 from fst_drake.viewer.server import start_meshcat
 
 

@@ -26,8 +26,7 @@ LINE_Z = 0.003
 ASPHALT_TOP_Z = -0.004
 
 # The layout's colour names (fst_drake.events.base) as Meshcat colours.
-RGBA = {"line": colors.LINE_PAINT, "blue": colors.CONE_BLUE, "yellow": colors.CONE_YELLOW,
-        "orange": colors.CONE_ORANGE}
+RGBA = {"line": colors.LINE_PAINT, "blue": colors.CONE_BLUE, "yellow": colors.CONE_YELLOW, "orange": colors.CONE_ORANGE}
 
 
 def rgba(name: str) -> Rgba:
@@ -62,8 +61,9 @@ def draw_layout(meshcat: Meshcat, layout: GroundLayout, prefix: str = ROOT) -> N
     meshcat.Delete(prefix)
     xmin, xmax, ymin, ymax = layout.pad
     meshcat.SetObject(f"{prefix}/asphalt", Box(xmax - xmin, ymax - ymin, 0.01), colors.ASPHALT)
-    meshcat.SetTransform(f"{prefix}/asphalt",
-                         RigidTransform([0.5 * (xmin + xmax), 0.5 * (ymin + ymax), ASPHALT_TOP_Z - 0.005]))
+    meshcat.SetTransform(
+        f"{prefix}/asphalt", RigidTransform([0.5 * (xmin + xmax), 0.5 * (ymin + ymax), ASPHALT_TOP_Z - 0.005])
+    )
     for band in layout.bands:
         verts, faces = band_mesh(band)
         meshcat.SetTriangleMesh(f"{prefix}/lines/{band.name}", verts, faces, rgba(band.colour))

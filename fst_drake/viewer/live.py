@@ -31,8 +31,13 @@ BROWSER_WAIT_S = 15.0
 LIVE_CAMERA = ([-3.2, -3.6, 2.2], [-0.8, 0.0, 0.3])  # camera, target (m, world)
 
 
-def open_live_view(scenario_path: Path, overrides: list[str], host: str = DEFAULT_HOST,
-                   port: int | None = None, wait_s: float | None = None) -> Meshcat:
+def open_live_view(
+    scenario_path: Path,
+    overrides: list[str],
+    host: str = DEFAULT_HOST,
+    port: int | None = None,
+    wait_s: float | None = None,
+) -> Meshcat:
     """Start Meshcat, print its URL, draw the scenario's layout; returns the Meshcat for run_scenario.
 
     ``wait_s`` (default: BROWSER_WAIT_S on a terminal, 0 otherwise) waits for a
@@ -56,8 +61,8 @@ def open_live_view(scenario_path: Path, overrides: list[str], host: str = DEFAUL
 
 def show_finished_run(meshcat: Meshcat, folder: Path, serve: bool = True):
     """Replace the live scene by the run folder's replay and, with ``serve``, keep serving until Ctrl-C."""
-    from fst_drake.viewer.replay import record_replay
     from fst_drake.events.run_folder import RunFolder
+    from fst_drake.viewer.replay import record_replay
 
     replay = record_replay(meshcat, RunFolder(folder))
     print(f"meshcat: the replay of {folder} is at {meshcat.web_url()}", flush=True)

@@ -52,8 +52,9 @@ class LiveOverlay(LeafSystem):
         self._samples_per_piece = max(int(round(TRAIL_PIECE_S / period)), 1)
         nx = car.layout.nq + car.layout.nv
         self._state = self.DeclareVectorInputPort("plant_state", nx)
-        self._forces = self.DeclareAbstractInputPort("tire_forces",
-                                                     AbstractValue.Make([ExternallyAppliedSpatialForce()]))
+        self._forces = self.DeclareAbstractInputPort(
+            "tire_forces", AbstractValue.Make([ExternallyAppliedSpatialForce()])
+        )
         self.DeclarePeriodicPublishEvent(period, 0.0, self._publish)
 
     def _publish(self, context) -> EventStatus:
@@ -78,8 +79,9 @@ class LiveOverlay(LeafSystem):
             y = X_WB.rotation().matrix()[:, 1].copy()
             y[2] = 0.0
             y /= max(float(np.linalg.norm(y)), 1e-9)
-            arrows[corner] = self._overlay.arrow(self._overlay.outboard(corner, point, y),
-                                                 np.asarray(f.F_Bq_W.translational()))
+            arrows[corner] = self._overlay.arrow(
+                self._overlay.outboard(corner, point, y), np.asarray(f.F_Bq_W.translational())
+            )
         return arrows
 
     def _grow_trail(self, cg: np.ndarray) -> None:

@@ -13,8 +13,11 @@ DEFAULT_HOST = "localhost"
 
 def add_server_arguments(parser: argparse.ArgumentParser) -> None:
     """``--host`` and ``--port`` for Meshcat's server."""
-    parser.add_argument("--host", default=DEFAULT_HOST,
-                        help=f"interface Meshcat listens on (default {DEFAULT_HOST}; 0.0.0.0 for every one)")
+    parser.add_argument(
+        "--host",
+        default=DEFAULT_HOST,
+        help=f"interface Meshcat listens on (default {DEFAULT_HOST}; 0.0.0.0 for every one)",
+    )
     parser.add_argument("--port", type=int, default=None, help="Meshcat's port (default: the first free from 7000)")
 
 

@@ -16,18 +16,19 @@ time for a run sampled uniformly from t = 0.
 from __future__ import annotations
 
 import dataclasses as dc
+
 import numpy as np
 from pydrake.geometry import Meshcat, MeshcatVisualizer, MeshcatVisualizerParams
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import DiagramBuilder
 
 from fst_drake.errors import InputError
+from fst_drake.events.base import GroundLayout
+from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.builder import CarModel, build_car
 from fst_drake.plant.layout import CORNERS
 from fst_drake.viewer.car_overlay import CarOverlay
 from fst_drake.viewer.colors import force_rgb
-from fst_drake.events.base import GroundLayout
-from fst_drake.events.run_folder import RunFolder
 from fst_drake.viewer.layout import draw_layout
 from fst_drake.viewer.trail import draw_trail
 
@@ -77,9 +78,12 @@ def build_replay_plant(run: RunFolder, meshcat: Meshcat):
     builder = DiagramBuilder()
     car = build_car(builder, run.vehicle, time_step=run.time_step, compliant=run.compliant, visuals=True)
     if car.layout.nq != run.nq or car.layout.nv != run.nv:
-        raise InputError(run.path / "states.npz", "x",
-                         f"was saved for a plant with nq = {run.nq}, nv = {run.nv}; the run's vehicle/ builds "
-                         f"nq = {car.layout.nq}, nv = {car.layout.nv}")
+        raise InputError(
+            run.path / "states.npz",
+            "x",
+            f"was saved for a plant with nq = {run.nq}, nv = {run.nv}; the run's vehicle/ builds "
+            f"nq = {car.layout.nq}, nv = {car.layout.nv}",
+        )
     params = MeshcatVisualizerParams()
     params.prefix = VISUALIZER_PREFIX
     MeshcatVisualizer.AddToBuilder(builder, car.scene_graph, meshcat, params)
@@ -131,8 +135,9 @@ def record_replay(meshcat: Meshcat, run: RunFolder, fps: float = DEFAULT_FPS, fo
     link_channels = [c for c in overlay.link_channels() if c in run.channels]
     scale = max((float(np.nanmax(np.abs(run.channels[c]))) for c in link_channels), default=0.0)
     link_row = (lambda i: {c: float(run.channels[c][i]) for c in link_channels}) if link_channels else (lambda i: None)
-    overlay.add_objects(tire_forces=tire0 is not None,
-                        link_rgb={c: force_rgb(f, scale) for c, f in (link_row(0) or {}).items()})
+    overlay.add_objects(
+        tire_forces=tire0 is not None, link_rgb={c: force_rgb(f, scale) for c, f in (link_row(0) or {}).items()}
+    )
 
     diagram.ForcedPublish(context)
     overlay.send(pctx, None, link_row(0), scale, tire0)
@@ -156,5 +161,14 @@ def record_replay(meshcat: Meshcat, run: RunFolder, fps: float = DEFAULT_FPS, fo
     draw_trail(meshcat, cg, plan.fps)
     meshcat.StopRecording()
     meshcat.PublishRecording()
-    return Replay(run=run, car=car, diagram=diagram, overlay=overlay, layout=layout, plan=plan, cg=cg,
-                  link_force_scale=scale, tire_forces=tire0 is not None)
+    return Replay(
+        run=run,
+        car=car,
+        diagram=diagram,
+        overlay=overlay,
+        layout=layout,
+        plan=plan,
+        cg=cg,
+        link_force_scale=scale,
+        tire_forces=tire0 is not None,
+    )

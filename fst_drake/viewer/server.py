@@ -42,8 +42,9 @@ def start_meshcat(host: str = DEFAULT_HOST, port: int | None = None, quiet: bool
     except RuntimeError as exc:
         first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         where = f"{host}:{port}" if port is not None else host
-        raise InputError("--port" if port is not None else "--host", where,
-                         f"Meshcat could not listen there ({first})") from None
+        raise InputError(
+            "--port" if port is not None else "--host", where, f"Meshcat could not listen there ({first})"
+        ) from None
 
 
 def web_url(meshcat: Meshcat, host: str = DEFAULT_HOST) -> str:

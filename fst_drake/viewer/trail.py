@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.geometry import Meshcat
 
-from fst_drake.viewer import colors
 from fst_drake.events.base import Band
+from fst_drake.viewer import colors
 from fst_drake.viewer.layout import band_mesh
 
 ROOT = "/fst/cg_trail"
@@ -32,7 +32,7 @@ def trail_pieces(points: np.ndarray, frames_per_piece: int) -> list[tuple[int, n
     pieces = []
     for start in range(0, n - 1, m):
         end = min(start + m, n - 1)
-        seg = pts[start:end + 1]
+        seg = pts[start : end + 1]
         keep = [0] + [i for i in range(1, len(seg)) if np.linalg.norm(seg[i] - seg[i - 1]) > 1e-3]
         seg = seg[keep]
         if len(seg) >= 2 and np.linalg.norm(seg[-1] - seg[0]) > 1e-3:
@@ -40,8 +40,9 @@ def trail_pieces(points: np.ndarray, frames_per_piece: int) -> list[tuple[int, n
     return pieces
 
 
-def draw_trail(meshcat: Meshcat, points: np.ndarray, fps: float, piece_s: float = 0.2,
-               prefix: str = ROOT, record: bool = True) -> int:
+def draw_trail(
+    meshcat: Meshcat, points: np.ndarray, fps: float, piece_s: float = 0.2, prefix: str = ROOT, record: bool = True
+) -> int:
     """Draw the trail of ``points`` (one per animation frame); returns the number of pieces.
 
     With ``record`` (Meshcat recording), each piece is hidden until its frame;

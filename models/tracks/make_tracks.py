@@ -10,7 +10,6 @@ touching itself) before the files are written.
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
@@ -122,8 +121,10 @@ def write(layout: dict, path: Path, comment: str) -> None:
     check_rules(layout)
     track = track_from_segments(layout, str(path))  # checks closure and clearance
     text = yaml.safe_dump(layout, sort_keys=False, default_flow_style=None)
-    path.write_text(f"# {comment}\n# Written by models/tracks/make_tracks.py (see README.md); "
-                    f"{track.length:.1f} m of centre line.\n" + text)
+    path.write_text(
+        f"# {comment}\n# Written by models/tracks/make_tracks.py (see README.md); "
+        f"{track.length:.1f} m of centre line.\n" + text
+    )
     print(f"{path.name}: {track.length:.1f} m, {len(track.cones_left) + len(track.cones_right)} edge cones")
 
 
@@ -132,5 +133,8 @@ if __name__ == "__main__":
     L = sum(chain_length for chain_length, _ in arcs_of(ac, "autocross"))
     ac["finish_s_m"] = round(L - 30.0, 3)
     write(ac, HERE / "autocross.yaml", "FS autocross layout of the project's own making, open, standing start.")
-    write(solve_free(ENDURANCE), HERE / "endurance.yaml",
-          "FS endurance layout of the project's own making, a closed loop driven with flying laps.")
+    write(
+        solve_free(ENDURANCE),
+        HERE / "endurance.yaml",
+        "FS endurance layout of the project's own making, a closed loop driven with flying laps.",
+    )

@@ -19,11 +19,26 @@ PACKAGE = Path(__file__).resolve().parents[2] / "fst_drake"
 
 # Top-level modules and sub-packages of fst_drake, by floor.
 FLOORS: dict[str, int] = {
-    "__init__": 0, "errors": 0, "constants": 0, "output": 0, "vehicle": 0, "structures": 0, "tracks": 0,
-    "plant": 1, "tires": 1, "forces": 1, "driver": 1, "mechanics": 1, "lapsim": 1,
+    "__init__": 0,
+    "errors": 0,
+    "constants": 0,
+    "output": 0,
+    "vehicle": 0,
+    "structures": 0,
+    "tracks": 0,
+    "plant": 1,
+    "tires": 1,
+    "forces": 1,
+    "driver": 1,
+    "mechanics": 1,
+    "lapsim": 1,
     "assembly": 2,
     "events": 3,
-    "loads": 4, "kc": 4, "sweep": 4, "viewer": 4, "rigs": 4,
+    "loads": 4,
+    "kc": 4,
+    "sweep": 4,
+    "viewer": 4,
+    "rigs": 4,
     "cli": 5,
 }
 SIDE_BY_SIDE = 4  # the analyses' floor: its packages do not import each other
@@ -86,8 +101,10 @@ def test_imports_only_look_down(path):
 
 def test_the_walker_sees_upward_imports():
     """The check itself can fail: lazy, relative and from-package imports are all found."""
-    src = ("def f():\n    from fst_drake.cli.main import main\n    return main\n"
-           "from ..loads import envelopes\nfrom fst_drake import viewer\n")
+    src = (
+        "def f():\n    from fst_drake.cli.main import main\n    return main\n"
+        "from ..loads import envelopes\nfrom fst_drake import viewer\n"
+    )
     found = [n for _, n in _imports(PACKAGE / "plant" / "probe.py", src)]
     assert sorted(found) == ["fst_drake.cli.main", "fst_drake.loads", "fst_drake.viewer"]
     assert all(FLOORS[_part(n)] > FLOORS["plant"] for n in found)

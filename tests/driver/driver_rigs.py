@@ -16,10 +16,15 @@ STEERING_RATIO = 5.0
 def car_layout() -> CarLayout:
     """q = [quat(4), p(3), spin(4)], v = [w(3), v(3), spin(4)]."""
     nq, nv = 11, 10
-    return CarLayout(nq=nq, nv=nv, chassis_q=list(range(7)), chassis_v=list(range(nq, nq + 6)),
-                     wheel_spin_q={c: 7 + i for i, c in enumerate(CORNERS)},
-                     wheel_spin_v={c: nq + 6 + i for i, c in enumerate(CORNERS)},
-                     wheel_spin_vdof={c: 6 + i for i, c in enumerate(CORNERS)})
+    return CarLayout(
+        nq=nq,
+        nv=nv,
+        chassis_q=list(range(7)),
+        chassis_v=list(range(nq, nq + 6)),
+        wheel_spin_q={c: 7 + i for i, c in enumerate(CORNERS)},
+        wheel_spin_v={c: nq + 6 + i for i, c in enumerate(CORNERS)},
+        wheel_spin_vdof={c: 6 + i for i, c in enumerate(CORNERS)},
+    )
 
 
 def car_state(x_front: float, y_front: float, yaw: float, v: float, yaw_rate: float = 0.0) -> np.ndarray:
@@ -41,8 +46,15 @@ class KinematicBicycle(LeafSystem):
     dv/dt = a_drive * throttle - a_brake * brake / 1000 - c_drag v^2.
     """
 
-    def __init__(self, x0: tuple[float, float, float, float], dt: float = 1e-3, understeer: float = 0.0,
-                 a_drive: float = 8.0, a_brake_per_kN: float = 15.0, drag: float = 0.002):
+    def __init__(
+        self,
+        x0: tuple[float, float, float, float],
+        dt: float = 1e-3,
+        understeer: float = 0.0,
+        a_drive: float = 8.0,
+        a_brake_per_kN: float = 15.0,
+        drag: float = 0.002,
+    ):
         super().__init__()
         self._dt, self._k = dt, understeer
         self._a_drive, self._a_brake, self._drag = a_drive, a_brake_per_kN, drag
@@ -60,8 +72,11 @@ class KinematicBicycle(LeafSystem):
     def _update(self, context: Context, out: DiscreteValues) -> None:
         x, y, psi, v = context.get_discrete_state_vector().value()
         kappa = self._curvature(context, v)
-        acc = self._a_drive * float(self._thr.Eval(context)[0]) \
-            - self._a_brake * float(self._brk.Eval(context)[0]) / 1000.0 - self._drag * v * v
+        acc = (
+            self._a_drive * float(self._thr.Eval(context)[0])
+            - self._a_brake * float(self._brk.Eval(context)[0]) / 1000.0
+            - self._drag * v * v
+        )
         ds = v * self._dt
         dpsi = kappa * ds
         if abs(dpsi) > 1e-12:
@@ -74,5 +89,8 @@ class KinematicBicycle(LeafSystem):
 
     def _output(self, context: Context, output: BasicVector) -> None:
         x, y, psi, v = context.get_discrete_state_vector().value()
-        output.SetFromVector(car_state(x + WHEELBASE * math.cos(psi), y + WHEELBASE * math.sin(psi), psi, v,
-                                       v * self._curvature(context, v)))
+        output.SetFromVector(
+            car_state(
+                x + WHEELBASE * math.cos(psi), y + WHEELBASE * math.sin(psi), psi, v, v * self._curvature(context, v)
+            )
+        )

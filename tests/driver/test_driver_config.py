@@ -62,23 +62,33 @@ driver:
     assert d.speed_control is None and d.path_follow is None
 
 
-@pytest.mark.parametrize("text, key", [
-    ("driver: {steering: {mode: closed_loop}}", "driver.path_follow"),
-    ("driver: {throttle: {mode: closed_loop}}", "driver.speed_control"),
-    ("driver: {throttle: {mode: sometimes}}", "driver.throttle.mode"),
-    ("driver: {throttle: {mode: time}}", "driver.throttle.table"),
-    ("driver: {throttle: {mode: constant, value: 1.5}}", "driver.throttle.value"),
-    ("driver: {brake: {mode: time, table: [[0, 0], [1, -10]]}}", "driver.brake.table"),
-    ("driver: {throttle: {mode: time, table: [[1, 0], [0, 1]]}}", "driver.throttle.table"),
-    ("driver: {update_rate_Hz: 0}", "driver.update_rate_Hz"),
-    ("driver: {steering: {mode: closed_loop}, path_follow: {path: {points: [[0, 0]]}}}", "driver.path_follow.path.points"),
-    ("driver: {steering: {mode: closed_loop}, path_follow: {path: {}}}", "driver.path_follow.path"),
-    ("driver: {steering: {mode: closed_loop}, path_follow: {path: {segments: [{kind: arc, radius_m: 0}]}}}",
-     "driver.path_follow.path.segments[0].radius_m"),
-    ("driver: {throttle: {mode: closed_loop}, speed_control: {target: {mode: constant, value_mps: -3}}}",
-     "driver.speed_control.target"),
-    ("driver: {stearing: {mode: constant}}", "driver.stearing"),
-])
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ("driver: {steering: {mode: closed_loop}}", "driver.path_follow"),
+        ("driver: {throttle: {mode: closed_loop}}", "driver.speed_control"),
+        ("driver: {throttle: {mode: sometimes}}", "driver.throttle.mode"),
+        ("driver: {throttle: {mode: time}}", "driver.throttle.table"),
+        ("driver: {throttle: {mode: constant, value: 1.5}}", "driver.throttle.value"),
+        ("driver: {brake: {mode: time, table: [[0, 0], [1, -10]]}}", "driver.brake.table"),
+        ("driver: {throttle: {mode: time, table: [[1, 0], [0, 1]]}}", "driver.throttle.table"),
+        ("driver: {update_rate_Hz: 0}", "driver.update_rate_Hz"),
+        (
+            "driver: {steering: {mode: closed_loop}, path_follow: {path: {points: [[0, 0]]}}}",
+            "driver.path_follow.path.points",
+        ),
+        ("driver: {steering: {mode: closed_loop}, path_follow: {path: {}}}", "driver.path_follow.path"),
+        (
+            "driver: {steering: {mode: closed_loop}, path_follow: {path: {segments: [{kind: arc, radius_m: 0}]}}}",
+            "driver.path_follow.path.segments[0].radius_m",
+        ),
+        (
+            "driver: {throttle: {mode: closed_loop}, speed_control: {target: {mode: constant, value_mps: -3}}}",
+            "driver.speed_control.target",
+        ),
+        ("driver: {stearing: {mode: constant}}", "driver.stearing"),
+    ],
+)
 def test_bad_settings_name_the_key(text, key):
     with pytest.raises(InputError) as err:
         load(text)

@@ -38,7 +38,7 @@ def test_circle_geometry(turn, sign):
     ang = 1.0
     pt = (1.0 * (r + 0.3) * math.sin(ang), sign * (r - (r + 0.3) * math.cos(ang)))
     pr = c.project(pt)
-    assert pr.lateral == pytest.approx(-sign * 0.3, abs=spacing ** 2 / (8 * r) + 1e-9)
+    assert pr.lateral == pytest.approx(-sign * 0.3, abs=spacing**2 / (8 * r) + 1e-9)
     assert pr.s == pytest.approx(r * ang, abs=1e-3)
 
 

@@ -9,8 +9,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import VectorLogSink
 
-from fst_drake.driver.config import (DriverDef, InputChannelDef, PathFollowDef, SpeedControlDef,
-                                     SpeedTargetDef, validate)
+from fst_drake.driver.config import DriverDef, InputChannelDef, PathFollowDef, SpeedControlDef, SpeedTargetDef, validate
 from fst_drake.driver.path import Path
 from fst_drake.driver.system import DriverSystem
 from tests.driver.driver_rigs import STEERING_RATIO, WHEELBASE, KinematicBicycle, car_layout
@@ -58,9 +57,11 @@ def test_open_loop_tables_against_time_and_distance():
 
 def test_speed_controller_tracks_target_and_never_presses_both_pedals():
     d = DriverDef(
-        throttle=InputChannelDef(mode="closed_loop"), brake=InputChannelDef(mode="closed_loop"),
-        speed_control=SpeedControlDef(target=SpeedTargetDef(mode="time", table=[[0.0, 12.0], [6.0, 12.0],
-                                                                                  [6.01, 5.0]])),
+        throttle=InputChannelDef(mode="closed_loop"),
+        brake=InputChannelDef(mode="closed_loop"),
+        speed_control=SpeedControlDef(
+            target=SpeedTargetDef(mode="time", table=[[0.0, 12.0], [6.0, 12.0], [6.01, 5.0]])
+        ),
     )
     t, ch = simulate(d, (0.0, 0.0, 0.0, 5.0), 12.0)
     v, thr, brk = ch["driver_speed_mps"], ch["throttle_frac"], ch["brake_pedal_N"]
@@ -80,7 +81,8 @@ def circle_driver(k_int: float | None = None, understeer_ff: float = 0.0) -> Dri
         follow = dc.replace(follow, ki_cross_track_rad_per_m_s=k_int)
     return DriverDef(
         steering=InputChannelDef(mode="closed_loop"),
-        throttle=InputChannelDef(mode="closed_loop"), brake=InputChannelDef(mode="closed_loop"),
+        throttle=InputChannelDef(mode="closed_loop"),
+        brake=InputChannelDef(mode="closed_loop"),
         speed_control=SpeedControlDef(target=SpeedTargetDef(mode="constant", value_mps=10.0)),
         path_follow=follow,
     )
@@ -107,12 +109,10 @@ def test_path_follower_holds_a_constant_radius_circle():
 def test_cross_track_integral_removes_an_understeering_cars_offset():
     """A bicycle that understeers (K = 0.003 rad per m/s^2: 19 % less curvature at 10 m/s)."""
     lap_time = 2 * math.pi * R_SKIDPAD / 10.0
-    t, ch = simulate(circle_driver(0.0), (0.0, 0.0, 0.0, 10.0), 3 * lap_time, understeer=0.003,
-                     path=skidpad_circle(4))
+    t, ch = simulate(circle_driver(0.0), (0.0, 0.0, 0.0, 10.0), 3 * lap_time, understeer=0.003, path=skidpad_circle(4))
     offset_pp = np.mean(ch["driver_cross_track_error_m"][t > 2 * lap_time])
     assert offset_pp < -0.1  # pure pursuit alone runs wide (right of a left turn)
-    t, ch = simulate(circle_driver(), (0.0, 0.0, 0.0, 10.0), 3 * lap_time, understeer=0.003,
-                     path=skidpad_circle(4))
+    t, ch = simulate(circle_driver(), (0.0, 0.0, 0.0, 10.0), 3 * lap_time, understeer=0.003, path=skidpad_circle(4))
     assert np.max(np.abs(ch["driver_cross_track_error_m"][t > lap_time])) < 0.02
     assert np.max(np.abs(ch["driver_cross_track_error_m"][t > 2 * lap_time])) < 0.005
 
@@ -129,9 +129,11 @@ def test_path_follower_converges_onto_a_line_from_an_offset():
 
 def test_stop_target_ends_in_a_brake_hold_not_a_creep():
     d = DriverDef(
-        throttle=InputChannelDef(mode="closed_loop"), brake=InputChannelDef(mode="closed_loop"),
-        speed_control=SpeedControlDef(target=SpeedTargetDef(mode="time", table=[[0.0, 15.0], [2.0, 15.0],
-                                                                                  [2.01, 0.0]])),
+        throttle=InputChannelDef(mode="closed_loop"),
+        brake=InputChannelDef(mode="closed_loop"),
+        speed_control=SpeedControlDef(
+            target=SpeedTargetDef(mode="time", table=[[0.0, 15.0], [2.0, 15.0], [2.01, 0.0]])
+        ),
     )
     t, ch = simulate(d, (0.0, 0.0, 0.0, 15.0), 6.0)
     v = ch["driver_speed_mps"]

@@ -11,8 +11,10 @@ from tests.conftest import SCENARIOS
 
 
 def test_path_follower_holds_a_circle_within_centimetres():
-    sc = load_scenario(SCENARIOS / "constant_radius.yaml",
-                       ["duration=14", "constant_radius.speed_start_mps=9", "constant_radius.speed_end_mps=9"])
+    sc = load_scenario(
+        SCENARIOS / "constant_radius.yaml",
+        ["duration=14", "constant_radius.speed_start_mps=9", "constant_radius.speed_end_mps=9"],
+    )
     run = simulate(sc, load_vehicle())
     assert run.status == "ok"
     ch = run.channels

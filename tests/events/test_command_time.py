@@ -18,8 +18,9 @@ from tests.conftest import SCENARIOS
 
 
 def test_a_run_keeps_its_command_time_and_the_split(tmp_path, capsys):
-    status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(tmp_path / "s"), "--quiet",
-                   "--set", "duration=0.4"])
+    status = main(
+        ["run", str(SCENARIOS / "static.yaml"), "--out", str(tmp_path / "s"), "--quiet", "--set", "duration=0.4"]
+    )
     out = capsys.readouterr().out
     assert status == 0
     s = json.loads((tmp_path / "s" / "summary.json").read_text())
@@ -36,8 +37,15 @@ def test_a_run_keeps_its_command_time_and_the_split(tmp_path, capsys):
 
 def _channels(n: int = 200) -> dict[str, np.ndarray]:
     t = np.linspace(0.0, 2.0, n)
-    ch = {"time_s": t, "speed_mps": 16.0 + 0 * t, "ax_mps2": 0 * t, "ay_mps2": 4.0 * (t > 1.0),
-          "yaw_rate_radps": 0.3 * (t > 1.0), "x_m": 16.0 * t, "y_m": 0 * t}
+    ch = {
+        "time_s": t,
+        "speed_mps": 16.0 + 0 * t,
+        "ax_mps2": 0 * t,
+        "ay_mps2": 4.0 * (t > 1.0),
+        "yaw_rate_radps": 0.3 * (t > 1.0),
+        "x_m": 16.0 * t,
+        "y_m": 0 * t,
+    }
     ch.update({f"{c}_Fz_N": 700.0 + 0 * t for c in CORNERS})
     return ch
 

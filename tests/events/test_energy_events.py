@@ -41,8 +41,11 @@ def acceleration():
 @pytest.fixture(scope="module")
 def braking_regen():
     # Regeneration on, the pack at 60 %: room to take charge back.
-    return _run("braking", ["braking.hold_s=0.5"],
-                ["vehicle.powertrain.regen.enabled=true", "vehicle.powertrain.accumulator.battery.initial_soc=0.6"])
+    return _run(
+        "braking",
+        ["braking.hold_s=0.5"],
+        ["vehicle.powertrain.regen.enabled=true", "vehicle.powertrain.accumulator.battery.initial_soc=0.6"],
+    )
 
 
 def _pack(vehicle):
@@ -113,8 +116,9 @@ def test_acceleration_kinetic_energy_within_the_energy_at_the_wheels(acceleratio
     ch = run.channels
     pt = vehicle.powertrain
     t = ch["time_s"]
-    wheel_J = float(np.trapezoid(sum(ch[f"{c}_drive_torque_Nm"] * ch[f"{c}_wheel_speed_radps"]
-                                     for c in ("rl", "rr")), t))
+    wheel_J = float(
+        np.trapezoid(sum(ch[f"{c}_drive_torque_Nm"] * ch[f"{c}_wheel_speed_radps"] for c in ("rl", "rr")), t)
+    )
     e_used_J = run.results["energy_used_kWh"] * 3.6e6
     # Motoring throughout at constant efficiencies: the wheels get eta_motor x eta_gear of it.
     assert wheel_J == pytest.approx(pt.motor.efficiency * pt.gearbox.efficiency * e_used_J, rel=1e-2)

@@ -18,7 +18,6 @@ from fst_drake.constants import G
 from tests.conftest import SCENARIOS
 from tests.events.conftest import event_run
 
-
 _run = event_run
 
 
@@ -83,8 +82,27 @@ def test_acceleration_command_line_writes_plots(tmp_path, capsys):
     for png in ("speed_acceleration.png", "gg_diagram.png", "tire_loads.png", "track.png", "battery.png"):
         assert (out / "plots" / png).stat().st_size > 1000
     header = (out / "timeseries.csv").read_text().splitlines()[0].split(",")
-    for col in ("time_s", "vx_mps", "ax_mps2", "fl_Fx_N", "rr_Fz_N", "rl_slip_ratio", "fl_steer_rad",
-                "rl_motor_torque_Nm", "fl_brake_torque_Nm", "fl_tie_rod_N", "rr_toe_rod_N", "fl_spring_N",
-                "front_arb_torque_Nm", "aero_drag_N", "steering_wheel_rad", "throttle_frac", "brake_pedal_N",
-                "battery_power_W", "battery_voltage_V", "battery_current_A", "battery_soc"):
+    for col in (
+        "time_s",
+        "vx_mps",
+        "ax_mps2",
+        "fl_Fx_N",
+        "rr_Fz_N",
+        "rl_slip_ratio",
+        "fl_steer_rad",
+        "rl_motor_torque_Nm",
+        "fl_brake_torque_Nm",
+        "fl_tie_rod_N",
+        "rr_toe_rod_N",
+        "fl_spring_N",
+        "front_arb_torque_Nm",
+        "aero_drag_N",
+        "steering_wheel_rad",
+        "throttle_frac",
+        "brake_pedal_N",
+        "battery_power_W",
+        "battery_voltage_V",
+        "battery_current_A",
+        "battery_soc",
+    ):
         assert col in header, col

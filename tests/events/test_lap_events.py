@@ -30,7 +30,8 @@ def test_track_relative_to_the_scenario_file(tmp_path):
     (tmp_path / "t").mkdir()
     (tmp_path / "t" / "oval.yaml").write_text(
         "closed: true\nwidth_m: 4.0\nsegments:\n- {line: 40.0}\n- {arc: [15.0, 180.0]}\n- {line: 40.0}\n"
-        "- {arc: [15.0, 180.0]}\n")
+        "- {arc: [15.0, 180.0]}\n"
+    )
     sc_file = tmp_path / "e.yaml"
     sc_file.write_text("event: endurance\ntime_step: 0.002\nduration: 10\nendurance: {track: t/oval.yaml, laps: 2}\n")
     sc = load_scenario(sc_file)
@@ -45,9 +46,13 @@ def test_track_relative_to_the_scenario_file(tmp_path):
 def test_missing_track_is_one_line_exit_2(tmp_path):
     sc_file = tmp_path / "a.yaml"
     sc_file.write_text("event: autocross\ntime_step: 0.002\nduration: 10\nautocross: {track: nowhere.csv}\n")
-    r = subprocess.run([sys.executable, "-m", "fst_drake.cli.main", "run", str(sc_file), "--out",
-                        str(tmp_path / "run")], capture_output=True, text=True, cwd=tmp_path,
-                       env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"})
+    r = subprocess.run(
+        [sys.executable, "-m", "fst_drake.cli.main", "run", str(sc_file), "--out", str(tmp_path / "run")],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env={"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"},
+    )
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and "autocross.track" not in lines[0] and "track: expected a track file" in lines[0]
@@ -56,8 +61,10 @@ def test_missing_track_is_one_line_exit_2(tmp_path):
 
 def test_endurance_refuses_an_open_track(tmp_path):
     sc_file = tmp_path / "e.yaml"
-    sc_file.write_text(f"event: endurance\ntime_step: 0.002\nduration: 10\n"
-                       f"endurance: {{track: {REPO / 'models' / 'tracks' / 'autocross.yaml'}}}\n")
+    sc_file.write_text(
+        f"event: endurance\ntime_step: 0.002\nduration: 10\n"
+        f"endurance: {{track: {REPO / 'models' / 'tracks' / 'autocross.yaml'}}}\n"
+    )
     with pytest.raises(InputError, match="closed track"):
         load_scenario(sc_file)
 
@@ -110,14 +117,13 @@ def test_energy_keys_none_without_a_battery():
         channels = {"time_s": np.zeros(3)}
 
     e = lap.energy(Run())
-    assert e == {"energy_used_kWh": None, "energy_regen_kWh": None, "max_battery_power_kW": None,
-                 "final_soc": None}
+    assert e == {"energy_used_kWh": None, "energy_regen_kWh": None, "max_battery_power_kW": None, "final_soc": None}
 
 
 @pytest.mark.slow
 def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
-    from fst_drake.events.runner import run_scenario
     from fst_drake.events.run_folder import RunFolder
+    from fst_drake.events.runner import run_scenario
 
     folder, run = run_scenario(REPO / "scenarios" / "autocross.yaml", out=tmp_path / "ac", progress=False)
     r = RunFolder(folder).results

@@ -17,9 +17,9 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RollPitchYaw, RotationMatrix
 
 from fst_drake.events.channels import CHASSIS_CHANNELS, chassis_channels, link_channels, wheel_channels
-from fst_drake.plant.link_forces import LinkForces
 from fst_drake.plant.geometry import wheel_angles
 from fst_drake.plant.layout import CORNERS
+from fst_drake.plant.link_forces import LinkForces
 from tests.conftest import SCENARIOS
 
 
@@ -30,8 +30,9 @@ def drop_run():
     from fst_drake.events.scenario import load_scenario
     from fst_drake.vehicle.vehicle import load_vehicle
 
-    sc = load_scenario(SCENARIOS / "static.yaml", ["duration=0.6", "output.sample_rate_hz=200",
-                                                   "output.full_rate_loads=true"])
+    sc = load_scenario(
+        SCENARIOS / "static.yaml", ["duration=0.6", "output.sample_rate_hz=200", "output.full_rate_loads=true"]
+    )
     return simulate(sc, load_vehicle())
 
 
@@ -47,10 +48,10 @@ def _turned(run, n: int = 40, seed: int = 1) -> np.ndarray:
     for i in range(n):
         R = RotationMatrix(RollPitchYaw(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-math.pi, math.pi)))
         for q0 in starts:
-            q = out[i, q0:q0 + 4]
+            q = out[i, q0 : q0 + 4]
             Rb = RotationMatrix(Quaternion(q / np.linalg.norm(q)))
-            out[i, q0:q0 + 4] = (R @ Rb).ToQuaternion().wxyz() * rng.uniform(0.98, 1.02)  # not quite unit
-            out[i, q0 + 4:q0 + 7] = R.multiply(out[i, q0 + 4:q0 + 7])
+            out[i, q0 : q0 + 4] = (R @ Rb).ToQuaternion().wxyz() * rng.uniform(0.98, 1.02)  # not quite unit
+            out[i, q0 + 4 : q0 + 7] = R.multiply(out[i, q0 + 4 : q0 + 7])
         out[i, lay.rack_q] += rng.uniform(-0.02, 0.02)
     return out
 
@@ -70,8 +71,13 @@ def _old_tensions(lf: LinkForces, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         r_out = X_out.rotation().multiply(link.p_out)
         d = (X_out.translation() + r_out) - (X_in.translation() + r_in)
         u = d / np.linalg.norm(d)
-        gdot = float(np.dot(u, (V_out.translational() + np.cross(V_out.rotational(), r_out))
-                            - (V_in.translational() + np.cross(V_in.rotational(), r_in))))
+        gdot = float(
+            np.dot(
+                u,
+                (V_out.translational() + np.cross(V_out.rotational(), r_out))
+                - (V_in.translational() + np.cross(V_in.rotational(), r_in)),
+            )
+        )
         out[i] = link.k * (np.linalg.norm(d) - link.length + lf.car.time_step * gdot) + link.c * gdot
     return out
 
@@ -124,10 +130,21 @@ def test_chassis_channels_on_whole_arrays_equal_drakes_rotations(drop_run):
         R = RotationMatrix(Quaternion(q / np.linalg.norm(q)))
         rpy = RollPitchYaw(R)
         Rt = R.inverse()
-        want = dict(zip(CHASSIS_CHANNELS, [
-            *x[lay.chassis_q[4:7]], rpy.roll_angle(), rpy.pitch_angle(), rpy.yaw_angle(),
-            *Rt.multiply(x[lay.chassis_v[3:6]]), *Rt.multiply(x[lay.chassis_v[0:3]]), *Rt.multiply(a_W[i]),
-            float(np.linalg.norm(x[lay.chassis_v[3:5]]))]))
+        want = dict(
+            zip(
+                CHASSIS_CHANNELS,
+                [
+                    *x[lay.chassis_q[4:7]],
+                    rpy.roll_angle(),
+                    rpy.pitch_angle(),
+                    rpy.yaw_angle(),
+                    *Rt.multiply(x[lay.chassis_v[3:6]]),
+                    *Rt.multiply(x[lay.chassis_v[0:3]]),
+                    *Rt.multiply(a_W[i]),
+                    float(np.linalg.norm(x[lay.chassis_v[3:5]])),
+                ],
+            )
+        )
         yaw.append(want.pop("yaw_rad"))
         for k, v in want.items():
             assert ch[k][i] == pytest.approx(v, abs=1e-11), k
@@ -150,9 +167,14 @@ def test_wheel_channels_on_whole_arrays_equal_the_plants_hub_frames(drop_run):
             R = (X_WC.rotation().inverse() @ X_WH.rotation()).matrix()
             camber, toe = wheel_angles(R, ci.geometry.left)
             p_C = X_WC.inverse().multiply(X_WH.translation())
-            want = {"camber_rad": camber, "toe_rad": toe, "steer_rad": math.atan2(R[1, 0], R[0, 0]),
-                    "wheel_speed_radps": x[lay.wheel_spin_v[c]], "wheel_center_z_m": X_WH.translation()[2],
-                    "wheel_travel_m": p_C[2] - ci.geometry.wheel_center[2]}
+            want = {
+                "camber_rad": camber,
+                "toe_rad": toe,
+                "steer_rad": math.atan2(R[1, 0], R[0, 0]),
+                "wheel_speed_radps": x[lay.wheel_spin_v[c]],
+                "wheel_center_z_m": X_WH.translation()[2],
+                "wheel_travel_m": p_C[2] - ci.geometry.wheel_center[2],
+            }
             for k, v in want.items():
                 assert ch[f"{c}_{k}"][i] == pytest.approx(v, abs=1e-11), (c, k)
         assert ch["rack_m"][i] == x[lay.rack_q] and ch["pinion_rad"][i] == x[lay.pinion_q]
@@ -166,20 +188,23 @@ def test_the_uprights_balance_on_whole_arrays_closes_on_the_constraint_law(drop_
 
     car = drop_run.cd.car
     steps = np.arange(1, len(drop_run.full_states) - 1, 5)
-    res = upright_closure(car, drop_run.full_times, drop_run.full_states, drop_run.full_tire_rows,
-                          drop_run.tire_channel_names, steps)
+    res = upright_closure(
+        car, drop_run.full_times, drop_run.full_states, drop_run.full_tire_rows, drop_run.tire_channel_names, steps
+    )
     assert res.max_force_N > 300.0
     assert res.max_residual_N < 2.0, res.max_residual_N
-    hand = force_residuals(car, drop_run.full_states, drop_run.full_tire_rows, drop_run.tire_channel_names,
-                           res.steps, res.from_constraints)
+    hand = force_residuals(
+        car, drop_run.full_states, drop_run.full_tire_rows, drop_run.tire_channel_names, res.steps, res.from_constraints
+    )
     assert np.abs(hand).max() < 2.0
     # One row at a time (the single-sample method) gives the same numbers as the batch.
     from fst_drake.plant.tire_wrench import tire_wrenches
 
     lf = LinkForces(car)
     for i, k in enumerate(res.steps[::10]):
-        w = tire_wrenches(car, drop_run.full_states[k - 1],
-                          dict(zip(drop_run.tire_channel_names, drop_run.full_tire_rows[k - 1])))
+        w = tire_wrenches(
+            car, drop_run.full_states[k - 1], dict(zip(drop_run.tire_channel_names, drop_run.full_tire_rows[k - 1]))
+        )
         one = lf.from_upright_balance(drop_run.full_states[k - 1], drop_run.full_states[k], w)
         np.testing.assert_allclose(one, res.from_balance[10 * i], rtol=1e-9, atol=1e-6)
 

@@ -46,8 +46,14 @@ def test_acceleration_results_for_a_constant_acceleration():
     a = 10.0
     t = np.arange(0.0, 5.0, 0.002)
     x0 = -ad.staging_m - ad.timing_point_x_m  # the vehicle origin staged behind the line
-    ch = {"time_s": t, "x_m": x0 + 0.5 * a * t**2, "y_m": np.zeros_like(t), "yaw_rad": np.zeros_like(t),
-          "speed_mps": a * t, "ax_mps2": np.full_like(t, a)}
+    ch = {
+        "time_s": t,
+        "x_m": x0 + 0.5 * a * t**2,
+        "y_m": np.zeros_like(t),
+        "yaw_rad": np.zeros_like(t),
+        "speed_mps": a * t,
+        "ax_mps2": np.full_like(t, a),
+    }
     res = acceleration.results(_run(ch, acceleration=ad, output=OutputDef(sample_rate_hz=500.0)))
     t0, t1 = math.sqrt(2 * ad.staging_m / a), math.sqrt(2 * (75.0 + ad.staging_m) / a)
     assert res["time_s"] == pytest.approx(t1 - t0, abs=1e-4)
@@ -82,7 +88,9 @@ def _figure_of_eight(sp, lap_r, lap_l, wide_r=0.3, wide_l=0.0, untimed_speed_sca
     right = (t >= t_entry) & (t < t_entry + 2 * lap_r)
     left = (t >= t_entry + 2 * lap_r) & (t < t_entry + 2 * lap_r + 2 * lap_l)
     v = np.where(right, v_r, np.where(left, v_l, 10.0))
-    untimed = ((t >= t_entry) & (t < t_entry + lap_r)) | ((t >= t_entry + 2 * lap_r) & (t < t_entry + 2 * lap_r + lap_l))
+    untimed = ((t >= t_entry) & (t < t_entry + lap_r)) | (
+        (t >= t_entry + 2 * lap_r) & (t < t_entry + 2 * lap_r + lap_l)
+    )
     speed = np.where(untimed, untimed_speed_scale * v, v)
     ay = np.where(right, -v * v / R, np.where(left, v * v / R, 0.0))
     return {"time_s": t, "x_m": x, "y_m": y, "yaw_rad": yaw, "speed_mps": speed, "ay_mps2": ay}
@@ -107,7 +115,7 @@ def test_skidpad_results_for_two_circles_at_constant_speed(vehicle):
     assert res["right_lap_s"] == pytest.approx(lap_r, abs=0.01)
     assert res["left_lap_s"] == pytest.approx(lap_l, abs=0.01)
     assert res["mean_lap_s"] == pytest.approx(mean, abs=0.01)
-    assert res["rule_book_lateral_g"] == pytest.approx(2.012 * 17.10 / mean ** 2, rel=1e-3)
+    assert res["rule_book_lateral_g"] == pytest.approx(2.012 * 17.10 / mean**2, rel=1e-3)
     v_r, v_l = 2 * math.pi * R / lap_r, 2 * math.pi * R / lap_l
     assert res["measured_lateral_g"] == pytest.approx(0.5 * (v_r**2 + v_l**2) / R / 9.80665, rel=0.01)
     # Mean over the timed samples: the two laps weighted by their durations.
@@ -149,8 +157,15 @@ def test_cones_hit_by_the_outline_against_cones_placed_by_hand(vehicle):
     t = np.linspace(0.0, 1.0, 501)
     x, y, yaw = -5.0 + 10.0 * t, np.zeros_like(t), np.zeros_like(t)
     reach = box.half_width + r
-    cones = np.array([[0.0, reach - 0.01], [0.0, -(reach - 0.01)], [0.0, reach + 0.01],
-                      [-5.0 + box.x_min - r - 0.01, 0.0], [5.0 + box.x_max + r - 0.01, 0.0]])
+    cones = np.array(
+        [
+            [0.0, reach - 0.01],
+            [0.0, -(reach - 0.01)],
+            [0.0, reach + 0.01],
+            [-5.0 + box.x_min - r - 0.01, 0.0],
+            [5.0 + box.x_max + r - 0.01, 0.0],
+        ]
+    )
     assert list(cones_hit(box, x, y, yaw, cones, r)) == [0, 1, 4]
     # The outline spans the tires: wheelbase plus a tire diameter, track plus a tire width.
     L = vehicle.front.hardpoints.wheel_center[0] - vehicle.rear.hardpoints.wheel_center[0]
@@ -175,8 +190,14 @@ def test_constant_radius_reports_the_iso_4138_gradient_from_the_steering_wheel()
     v = np.interp(t, [0.0, 2.0, 42.0], [6.0, 6.0, 18.0])
     ay_g = v * v / R / 9.80665
     road = L / R + np.radians(K_road) * ay_g
-    ch = {"time_s": t, "speed_mps": v, "ay_mps2": ay_g * 9.80665, "fl_steer_rad": road + 0.003,
-          "fr_steer_rad": road - 0.003, "steering_wheel_rad": ratio * (L / R + np.radians(K_iso) * ay_g)}
+    ch = {
+        "time_s": t,
+        "speed_mps": v,
+        "ay_mps2": ay_g * 9.80665,
+        "fl_steer_rad": road + 0.003,
+        "fr_steer_rad": road - 0.003,
+        "steering_wheel_rad": ratio * (L / R + np.radians(K_iso) * ay_g),
+    }
     run = SimpleNamespace(channels=ch, scenario=SimpleNamespace(constant_radius=cr), vehicle=vehicle)
     res = constant_radius.results(run)
     assert res["understeer_gradient_deg_per_g"] == pytest.approx(K_iso, abs=1e-6)
@@ -201,8 +222,16 @@ def test_the_geometric_steering_ratio_is_the_kc_rigs_on_centre_ratio():
 
 
 def _standard_channels(t):
-    ch = {"time_s": t, "speed_mps": np.full_like(t, 16.7), "ax_mps2": np.zeros_like(t), "ay_mps2": np.zeros_like(t),
-          "x_m": 16.7 * t, "y_m": np.zeros_like(t), "z_m": -0.01 * (1 - np.exp(-5 * t)), "yaw_rad": np.zeros_like(t)}
+    ch = {
+        "time_s": t,
+        "speed_mps": np.full_like(t, 16.7),
+        "ax_mps2": np.zeros_like(t),
+        "ay_mps2": np.zeros_like(t),
+        "x_m": 16.7 * t,
+        "y_m": np.zeros_like(t),
+        "z_m": -0.01 * (1 - np.exp(-5 * t)),
+        "yaw_rad": np.zeros_like(t),
+    }
     for c in ("fl", "fr", "rl", "rr"):
         ch[f"{c}_Fz_N"] = np.full_like(t, 700.0 if c[0] == "f" else 750.0)
     return ch
@@ -214,8 +243,12 @@ def test_the_static_run_writes_its_plots(tmp_path):
 
     t = np.arange(0.0, 2.0, 0.01)
     ch = _standard_channels(t)
-    res = {"settled": True, "wheel_loads_N": {f"{c}_Fz_N": 700.0 if c[0] == "f" else 750.0 for c in ("fl", "fr", "rl", "rr")},
-           "total_load_N": 2900.0, "front_share": 1400.0 / 2900.0}
+    res = {
+        "settled": True,
+        "wheel_loads_N": {f"{c}_Fz_N": 700.0 if c[0] == "f" else 750.0 for c in ("fl", "fr", "rl", "rr")},
+        "total_load_N": 2900.0,
+        "front_share": 1400.0 / 2900.0,
+    }
     static.plots(SimpleNamespace(channels=ch, results=res), tmp_path)
     assert (tmp_path / "settle.png").stat().st_size > 1000 and (tmp_path / "wheel_loads.png").stat().st_size > 1000
 

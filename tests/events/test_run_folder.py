@@ -16,8 +16,9 @@ from fst_drake.output import read_columns, write_columns
 
 def _summary(folder, **extra):
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "summary.json").write_text(json.dumps({"status": "ok", "event": "static", "time_step_s": 0.002,
-                                                     "compliant_links": True, **extra}))
+    (folder / "summary.json").write_text(
+        json.dumps({"status": "ok", "event": "static", "time_step_s": 0.002, "compliant_links": True, **extra})
+    )
 
 
 def test_an_old_folder_gets_one_line_naming_the_version(tmp_path):
@@ -46,8 +47,16 @@ def test_what_is_not_a_run_folder_is_refused(tmp_path):
 
 def test_incomplete_runs_are_refused_unless_asked(tmp_path):
     (tmp_path / "r").mkdir()
-    run_folder.write_summary(tmp_path / "r", {"status": "diverged", "reason": "diverged at t = 1.2 s: boom",
-                                              "event": "static", "time_step_s": 0.002, "compliant_links": True})
+    run_folder.write_summary(
+        tmp_path / "r",
+        {
+            "status": "diverged",
+            "reason": "diverged at t = 1.2 s: boom",
+            "event": "static",
+            "time_step_s": 0.002,
+            "compliant_links": True,
+        },
+    )
     run = RunFolder(tmp_path / "r")
     assert not run.complete
     with pytest.raises(InputError, match="the run is diverged .*--allow-incomplete"):
@@ -78,8 +87,11 @@ def test_the_writer_refuses_an_existing_or_unwritable_out(tmp_path):
 
 
 def test_columns_round_trip_with_nan_and_infinity(tmp_path):
-    cols = {"time_s": np.array([0.0, 0.01, 0.02]), "a_N": np.array([1.0, np.nan, -2.5e-7]),
-            "sf": np.array([np.inf, 3.0, -np.inf])}
+    cols = {
+        "time_s": np.array([0.0, 0.01, 0.02]),
+        "a_N": np.array([1.0, np.nan, -2.5e-7]),
+        "sf": np.array([np.inf, 3.0, -np.inf]),
+    }
     write_columns(tmp_path / "t.csv", cols)
     text = (tmp_path / "t.csv").read_text().splitlines()
     assert text[0] == "time_s,a_N,sf" and text[1] == "0,1,inf" and text[2] == "0.01,,3"

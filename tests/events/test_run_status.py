@@ -12,8 +12,14 @@ from tests.conftest import SCENARIOS
 
 # A rigid, gapless rear bump stop (1e13 N/m, explicit) cannot be integrated at
 # the plant step: the run must stop with "diverged", saying when.
-BAD_STOP = ["--set", "vehicle.rear.coilover.bump_stop.stiffness=1e13", "--set",
-            "vehicle.rear.coilover.bump_stop.gap=0.0", "--set", "vehicle.rear.coilover.bump_stop.exponent=1.0"]
+BAD_STOP = [
+    "--set",
+    "vehicle.rear.coilover.bump_stop.stiffness=1e13",
+    "--set",
+    "vehicle.rear.coilover.bump_stop.gap=0.0",
+    "--set",
+    "vehicle.rear.coilover.bump_stop.exponent=1.0",
+]
 
 
 def test_a_diverging_run_says_when_and_keeps_its_data(tmp_path, capsys):

@@ -20,8 +20,14 @@ from fst_drake.events import initial
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import REPO, edit
 
-SETTINGS = {"compliant": True, "time_step": 0.002, "friction_scale": 1.0, "duration": 4.0, "speed_tol": 2e-3,
-            "min_time": 1.0}
+SETTINGS = {
+    "compliant": True,
+    "time_step": 0.002,
+    "friction_scale": 1.0,
+    "duration": 4.0,
+    "speed_tol": 2e-3,
+    "min_time": 1.0,
+}
 
 
 def test_the_tests_do_not_use_the_users_cache():
@@ -96,12 +102,21 @@ def test_a_settle_is_computed_once_then_read_back_in_another_process():
     info = initial.take_settle_info()
     assert info.source == "computed" and info.path == path and path.is_file()
     # Another process: the same state, from disk, without simulating.
-    code = ("import numpy as np; from fst_drake.events import initial; from fst_drake.vehicle.vehicle import "
-            "load_vehicle; x = initial.settled_state(load_vehicle(), True, 0.002); "
-            "print(initial.take_settle_info().source); np.save(__import__('sys').argv[1], x)")
+    code = (
+        "import numpy as np; from fst_drake.events import initial; from fst_drake.vehicle.vehicle import "
+        "load_vehicle; x = initial.settled_state(load_vehicle(), True, 0.002); "
+        "print(initial.take_settle_info().source); np.save(__import__('sys').argv[1], x)"
+    )
     out = path.parent / "other.npy"
-    res = subprocess.run([sys.executable, "-c", code, str(out)], capture_output=True, text=True, cwd=REPO, check=False,
-                         env={**os.environ, "PYTHONPATH": str(REPO)}, timeout=300)
+    res = subprocess.run(
+        [sys.executable, "-c", code, str(out)],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        check=False,
+        env={**os.environ, "PYTHONPATH": str(REPO)},
+        timeout=300,
+    )
     assert res.returncode == 0, res.stderr
     assert res.stdout.split()[-1] == "disk"
     np.testing.assert_array_equal(np.load(out), x)

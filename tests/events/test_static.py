@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from fst_drake.cli.main import main
+from fst_drake.plant.geometry import LINK_NAMES
 from fst_drake.plant.link_forces import LinkForces
 from fst_drake.plant.tire_wrench import tire_wrenches
-from fst_drake.plant.geometry import LINK_NAMES
 from tests.conftest import SCENARIOS
 
 G = 9.81
@@ -50,8 +50,11 @@ def test_loads_add_up_to_the_weight_and_follow_the_cg(static_run):
     assert loads["rl_Fz_N"] == pytest.approx(loads["rr_Fz_N"], rel=0.005)
     # Front share from the CG by moments about the rear contact line (the wheel
     # centres' x at design; the settle moves them by well under a millimetre).
-    masses = [(v.chassis.sprung.mass, v.chassis.sprung.cg[0]), (v.chassis.driver.mass, v.chassis.driver.cg[0]),
-              (v.steering.rack_mass, v.front.hardpoints.steer_inboard[0])]
+    masses = [
+        (v.chassis.sprung.mass, v.chassis.sprung.cg[0]),
+        (v.chassis.driver.mass, v.chassis.driver.cg[0]),
+        (v.steering.rack_mass, v.front.hardpoints.steer_inboard[0]),
+    ]
     for a in (v.front, v.rear):
         masses.append((2 * (a.unsprung.upright_mass + a.unsprung.wheel_mass), a.hardpoints.wheel_center[0]))
         masses.append((2 * a.rocker.mass, a.hardpoints.rocker_pivot[0]))

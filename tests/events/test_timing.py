@@ -53,7 +53,9 @@ def test_step_response_first_and_second_order():
     zeta, wn = 0.4, 8.0
     wd = wn * math.sqrt(1 - zeta**2)
     tt = np.clip(t - 1.0, 0, None)
-    y2 = np.where(t < 1.0, 0.0, 1 - np.exp(-zeta * wn * tt) * (np.cos(wd * tt) + zeta / math.sqrt(1 - zeta**2) * np.sin(wd * tt)))
+    y2 = np.where(
+        t < 1.0, 0.0, 1 - np.exp(-zeta * wn * tt) * (np.cos(wd * tt) + zeta / math.sqrt(1 - zeta**2) * np.sin(wd * tt))
+    )
     r2 = step_response(t, 3.0 * y2, 1.0)
     assert r2["overshoot_pct"] == pytest.approx(100 * math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=1e-3)
     assert r2["steady_value"] == pytest.approx(3.0, rel=1e-4)

@@ -23,8 +23,10 @@ def car_layout(chassis_body: int = -1) -> CarLayout:
     """Layout of the car-like vector: q = [quat(4), p(3), spin(4)], v = [w(3), v(3), spin(4)]."""
     nq, nv = 11, 10
     return CarLayout(
-        nq=nq, nv=nv,
-        chassis_q=list(range(7)), chassis_v=list(range(nq, nq + 6)),
+        nq=nq,
+        nv=nv,
+        chassis_q=list(range(7)),
+        chassis_v=list(range(nq, nq + 6)),
         wheel_spin_q={c: 7 + i for i, c in enumerate(CORNERS)},
         wheel_spin_v={c: nq + 6 + i for i, c in enumerate(CORNERS)},
         wheel_spin_vdof={c: 6 + i for i, c in enumerate(CORNERS)},
@@ -32,8 +34,14 @@ def car_layout(chassis_body: int = -1) -> CarLayout:
     )
 
 
-def car_state(vx: float = 0.0, spin: dict[str, float] | None = None, yaw_rate: float = 0.0,
-              yaw: float = 0.0, pos=(0.0, 0.0, 0.0), pitch: float = 0.0) -> np.ndarray:
+def car_state(
+    vx: float = 0.0,
+    spin: dict[str, float] | None = None,
+    yaw_rate: float = 0.0,
+    yaw: float = 0.0,
+    pos=(0.0, 0.0, 0.0),
+    pitch: float = 0.0,
+) -> np.ndarray:
     """A car-like state vector: chassis yawed by ``yaw`` then pitched (nose down +), moving at vx along x_C."""
     lay = car_layout()
     x = np.zeros(lay.nq + lay.nv)
@@ -43,7 +51,7 @@ def car_state(vx: float = 0.0, spin: dict[str, float] | None = None, yaw_rate: f
     x[0:4] = [cy * cp, -sy * sp, cy * sp, sy * cp]
     x[4:7] = pos
     ex = np.array([math.cos(yaw) * math.cos(pitch), math.sin(yaw) * math.cos(pitch), -math.sin(pitch)])
-    x[lay.chassis_v[3]:lay.chassis_v[3] + 3] = vx * ex
+    x[lay.chassis_v[3] : lay.chassis_v[3] + 3] = vx * ex
     x[lay.chassis_v[2]] = yaw_rate
     for c, w in (spin or {}).items():
         x[lay.wheel_spin_v[c]] = w

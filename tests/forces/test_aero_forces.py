@@ -13,8 +13,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, VectorLogSink
 
-from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.forces.aero import AeroSystem, aero_loads
+from fst_drake.plant.chassis_state import ChassisIndex, read_chassis
 from fst_drake.vehicle.aero_def import AeroDef, validate
 from fst_drake.vehicle.yaml_io import load_typed
 from tests.forces.forces_rigs import MODELS, RigStateAdapter, car_layout, car_state
@@ -73,8 +73,13 @@ def test_forces_follow_the_chassis_heading_and_wind(aero):
 
 
 def test_ride_height_and_pitch_sensitivity(aero):
-    sens = dc.replace(aero, dcla_dride_height_m2_per_m=-5.0, dcla_dpitch_m2_per_rad=8.0,
-                      dcda_dride_height_m2_per_m=1.0, dcda_dpitch_m2_per_rad=0.5)
+    sens = dc.replace(
+        aero,
+        dcla_dride_height_m2_per_m=-5.0,
+        dcla_dpitch_m2_per_rad=8.0,
+        dcda_dride_height_m2_per_m=1.0,
+        dcda_dpitch_m2_per_rad=0.5,
+    )
     v, dz, pitch = 20.0, 0.01, 0.01
     q = 0.5 * aero.air_density_kgpm3 * v * v
     # Raised 10 mm, level: only the ride-height terms act.
@@ -137,4 +142,4 @@ def test_coast_down_follows_the_analytic_deceleration(aero):
     # 1.4 mm/s after 20 s here), inside a 0.01 %-of-v0 band.
     assert np.max(np.abs(v - v_exact)) < 1e-4 * v0
     # Drag dominates early on: the initial deceleration is (a v0^2 + b).
-    assert (v[0] - v[1]) / (t[1] - t[0]) == pytest.approx(a * v0 ** 2 + b, rel=2e-2)
+    assert (v[0] - v[1]) / (t[1] - t[0]) == pytest.approx(a * v0**2 + b, rel=2e-2)

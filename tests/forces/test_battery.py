@@ -22,8 +22,14 @@ from fst_drake.vehicle.battery_def import BatteryDef
 
 def flat_pack(ocv_cell=3.7, series=100, parallel=2, r_cell=0.01, ah=5.0, **kw) -> BatteryDef:
     """100s2p cells of a flat 3.7 V curve, 0.01 ohm each: E = 370 V, R = 0.5 ohm, Q = 10 A h."""
-    return BatteryDef(cells_in_series=series, cells_in_parallel=parallel, cell_capacity_Ah=ah,
-                      cell_resistance_ohm=r_cell, cell_ocv_V=[[0.0, ocv_cell], [1.0, ocv_cell]], **kw)
+    return BatteryDef(
+        cells_in_series=series,
+        cells_in_parallel=parallel,
+        cell_capacity_Ah=ah,
+        cell_resistance_ohm=r_cell,
+        cell_ocv_V=[[0.0, ocv_cell], [1.0, ocv_cell]],
+        **kw,
+    )
 
 
 def test_operating_point_by_hand_discharging():
@@ -35,7 +41,7 @@ def test_operating_point_by_hand_discharging():
     v = terminal_voltage(400.0, i, 0.5)
     assert v == pytest.approx(322.4744871, abs=1e-6)  # 400 - 0.5 x 155.051
     assert v * i == pytest.approx(50e3, rel=1e-12)
-    assert resistive_loss_W(i, 0.5) == pytest.approx(0.5 * 155.0510257 ** 2, rel=1e-9)  # 12 020 W
+    assert resistive_loss_W(i, 0.5) == pytest.approx(0.5 * 155.0510257**2, rel=1e-9)  # 12 020 W
 
 
 def test_operating_point_by_hand_charging():
@@ -76,7 +82,7 @@ def test_pack_from_its_cells():
     assert b.ocv(0.3) == pytest.approx(370.0)
     assert b.nominal_energy_kWh() == pytest.approx(10.0 * 370.0 / 1000.0)  # 10 A h x 370 V
     op = b.operating_point(0.5, 50e3)
-    i = (370.0 - math.sqrt(370.0 ** 2 - 4 * 0.6 * 50e3)) / (2 * 0.6)
+    i = (370.0 - math.sqrt(370.0**2 - 4 * 0.6 * 50e3)) / (2 * 0.6)
     assert op.current_A == pytest.approx(i, rel=1e-12)
     assert op.voltage_V == pytest.approx(370.0 - 0.6 * i, rel=1e-12)
     # 100 A for 36 s out of 10 A h = 36 000 C: the state of charge falls by 0.1.
@@ -84,8 +90,13 @@ def test_pack_from_its_cells():
 
 
 def test_pack_limits_follow_the_cells_and_the_state_of_charge():
-    d = flat_pack(cell_max_discharge_current_A=50.0, cell_max_charge_current_A=10.0, cell_min_voltage_V=3.0,
-                  cell_max_voltage_V=3.8, regen_max_soc=0.95)
+    d = flat_pack(
+        cell_max_discharge_current_A=50.0,
+        cell_max_charge_current_A=10.0,
+        cell_min_voltage_V=3.0,
+        cell_max_voltage_V=3.8,
+        regen_max_soc=0.95,
+    )
     b = Battery(d)
     dis, chg = b.power_limits(0.5)
     # 2 x 50 A = 100 A at 370 - 0.5 x 100 = 320 V; charging 2 x 10 = 20 A (the 380 V ceiling allows
@@ -97,8 +108,13 @@ def test_pack_limits_follow_the_cells_and_the_state_of_charge():
 
 
 def test_open_circuit_voltage_is_the_table_scaled_by_the_series_count():
-    d = BatteryDef(cells_in_series=10, cells_in_parallel=1, cell_capacity_Ah=1.0, cell_resistance_ohm=0.01,
-                   cell_ocv_V=[[0.0, 3.0], [0.5, 3.6], [1.0, 4.2]])
+    d = BatteryDef(
+        cells_in_series=10,
+        cells_in_parallel=1,
+        cell_capacity_Ah=1.0,
+        cell_resistance_ohm=0.01,
+        cell_ocv_V=[[0.0, 3.0], [0.5, 3.6], [1.0, 4.2]],
+    )
     b = Battery(d)
     assert b.ocv(0.25) == pytest.approx(33.0)
     assert b.ocv(0.75) == pytest.approx(39.0)
@@ -111,8 +127,9 @@ def test_energy_summary_of_a_sine_of_power():
     t = np.linspace(0.0, period, 40001)
     p = a * np.sin(2 * np.pi * t / period)
     soc = 0.9 - 0.1 * t / period
-    res = energy_summary({"time_s": t, "battery_power_W": p, "battery_soc": soc,
-                          "battery_voltage_V": 500.0 - 0.001 * p})
+    res = energy_summary(
+        {"time_s": t, "battery_power_W": p, "battery_soc": soc, "battery_voltage_V": 500.0 - 0.001 * p}
+    )
     assert res["energy_used_kWh"] == pytest.approx(a * period / np.pi / 3.6e6, rel=1e-6)
     assert res["energy_regen_kWh"] == pytest.approx(a * period / np.pi / 3.6e6, rel=1e-6)
     assert res["max_battery_power_kW"] == pytest.approx(60.0, rel=1e-6)

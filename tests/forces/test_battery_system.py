@@ -26,8 +26,12 @@ from tests.forces.forces_rigs import MODELS
 DT = 0.01
 NAMES = ["rl_motor_speed_rpm", "rl_motor_torque_Nm", "battery_power_W"]
 # (start time s, motor rpm, motor torque N m, terminal power W): drive, regenerate, drive hard, coast.
-PROFILE = [(0.0, 5000.0, 100.0, 60e3), (40.0, 4000.0, -40.0, -15e3), (50.0, 5500.0, 115.0, 78e3),
-           (110.0, 3000.0, 0.0, 0.0)]
+PROFILE = [
+    (0.0, 5000.0, 100.0, 60e3),
+    (40.0, 4000.0, -40.0, -15e3),
+    (50.0, 5500.0, 115.0, 78e3),
+    (110.0, 3000.0, 0.0, 0.0),
+]
 END_S = 120.0
 
 

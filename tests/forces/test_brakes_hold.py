@@ -61,10 +61,13 @@ def test_spinning_wheels_stop_and_stay_stopped_without_chatter(brakes):
         joints[c] = plant.AddJoint(RevoluteJoint(c, plant.world_frame(), w.body_frame(), [0, 1, 0]))
     plant.Finalize()
     nq = plant.num_positions()
-    lay = CarLayout(nq=nq, nv=plant.num_velocities(),
-                    wheel_spin_q={c: joints[c].position_start() for c in CORNERS},
-                    wheel_spin_v={c: nq + joints[c].velocity_start() for c in CORNERS},
-                    wheel_spin_vdof={c: joints[c].velocity_start() for c in CORNERS})
+    lay = CarLayout(
+        nq=nq,
+        nv=plant.num_velocities(),
+        wheel_spin_q={c: joints[c].position_start() for c in CORNERS},
+        wheel_spin_v={c: nq + joints[c].velocity_start() for c in CORNERS},
+        wheel_spin_vdof={c: joints[c].velocity_start() for c in CORNERS},
+    )
     bsys = builder.AddSystem(BrakeSystem(lay, brakes, inertias, DT))
     steady = np.zeros(lay.nv)
     steady[lay.wheel_spin_vdof["rr"]] = 40.0  # a driving torque well below the rear capacity
@@ -75,7 +78,7 @@ def test_spinning_wheels_stop_and_stay_stopped_without_chatter(brakes):
     sim.AdvanceTo(1.5)
     data = log.FindLog(sim.get_context())
     t, x = data.sample_times(), data.data()
-    for i, c in enumerate(CORNERS):
+    for _i, c in enumerate(CORNERS):
         w = x[lay.wheel_spin_v[c]]
         theta = x[lay.wheel_spin_q[c]]
         i_stop = int(np.argmax(w <= 0.0))
@@ -104,10 +107,13 @@ def slope_rig(brakes: BrakesDef, grade: float, v0: float, pedal_N: float, t_end:
     plant.mutable_gravity_field().set_gravity_vector([-G * math.sin(theta), 0.0, -G * math.cos(theta)])
     plant.Finalize()
     nq = plant.num_positions()
-    lay = CarLayout(nq=nq, nv=plant.num_velocities(),
-                    wheel_spin_q={c: joints[c].position_start() for c in CORNERS},
-                    wheel_spin_v={c: nq + joints[c].velocity_start() for c in CORNERS},
-                    wheel_spin_vdof={c: joints[c].velocity_start() for c in CORNERS})
+    lay = CarLayout(
+        nq=nq,
+        nv=plant.num_velocities(),
+        wheel_spin_q={c: joints[c].position_start() for c in CORNERS},
+        wheel_spin_v={c: nq + joints[c].velocity_start() for c in CORNERS},
+        wheel_spin_vdof={c: joints[c].velocity_start() for c in CORNERS},
+    )
     bsys = builder.AddSystem(BrakeSystem(lay, brakes, i_w, DT))
     diagram, log = run(builder, plant, bsys, lay, pedal_N, t_end)
     sim = Simulator(diagram)
@@ -129,11 +135,11 @@ def test_car_held_on_ten_percent_slope_without_creep_or_chatter(brakes):
     # After the stop the car rocks back on the brakes' elastic deflection, and
     # that motion dies away (no sustained chatter): the peak speed in each
     # 50 ms window falls, and after 0.5 s it is nil.
-    peaks = [np.max(np.abs(vel[i_stop + k:i_stop + k + 50])) for k in range(0, 500, 50)]
+    peaks = [np.max(np.abs(vel[i_stop + k : i_stop + k + 50])) for k in range(0, 500, 50)]
     assert all(b < a for a, b in zip(peaks, peaks[1:]))
     settled = slice(i_stop + 500, None)
     assert np.max(np.abs(vel[settled])) < 1e-6
-    assert np.max(np.abs(x[nq + 1:nq + 5, settled])) < 1e-5
+    assert np.max(np.abs(x[nq + 1 : nq + 5, settled])) < 1e-5
     # No creep: over the last 2 s it does not move.
     assert np.ptp(pos[settled]) < 1e-7
     # The spring-back from the stop is elastic: the pads' springs, loaded to

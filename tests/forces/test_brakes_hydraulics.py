@@ -71,7 +71,7 @@ def test_stick_parameters_respect_explicit_stability_limits(brakes):
     inertia = {"fl": 0.25, "fr": 0.25, "rl": 0.35, "rr": 0.35}
     sys = BrakeSystem(car_layout(), brakes, inertia, dt)
     for i, c in enumerate(CORNERS):
-        a = sys.stiffness[i] * dt ** 2 / inertia[c]
+        a = sys.stiffness[i] * dt**2 / inertia[c]
         b = sys.damping[i] * dt / inertia[c]
         # Symplectic-Euler spring-damper stability: b < 2 and a + 2 b < 4.
         assert b < 2.0 and a + 2.0 * b < 4.0

@@ -30,8 +30,9 @@ def car():
         j = plant.AddJoint(RevoluteJoint(f"{c}_spin", plant.world_frame(), w.body_frame(), [0, 1, 0]))
         plant.AddJointActuator(f"{c}_motor", j)
     plant.Finalize()
-    return types.SimpleNamespace(vehicle=vehicle, plant=plant, layout=car_layout(chassis_body=1),
-                                 time_step=1e-3, car_instance=inst)
+    return types.SimpleNamespace(
+        vehicle=vehicle, plant=plant, layout=car_layout(chassis_body=1), time_step=1e-3, car_instance=inst
+    )
 
 
 def test_powertrain_factory_sets_the_reflected_inertia(car):
@@ -44,9 +45,11 @@ def test_powertrain_factory_sets_the_reflected_inertia(car):
         assert a.default_gear_ratio() == pt.gearbox.ratio
     # Reflected inertia lands in the mass matrix of a new context.
     M = car.plant.CalcMassMatrix(car.plant.CreateDefaultContext())
-    assert M[0, 0] == pytest.approx(0.05 * 5.0 + pt.motor.rotor_inertia_kgm2 * pt.gearbox.ratio ** 2)
-    assert [system.get_output_port(i).get_name() for i in range(system.num_output_ports())] == \
-        ["wheel_torques", "channels"]
+    assert M[0, 0] == pytest.approx(0.05 * 5.0 + pt.motor.rotor_inertia_kgm2 * pt.gearbox.ratio**2)
+    assert [system.get_output_port(i).get_name() for i in range(system.num_output_ports())] == [
+        "wheel_torques",
+        "channels",
+    ]
 
 
 def test_brake_factory_sizes_the_stick_springs_on_each_wheel(car):
@@ -56,8 +59,9 @@ def test_brake_factory_sizes_the_stick_springs_on_each_wheel(car):
     i_front = v.front.unsprung.wheel_inertia[1]
     i_rear = v.rear.unsprung.wheel_inertia[1] + v.powertrain.reflected_rotor_inertia_kgm2
     dt = car.time_step
-    assert system.stiffness == pytest.approx([b.stick_stiffness_number * i / dt ** 2
-                                              for i in (i_front, i_front, i_rear, i_rear)])
+    assert system.stiffness == pytest.approx(
+        [b.stick_stiffness_number * i / dt**2 for i in (i_front, i_front, i_rear, i_rear)]
+    )
     assert system.GetOutputPort("generalized_force").size() == car.layout.nv
 
 
@@ -68,8 +72,9 @@ def test_aero_factory_uses_the_wheel_centres_as_axles(car):
 
 
 def test_factories_return_none_for_a_car_without_the_part(car):
-    bare = types.SimpleNamespace(**{**vars(car), "vehicle": types.SimpleNamespace(powertrain=None, brakes=None,
-                                                                                     aero=None)})
+    bare = types.SimpleNamespace(
+        **{**vars(car), "vehicle": types.SimpleNamespace(powertrain=None, brakes=None, aero=None)}
+    )
     assert make_powertrain_system(bare) is None
     assert make_brake_system(bare) is None
     assert make_aero_system(bare) is None

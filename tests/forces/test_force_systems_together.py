@@ -45,8 +45,9 @@ def build(regen: bool):
     slide = plant.AddJoint(PrismaticJoint("x", plant.world_frame(), body.body_frame(), [1, 0, 0]))
     joints = {}
     for c in CORNERS:
-        w = plant.AddRigidBody(c, SpatialInertia(M_WHEEL, [0, 0, 0], UnitInertia(0.5 * I_W / M_WHEEL, I_W / M_WHEEL,
-                                                                                  0.5 * I_W / M_WHEEL)))
+        w = plant.AddRigidBody(
+            c, SpatialInertia(M_WHEEL, [0, 0, 0], UnitInertia(0.5 * I_W / M_WHEEL, I_W / M_WHEEL, 0.5 * I_W / M_WHEEL))
+        )
         joints[c] = plant.AddJoint(RevoluteJoint(c, body.body_frame(), w.body_frame(), [0, 1, 0]))
         plant.AddCouplerConstraint(slide, joints[c], R)
     power = PowertrainSystem(car_layout(int(body.index())), pt, DriveGeometry(R, 1.55, 1.2, 5.0), DT)
@@ -62,12 +63,15 @@ def build(regen: bool):
     car_x = adapter.get_output_port()
 
     driver_def = DriverDef(
-        throttle=InputChannelDef(mode="closed_loop"), brake=InputChannelDef(mode="closed_loop"),
-        speed_control=SpeedControlDef(target=SpeedTargetDef(mode="time", table=[[0.0, 25.0], [4.0, 25.0],
-                                                                                  [4.01, 0.0]])))
+        throttle=InputChannelDef(mode="closed_loop"),
+        brake=InputChannelDef(mode="closed_loop"),
+        speed_control=SpeedControlDef(
+            target=SpeedTargetDef(mode="time", table=[[0.0, 25.0], [4.0, 25.0], [4.01, 0.0]])
+        ),
+    )
     driver = builder.AddSystem(DriverSystem(car_layout(), driver_def, 1.55, 5.0))
     builder.AddSystem(power)
-    eff = {c: I_W + (power.rotor_inertia * power.gear_ratio ** 2 if c in ("rl", "rr") else 0.0) for c in CORNERS}
+    eff = {c: I_W + (power.rotor_inertia * power.gear_ratio**2 if c in ("rl", "rr") else 0.0) for c in CORNERS}
     brakes = builder.AddSystem(BrakeSystem(car_layout(), br, eff, DT))
     aero = builder.AddSystem(AeroSystem(car_layout(int(body.index())), ae, 0.0, -1.55))
     for s in (driver, power, brakes, aero):
@@ -90,8 +94,12 @@ def build(regen: bool):
         logs[name] = builder.AddSystem(VectorLogSink(len(s.channel_names()), 0.01))
         builder.Connect(s.GetOutputPort("channels"), logs[name].get_input_port())
     diagram = builder.Build()
-    names = {"driver": driver.channel_names(), "power": power.channel_names(),
-             "brakes": brakes.channel_names(), "aero": aero.channel_names()}
+    names = {
+        "driver": driver.channel_names(),
+        "power": power.channel_names(),
+        "brakes": brakes.channel_names(),
+        "aero": aero.channel_names(),
+    }
     return diagram, plant, logs, names, pt
 
 
@@ -111,7 +119,7 @@ def test_accelerate_hold_brake_and_stop(regen):
     assert np.all(ch["battery_power_W"] <= pt.accumulator.power_limit_W + 1e-6)
     assert np.max(ch["battery_power_W"]) == pytest.approx(pt.accumulator.power_limit_W, rel=1e-6)
     assert not np.any((ch["throttle_frac"] > 0) & (ch["brake_pedal_N"] > 0))
-    assert np.max(ch["aero_drag_N"]) == pytest.approx(0.5 * 1.225 * 0.9 * 25.0 ** 2, rel=0.02)
+    assert np.max(ch["aero_drag_N"]) == pytest.approx(0.5 * 1.225 * 0.9 * 25.0**2, rel=0.02)
     # Stopped and held still at the end, brakes holding without chatter.
     stopped = t > 7.0
     assert np.max(np.abs(v[stopped])) < 1e-4

@@ -27,13 +27,17 @@ def pt() -> PowertrainDef:
 
 
 def constant_map(eta: float) -> EfficiencyMapDef:
-    return EfficiencyMapDef(torque_Nm=[0.0, 60.0, 120.0], speed_rpm=[0.0, 3000.0, 7000.0],
-                            efficiency=[[eta] * 3 for _ in range(3)])
+    return EfficiencyMapDef(
+        torque_Nm=[0.0, 60.0, 120.0], speed_rpm=[0.0, 3000.0, 7000.0], efficiency=[[eta] * 3 for _ in range(3)]
+    )
 
 
 # A map of the usual shape: poor at low torque and low speed, best in the middle.
-SHAPED = EfficiencyMapDef(torque_Nm=[0.0, 40.0, 120.0], speed_rpm=[0.0, 2000.0, 7000.0],
-                          efficiency=[[0.60, 0.80, 0.85], [0.75, 0.94, 0.95], [0.70, 0.90, 0.92]])
+SHAPED = EfficiencyMapDef(
+    torque_Nm=[0.0, 40.0, 120.0],
+    speed_rpm=[0.0, 2000.0, 7000.0],
+    efficiency=[[0.60, 0.80, 0.85], [0.75, 0.94, 0.95], [0.70, 0.90, 0.92]],
+)
 
 
 def test_bilinear_interpolation_by_hand():

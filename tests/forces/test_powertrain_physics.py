@@ -9,8 +9,16 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from fst_drake.forces.powertrain import (DriveGeometry, PowertrainSystem, apply_power_cap, electrical_power,
-                                         motor_torque_limit, reference_yaw_rate, split_torque, wheel_torque)
+from fst_drake.forces.powertrain import (
+    DriveGeometry,
+    PowertrainSystem,
+    apply_power_cap,
+    electrical_power,
+    motor_torque_limit,
+    reference_yaw_rate,
+    split_torque,
+    wheel_torque,
+)
 from fst_drake.vehicle.powertrain_def import PowertrainDef, validate
 from fst_drake.vehicle.yaml_io import load_typed
 from tests.forces.forces_rigs import MODELS, car_layout, car_state

@@ -38,9 +38,12 @@ def test_torque_step_acceleration_matches_reflected_inertia_hand_calc():
     slide = plant.AddJoint(PrismaticJoint("x", W, body.body_frame(), [1.0, 0.0, 0.0]))
     ptsys_probe = PowertrainSystem(car_layout(), pt, DriveGeometry(R, 1.55, 1.2, 5.0))
     for name in ("rl", "rr"):
-        wheel = plant.AddRigidBody(name, SpatialInertia(M_WHEEL, [0, 0, 0],
-                                                        UnitInertia(0.5 * I_WHEEL / M_WHEEL, I_WHEEL / M_WHEEL,
-                                                                    0.5 * I_WHEEL / M_WHEEL)))
+        wheel = plant.AddRigidBody(
+            name,
+            SpatialInertia(
+                M_WHEEL, [0, 0, 0], UnitInertia(0.5 * I_WHEEL / M_WHEEL, I_WHEEL / M_WHEEL, 0.5 * I_WHEEL / M_WHEEL)
+            ),
+        )
         spin = plant.AddJoint(RevoluteJoint(f"{name}_spin", body.body_frame(), wheel.body_frame(), [0, 1, 0]))
         act = plant.AddJointActuator(f"{name}_motor", spin)
         act.set_default_rotor_inertia(ptsys_probe.rotor_inertia)
@@ -49,8 +52,9 @@ def test_torque_step_acceleration_matches_reflected_inertia_hand_calc():
     plant.Finalize()
     nq = plant.num_positions()
     # Rig state [x, th_rl, th_rr, vx, w_rl, w_rr].
-    adapter = builder.AddSystem(RigStateAdapter(nq + plant.num_velocities(), 0, nq,
-                                                {"rl": (1, nq + 1), "rr": (2, nq + 2)}))
+    adapter = builder.AddSystem(
+        RigStateAdapter(nq + plant.num_velocities(), 0, nq, {"rl": (1, nq + 1), "rr": (2, nq + 2)})
+    )
     power = builder.AddSystem(PowertrainSystem(car_layout(), pt, DriveGeometry(R, 1.55, 1.2, 5.0), DT))
     builder.Connect(plant.get_state_output_port(), adapter.get_input_port())
     builder.Connect(adapter.get_output_port(), power.GetInputPort("plant_state"))
@@ -70,11 +74,11 @@ def test_torque_step_acceleration_matches_reflected_inertia_hand_calc():
     # Hand calculation: full throttle at low speed is peak motor torque.
     n, eta = pt.gearbox.ratio, pt.gearbox.efficiency
     t_wheel_total = 2 * pt.motor.peak_torque_Nm * n * eta
-    inertia = 2 * (I_WHEEL + pt.motor.rotor_inertia_kgm2 * n ** 2)
-    a_hand = t_wheel_total / R / (M_BODY + 2 * M_WHEEL + inertia / R ** 2)
+    inertia = 2 * (I_WHEEL + pt.motor.rotor_inertia_kgm2 * n**2)
+    a_hand = t_wheel_total / R / (M_BODY + 2 * M_WHEEL + inertia / R**2)
     assert a_sim == pytest.approx(a_hand, rel=5e-4)
     # Without the reflected rotor inertia the answer would be measurably different.
-    a_no_rotor = t_wheel_total / R / (M_BODY + 2 * M_WHEEL + 2 * I_WHEEL / R ** 2)
+    a_no_rotor = t_wheel_total / R / (M_BODY + 2 * M_WHEEL + 2 * I_WHEEL / R**2)
     assert abs(a_no_rotor - a_hand) / a_hand > 10 * 5e-4
     # Still in the constant-torque region (the hand calculation's premise).
     motor_rpm = v1 / R * n * 60 / (2 * 3.141592653589793)

@@ -35,8 +35,9 @@ def run(split: str, t_end: float = 3.0, road_steer: float = 0.02):
     rs = []
     w = VX / R
     for _ in range(int(t_end / 1e-3)):
-        out, tv, tc = sys.compute(car_state(vx=VX, spin={"rl": w, "rr": w}, yaw_rate=r), 0.5, 0.0,
-                                  road_steer * STEER_RATIO, tv, tc, 1e-3)
+        out, tv, tc = sys.compute(
+            car_state(vx=VX, spin={"rl": w, "rr": w}, yaw_rate=r), 0.5, 0.0, road_steer * STEER_RATIO, tv, tc, 1e-3
+        )
         fyf = -CF * ((vy + A * r) / VX - road_steer)
         fyr = -CR * (vy - B * r) / VX
         vy += 1e-3 * ((fyf + fyr) / M - VX * r)
@@ -50,10 +51,9 @@ def test_torque_vectoring_brings_the_yaw_rate_to_the_target():
     r_tv, pt = run("torque_vectoring")
     r_eq, _ = run("equal")
     tv = pt.torque_vectoring
-    r_ref = reference_yaw_rate(VX, 0.02, A + B, tv.target_understeer_gradient_rad_per_mps2,
-                               tv.max_lateral_accel_mps2)
+    r_ref = reference_yaw_rate(VX, 0.02, A + B, tv.target_understeer_gradient_rad_per_mps2, tv.max_lateral_accel_mps2)
     k_car = M / (A + B) * (B / CF - A / CR)
-    r_passive = VX * 0.02 / (A + B + k_car * VX ** 2)
+    r_passive = VX * 0.02 / (A + B + k_car * VX**2)
     assert r_eq[-1] == pytest.approx(r_passive, rel=1e-3)  # equal split: the car's own response
     assert r_ref > 1.05 * r_passive  # the target really asks for more yaw
     assert r_tv[-1] == pytest.approx(r_ref, rel=0.01)  # the PI closes the gap

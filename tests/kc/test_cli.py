@@ -11,15 +11,39 @@ import numpy as np
 from fst_drake.cli.main import main
 from tests.kc.cars import set_hardpoints
 
-FIGURES = [f"{name}_{axle}_{unit}" for axle in ("front", "rear") for name, unit in (
-    ("camber_gain", "deg_per_mm"), ("bump_steer", "deg_per_mm"), ("track_change", "mm_per_mm"),
-    ("wheel_rate", "N_per_mm"), ("roll_centre_height", "m"), ("roll_stiffness", "Nm_per_deg"),
-    ("roll_stiffness", "no_arb_Nm_per_deg"), ("caster", "deg"), ("kpi", "deg"), ("scrub_radius", "m"),
-    ("mechanical_trail", "m"), ("compliance_steer", "deg_per_kN"), ("compliance_camber", "deg_per_kN"),
-    ("lateral_stiffness", "N_per_mm"), ("braking_compliance_steer", "deg_per_kN"),
-    ("longitudinal_stiffness", "N_per_mm"), ("aligning_compliance_steer", "deg_per_Nm"))]
-FIGURES += ["motion_ratio_front", "motion_ratio_rear", "ackermann_pct", "steering_ratio", "anti_dive_front_pct",
-            "anti_squat_rear_pct", "anti_lift_rear_pct", "traction_compliance_steer_rear_deg_per_kN"]
+FIGURES = [
+    f"{name}_{axle}_{unit}"
+    for axle in ("front", "rear")
+    for name, unit in (
+        ("camber_gain", "deg_per_mm"),
+        ("bump_steer", "deg_per_mm"),
+        ("track_change", "mm_per_mm"),
+        ("wheel_rate", "N_per_mm"),
+        ("roll_centre_height", "m"),
+        ("roll_stiffness", "Nm_per_deg"),
+        ("roll_stiffness", "no_arb_Nm_per_deg"),
+        ("caster", "deg"),
+        ("kpi", "deg"),
+        ("scrub_radius", "m"),
+        ("mechanical_trail", "m"),
+        ("compliance_steer", "deg_per_kN"),
+        ("compliance_camber", "deg_per_kN"),
+        ("lateral_stiffness", "N_per_mm"),
+        ("braking_compliance_steer", "deg_per_kN"),
+        ("longitudinal_stiffness", "N_per_mm"),
+        ("aligning_compliance_steer", "deg_per_Nm"),
+    )
+]
+FIGURES += [
+    "motion_ratio_front",
+    "motion_ratio_rear",
+    "ackermann_pct",
+    "steering_ratio",
+    "anti_dive_front_pct",
+    "anti_squat_rear_pct",
+    "anti_lift_rear_pct",
+    "traction_compliance_steer_rear_deg_per_kN",
+]
 
 
 def test_kc_writes_csv_json_and_plots(car_dir, tmp_path, capsys):
@@ -51,8 +75,16 @@ def test_kc_writes_csv_json_and_plots(car_dir, tmp_path, capsys):
     assert lat.min() <= -1500.0 and lat.max() >= 1500.0
 
     plots = {p.name for p in (out / "plots").glob("*.png")}
-    assert {"bump_camber.png", "bump_toe.png", "bump_pad_force.png", "roll_moment.png", "steer.png",
-            "compliance_lateral.png", "compliance_braking.png", "compliance_aligning.png"} <= plots
+    assert {
+        "bump_camber.png",
+        "bump_toe.png",
+        "bump_pad_force.png",
+        "roll_moment.png",
+        "steer.png",
+        "compliance_lateral.png",
+        "compliance_braking.png",
+        "compliance_aligning.png",
+    } <= plots
     assert all((out / "plots" / p).stat().st_size > 5000 for p in plots)
 
 
@@ -76,8 +108,14 @@ def test_missing_vehicle_folder_is_one_line(tmp_path, capsys):
 def test_a_corner_that_cannot_reach_full_bump_is_one_line(car_dir, tmp_path, capsys):
     # A 25 mm upper wishbone: its ball joint cannot rise 40 mm.
     u = [-0.010, 0.550, 0.345]
-    set_hardpoints(car_dir, "front", {"upper_front_inboard": [u[0] + 0.02, u[1] - 0.015, u[2]],
-                                      "upper_rear_inboard": [u[0] - 0.02, u[1] - 0.015, u[2]]})
+    set_hardpoints(
+        car_dir,
+        "front",
+        {
+            "upper_front_inboard": [u[0] + 0.02, u[1] - 0.015, u[2]],
+            "upper_rear_inboard": [u[0] - 0.02, u[1] - 0.015, u[2]],
+        },
+    )
     assert main(["kc", "--vehicle", str(car_dir), "--out", str(tmp_path / "kc")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1

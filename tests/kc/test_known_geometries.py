@@ -19,16 +19,17 @@ import pytest
 
 from fst_drake.kc.compliance_tests import ComplianceProgramme
 from fst_drake.kc.kinematic_tests import KinematicProgramme
-from fst_drake.plant.wheel_measures import ackermann_percent, contact_point, ideal_ackermann_inner
 from fst_drake.kc.rows import columns_of
 from fst_drake.kc.run import run_rig
 from fst_drake.plant.geometry import wheel_rotation
+from fst_drake.plant.wheel_measures import ackermann_percent, contact_point, ideal_ackermann_inner
 from fst_drake.vehicle.vehicle import load_vehicle
 from tests.kc.cars import set_hardpoints, set_values
 
 KINEMATICS_ONLY = ComplianceProgramme(tests=())
-SWEEP = KinematicProgramme(bump_m=tuple(0.005 * i for i in range(-8, 9)), roll_deg=(-1.0, -0.5, 0.0, 0.5, 1.0),
-                           steer_points=6)
+SWEEP = KinematicProgramme(
+    bump_m=tuple(0.005 * i for i in range(-8, 9)), roll_deg=(-1.0, -0.5, 0.0, 0.5, 1.0), steer_points=6
+)
 
 
 def _rig(folder):
@@ -39,15 +40,24 @@ def _rig(folder):
 def _parallel_equal(folder) -> None:
     """Both axles: horizontal wishbone axes along x, equal arms; tie/toe rod parallel and equal too."""
     for axle, x0, y_out, y_in, z_lo, z_up, steer_out in (
-            ("front", 0.0, 0.57, 0.20, 0.15, 0.345, [0.07, 0.56, 0.18]),
-            ("rear", -1.575, 0.55, 0.215, 0.145, 0.34, [-1.65, 0.535, 0.335])):
+        ("front", 0.0, 0.57, 0.20, 0.15, 0.345, [0.07, 0.56, 0.18]),
+        ("rear", -1.575, 0.55, 0.215, 0.145, 0.34, [-1.65, 0.535, 0.335]),
+    ):
         arm = y_out - y_in
-        set_hardpoints(folder, axle, {
-            "lower_outboard": [x0, y_out, z_lo], "upper_outboard": [x0, y_out, z_up],
-            "lower_front_inboard": [x0 + 0.2, y_in, z_lo], "lower_rear_inboard": [x0 - 0.18, y_in, z_lo],
-            "upper_front_inboard": [x0 + 0.18, y_in, z_up], "upper_rear_inboard": [x0 - 0.18, y_in, z_up],
-            "steer_outboard": steer_out, "steer_inboard": [steer_out[0], steer_out[1] - arm, steer_out[2]],
-        })
+        set_hardpoints(
+            folder,
+            axle,
+            {
+                "lower_outboard": [x0, y_out, z_lo],
+                "upper_outboard": [x0, y_out, z_up],
+                "lower_front_inboard": [x0 + 0.2, y_in, z_lo],
+                "lower_rear_inboard": [x0 - 0.18, y_in, z_lo],
+                "upper_front_inboard": [x0 + 0.18, y_in, z_up],
+                "upper_rear_inboard": [x0 - 0.18, y_in, z_up],
+                "steer_outboard": steer_out,
+                "steer_inboard": [steer_out[0], steer_out[1] - arm, steer_out[2]],
+            },
+        )
 
 
 def test_parallel_equal_wishbones_keep_camber_and_put_the_roll_centre_on_the_ground(car_dir):
@@ -81,11 +91,17 @@ def test_parallel_equal_wishbones_keep_camber_and_put_the_roll_centre_on_the_gro
 
 def test_swing_axle_turns_about_its_pivot(car_dir):
     y_p, z_p = 0.05, 0.20  # the pivot line, parallel to x
-    set_hardpoints(car_dir, "front", {
-        "lower_front_inboard": [0.20, y_p, z_p], "lower_rear_inboard": [-0.18, y_p, z_p],
-        "upper_front_inboard": [0.18, y_p, z_p], "upper_rear_inboard": [-0.16, y_p, z_p],
-        "steer_inboard": [0.07, y_p, z_p],
-    })
+    set_hardpoints(
+        car_dir,
+        "front",
+        {
+            "lower_front_inboard": [0.20, y_p, z_p],
+            "lower_rear_inboard": [-0.18, y_p, z_p],
+            "upper_front_inboard": [0.18, y_p, z_p],
+            "upper_rear_inboard": [-0.16, y_p, z_p],
+            "steer_inboard": [0.07, y_p, z_p],
+        },
+    )
     vehicle, res = _rig(car_dir)
     axle = vehicle.front
     wc0 = np.array(axle.hardpoints.wheel_center)
@@ -126,10 +142,16 @@ def test_swing_axle_turns_about_its_pivot(car_dir):
 def test_rack_c_factor_and_steering_arm_give_the_steer_angle(car_dir):
     a, y_k, z_s, c_factor = 0.07, 0.57, 0.18, 0.09
     y_in = 0.215
-    set_hardpoints(car_dir, "front", {
-        "lower_outboard": [0.0, y_k, 0.15], "upper_outboard": [0.0, y_k, 0.345],  # vertical kingpin
-        "steer_outboard": [a, y_k, z_s], "steer_inboard": [a, y_in, z_s],  # arm along x, tie rod along y
-    })
+    set_hardpoints(
+        car_dir,
+        "front",
+        {
+            "lower_outboard": [0.0, y_k, 0.15],
+            "upper_outboard": [0.0, y_k, 0.345],  # vertical kingpin
+            "steer_outboard": [a, y_k, z_s],
+            "steer_inboard": [a, y_in, z_s],  # arm along x, tie rod along y
+        },
+    )
     set_values(car_dir, "steering.yaml", {"c_factor": c_factor})
     vehicle, res = _rig(car_dir)
     tie_rod = y_k - y_in

@@ -15,8 +15,8 @@ import pytest
 
 from fst_drake.kc.compliance_tests import ComplianceRig
 from fst_drake.kc.kinematic_tests import KinematicRig
-from fst_drake.plant.wheel_measures import camber_toe
 from fst_drake.plant.mechanism import rigid_car
+from fst_drake.plant.wheel_measures import camber_toe
 from fst_drake.vehicle.vehicle import load_vehicle
 
 # Left wheels up, right wheels down, by different amounts: springs and bars both work.

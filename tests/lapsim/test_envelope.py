@@ -44,7 +44,8 @@ def test_power_limit(car):
     v = 30.0
     a = vehicle.aero
     drag = 0.5 * a.air_density_kgpm3 * v * v * a.cda_m2
-    p_wheels = min(pt.accumulator.power_limit_W * pt.motor.efficiency, 2 * pt.motor.peak_power_W) \
-        * pt.gearbox.efficiency
+    p_wheels = (
+        min(pt.accumulator.power_limit_W * pt.motor.efficiency, 2 * pt.motor.peak_power_W) * pt.gearbox.efficiency
+    )
     # Power-limited at 30 m/s on this car (the tires could give more).
     assert env.ax_drive(v) == pytest.approx((p_wheels / v - drag) / m, rel=0.02)

@@ -42,7 +42,7 @@ def test_corner_limit_with_speed_dependent_grip():
     # a_y,max = mu g + c v^2 (downforce): v^2 (k - c) = mu g.
     env = point_mass_envelope(1.5)
     c = 0.01
-    env.ay_max = 1.5 * G + c * env.v ** 2
+    env.ay_max = 1.5 * G + c * env.v**2
     k = np.array([1 / 10.0, 1 / 30.0])
     vc = corner_limit(k, env)
     expect = np.sqrt(1.5 * G / (k - c))
@@ -68,5 +68,5 @@ def test_hairpin_between_straights_slower_than_its_radius_allows_nowhere():
     assert np.all(p.v <= p.v_corner + 1e-9)
     assert p.v[k > 0].min() == pytest.approx(v_apex, rel=1e-3)
     # Straight: accelerate from the apex speed over 80 m (with the ellipse at zero ay: full a).
-    v_top = math.sqrt(v_apex ** 2 + 2 * 6.0 * Ls * 14.0 / (6.0 + 14.0))
+    v_top = math.sqrt(v_apex**2 + 2 * 6.0 * Ls * 14.0 / (6.0 + 14.0))
     assert p.v.max() == pytest.approx(v_top, rel=0.01)

@@ -109,8 +109,13 @@ def test_a_map_whose_design_point_disagrees_with_the_constants_is_refused(car):
     with pytest.raises(InputError, match="cla_m2: expected the map's design-point value 3.6"):
         validate_map(bad, "aero.yaml", *_axles(car))
     ragged = copy.deepcopy(car.aero)
-    ragged.map = AeroMapDef(design_ride_height_m=[0.03, 0.04], front_ride_height_m=[0.02, 0.04],
-                            rear_ride_height_m=[0.03, 0.05], cla_m2=[[3.6, 3.6]], cda_m2=[[1.3, 1.3]] * 2,
-                            front_share=[[0.47, 0.47]] * 2)
+    ragged.map = AeroMapDef(
+        design_ride_height_m=[0.03, 0.04],
+        front_ride_height_m=[0.02, 0.04],
+        rear_ride_height_m=[0.03, 0.05],
+        cla_m2=[[3.6, 3.6]],
+        cda_m2=[[1.3, 1.3]] * 2,
+        front_share=[[0.47, 0.47]] * 2,
+    )
     with pytest.raises(InputError, match="map.cla_m2: expected 2 rows"):
         validate_map(ragged, "aero.yaml", *_axles(car))

@@ -25,14 +25,17 @@ def test_importing_the_fst05es_own_table_reproduces_its_files(tmp_path, axle, ca
     # import really writes each of them.
     head, rest = original.split("\nhardpoints:\n", 1)
     block, tail = rest.split("\nstatic_camber_deg", 1)
-    block = re.sub(r"(?m)^(  [a-z_]+: +\[)([^\]]*)\]",
-                   lambda m: m.group(1) + ", ".join(f"{float(v) + 0.01:.3f}" for v in m.group(2).split(",")) + "]",
-                   block)
+    block = re.sub(
+        r"(?m)^(  [a-z_]+: +\[)([^\]]*)\]",
+        lambda m: m.group(1) + ", ".join(f"{float(v) + 0.01:.3f}" for v in m.group(2).split(",")) + "]",
+        block,
+    )
     scrambled = head + "\nhardpoints:\n" + block + "\nstatic_camber_deg" + tail
     assert scrambled.count("\n") == original.count("\n") and scrambled != original
     (car / name).write_text(scrambled)
-    status = main(["import-hardpoints", str(EXAMPLES / f"fst05e_hardpoints_{axle}.csv"), "--vehicle", str(car),
-                   "--axle", axle])
+    status = main(
+        ["import-hardpoints", str(EXAMPLES / f"fst05e_hardpoints_{axle}.csv"), "--vehicle", str(car), "--axle", axle]
+    )
     assert status == 0
     assert (car / name).read_text() == original  # every number, comment and space
     assert "18 points written" in capsys.readouterr().out
@@ -62,11 +65,15 @@ def test_bad_tables_get_one_line_and_status_2(tmp_path, capsys):
         "unknown.csv": ("name,x_mm,y_mm,z_mm\nMystery point,1,2,3\n", "unknown point name 'Mystery point'"),
         "words.csv": ("name,x_mm,y_mm,z_mm\nLCA front,a,b,c\n", "expected three numbers in mm"),
         # Metres read as millimetres would make a car 1000 times too small.
-        "tiny.csv": ("name,x_mm,y_mm,z_mm\nWheel centre,0,0.62,0.255\nLCA front,0.2,0.205,0.135\n"
-                     "UCA front,0.18,0.265,0.306\n", "is the unit in the header right?"),
+        "tiny.csv": (
+            "name,x_mm,y_mm,z_mm\nWheel centre,0,0.62,0.255\nLCA front,0.2,0.205,0.135\nUCA front,0.18,0.265,0.306\n",
+            "is the unit in the header right?",
+        ),
         # A point the car's own checks refuse: nothing is written.
-        "crossed.csv": ("name,x_mm,y_mm,z_mm\nLCA front,200,205,135\nLCA rear,-180,215,145\n"
-                        "LCA outer,200,205,135\n", "with crossed.csv's points"),
+        "crossed.csv": (
+            "name,x_mm,y_mm,z_mm\nLCA front,200,205,135\nLCA rear,-180,215,145\nLCA outer,200,205,135\n",
+            "with crossed.csv's points",
+        ),
     }
     for fname, (text, message) in cases.items():
         path = tmp_path / fname
@@ -107,9 +114,16 @@ def test_check_prints_the_first_figures_and_flags_a_bad_value(tmp_path, capsys):
     shutil.copytree(CAR, car)
     assert main(["check", "--vehicle", str(car)]) == 0
     out = capsys.readouterr().out
-    for key in ("total_mass_with_driver_kg", "front_weight_share", "wheel_rate_front_N_per_mm",
-                "ride_frequency_rear_Hz", "roll_stiffness_front_share", "roll_centre_height_front_m",
-                "steering_ratio", "buckles at"):
+    for key in (
+        "total_mass_with_driver_kg",
+        "front_weight_share",
+        "wheel_rate_front_N_per_mm",
+        "ride_frequency_rear_Hz",
+        "roll_stiffness_front_share",
+        "roll_centre_height_front_m",
+        "steering_ratio",
+        "buckles at",
+    ):
         assert key in out
     assert "warnings: none" in out
     # A driver entered in grams would be caught by no schema check, but by the ranges.

@@ -47,8 +47,9 @@ def _rates(vehicle) -> dict:
         out[f"{axle}_motion_ratio"] = 0.5 * (up[f"{c}_motion_ratio"] + down[f"{c}_motion_ratio"])
         out[f"{axle}_motion_ratio_slope"] = (up[f"{c}_motion_ratio"] - down[f"{c}_motion_ratio"]) / (2 * DZ)
         out[f"{axle}_track"] = rig.design_track[axle]
-        out[f"{axle}_roll_stiffness"] = ((rolls[0][f"{axle}_roll_moment_Nm"] - rolls[1][f"{axle}_roll_moment_Nm"])
-                                         / (rolls[0][f"{axle}_roll_deg"] - rolls[1][f"{axle}_roll_deg"]))
+        out[f"{axle}_roll_stiffness"] = (rolls[0][f"{axle}_roll_moment_Nm"] - rolls[1][f"{axle}_roll_moment_Nm"]) / (
+            rolls[0][f"{axle}_roll_deg"] - rolls[1][f"{axle}_roll_deg"]
+        )
     return out
 
 
@@ -102,7 +103,8 @@ def test_the_rig_summary_shows_the_hub_motors_and_the_heave_spring():
         assert s[f"hub_motor_mass_{axle}_kg"] == pytest.approx(4.6)
     hs = v.front.heave_spring
     assert s["heave_spring_wheel_rate_front_N_per_mm"] == pytest.approx(
-        hs.rate * (hs.motion_ratio * s["motion_ratio_front"]) ** 2 / 2.0 / 1000.0)
+        hs.rate * (hs.motion_ratio * s["motion_ratio_front"]) ** 2 / 2.0 / 1000.0
+    )
     assert "heave_spring_wheel_rate_rear_N_per_mm" not in s
     assert assumptions["rods"] == {"front": "pushrod", "rear": "pullrod"}
     assert "hub motors" in assumptions["drive"]

@@ -47,8 +47,13 @@ def test_part_throttle_splits_by_the_estimated_axle_loads(pt, ax_mps2):
     v = 8.0
     w = v / R
     # The filter's state says the car has been accelerating at ax: its estimate is ax itself.
-    ch = _run(sys, car_state(vx=v, spin={c: w for c in CORNERS}), throttle=0.3,
-              ax_state=(v - ax_mps2 * 1e-3, ax_mps2), dt=1e-3)
+    ch = _run(
+        sys,
+        car_state(vx=v, spin={c: w for c in CORNERS}),
+        throttle=0.3,
+        ax_state=(v - ax_mps2 * 1e-3, ax_mps2),
+        dt=1e-3,
+    )
     front = ch["fl_wheel_Nm"] + ch["fr_wheel_Nm"]
     total = front + ch["rl_wheel_Nm"] + ch["rr_wheel_Nm"]
     # By hand: static share less the longitudinal weight transfer a h / (g L).
@@ -77,8 +82,10 @@ def test_torque_vectoring_moves_torque_side_to_side_on_both_axles(pt):
     total = sum(ch[f"{c}_wheel_Nm"] for c in CORNERS)
     assert total == pytest.approx(sum(straight[f"{c}_wheel_Nm"] for c in CORNERS), rel=1e-9)
     # The yaw moment the wheels make: sum of Fx * (+-track/2) over both axles.
-    mz = sum((ch[f"{r}_wheel_Nm"] - ch[f"{l}_wheel_Nm"]) / R * t / 2.0
-             for (l, r), t in ((("fl", "fr"), 1.25), (("rl", "rr"), 1.21)))
+    mz = sum(
+        (ch[f"{r}_wheel_Nm"] - ch[f"{l}_wheel_Nm"]) / R * t / 2.0
+        for (l, r), t in ((("fl", "fr"), 1.25), (("rl", "rr"), 1.21))
+    )
     assert mz == pytest.approx(ch["tv_yaw_moment_Nm"], rel=1e-9)
 
 

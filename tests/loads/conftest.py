@@ -17,7 +17,10 @@ def skidpad_run(tmp_path_factory):
     from fst_drake.events import runner
 
     out = tmp_path_factory.mktemp("skidpad") / "skidpad"
-    folder, run = runner.run_scenario(SCENARIOS / "skidpad.yaml", out=out,
-                                      overrides=[f"duration={SKIDPAD_SECONDS}", "output.full_rate_loads=true"],
-                                      progress=False)
+    folder, run = runner.run_scenario(
+        SCENARIOS / "skidpad.yaml",
+        out=out,
+        overrides=[f"duration={SKIDPAD_SECONDS}", "output.full_rate_loads=true"],
+        progress=False,
+    )
     return folder, run, run.full_tire_rows, run.tire_channel_names

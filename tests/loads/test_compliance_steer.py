@@ -127,12 +127,20 @@ def test_linear_compliance_agrees_with_the_simulated_kc_rig(vehicle, geo):
     from fst_drake.mechanics.deformation import steering_twist
     from fst_drake.mechanics.roll_stiffness import ride_motion
 
-    kc = run_rig(vehicle, compliance=ComplianceProgramme(lateral_N=(1000.0, -1000.0), braking_N=(1000.0,),
-                                                         traction_N=(), aligning_Nm=(50.0, -50.0),
-                                                         tests=("lateral", "braking", "aligning"))).summary
+    kc = run_rig(
+        vehicle,
+        compliance=ComplianceProgramme(
+            lateral_N=(1000.0, -1000.0),
+            braking_N=(1000.0,),
+            traction_N=(),
+            aligning_Nm=(50.0, -50.0),
+            tests=("lateral", "braking", "aligning"),
+        ),
+    ).summary
 
-    def axle(corners, F, M=np.zeros(3)):
+    def axle(corners, F, M=None):
         """Steer (positive left), toe and camber of each wheel with every patch loaded."""
+        M = np.zeros(3) if M is None else M
         out, T, lines, k = {}, {}, {}, {}
         for c in corners:
             g = geo[c]
@@ -141,14 +149,20 @@ def test_linear_compliance_agrees_with_the_simulated_kc_rig(vehicle, geo):
             T[c] = link_tensions(lines[c], wrench_about(lines[c].reference, F, design_contact_point(vehicle, g), M))
         rack = 0.0
         if corners[0][0] == "f":
-            rack = steering_twist(vehicle, {c: T[c][STEER] for c in corners},
-                                  {c: lines[c].directions[STEER] for c in corners}).rack_m
+            rack = steering_twist(
+                vehicle, {c: T[c][STEER] for c in corners}, {c: lines[c].directions[STEER] for c in corners}
+            ).rack_m
         for c in corners:
             g = geo[c]
             motion = np.zeros((6, 3))
             motion[STEER, 1] = rack
-            d = corner_deflection(g, lines[c], T[c] / k[c], motion,
-                                  hold_patch=(design_contact_point(vehicle, g), ride_motion(vehicle, g)[0]))
+            d = corner_deflection(
+                g,
+                lines[c],
+                T[c] / k[c],
+                motion,
+                hold_patch=(design_contact_point(vehicle, g), ride_motion(vehicle, g)[0]),
+            )
             steer = -d.toe_change_rad if g.left else d.toe_change_rad
             out[c] = (math.degrees(steer), math.degrees(d.toe_change_rad), math.degrees(d.camber_change_rad))
         return out
@@ -161,7 +175,9 @@ def test_linear_compliance_agrees_with_the_simulated_kc_rig(vehicle, geo):
         assert camber == pytest.approx(kc[f"compliance_camber_{name}_deg_per_kN"], rel=0.10)
         brk = axle(corners, np.array([-1000.0, 0.0, 0.0]))  # braking: rearward at the patch
         assert np.mean([brk[c][1] for c in corners]) == pytest.approx(
-            kc[f"braking_compliance_steer_{name}_deg_per_kN"], rel=0.10)
+            kc[f"braking_compliance_steer_{name}_deg_per_kN"], rel=0.10
+        )
         aln = axle(corners, np.zeros(3), np.array([0.0, 0.0, 1.0]))
         assert np.mean([aln[c][0] for c in corners]) == pytest.approx(
-            kc[f"aligning_compliance_steer_{name}_deg_per_Nm"], rel=0.10)
+            kc[f"aligning_compliance_steer_{name}_deg_per_Nm"], rel=0.10
+        )

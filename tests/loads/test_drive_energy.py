@@ -39,8 +39,11 @@ def test_the_rear_wheels_energy_closes_with_the_logged_drive_torque_at_part_thro
     for k in steps:
         xp, xn = run.full_states[k - 1], run.full_states[k]
         plant.SetPositionsAndVelocities(ctx, xp)
-        lhs = (plant.CalcMassMatrix(ctx) @ (xn[nq:] - xp[nq:]) / dt + plant.CalcBiasTerm(ctx)
-               - plant.CalcGravityGeneralizedForces(ctx))
+        lhs = (
+            plant.CalcMassMatrix(ctx) @ (xn[nq:] - xp[nq:]) / dt
+            + plant.CalcBiasTerm(ctx)
+            - plant.CalcGravityGeneralizedForces(ctx)
+        )
         wrench = tire_wrenches(car, xp, dict(zip(tire_names, tire_rows[k - 1])))
         for i, c in enumerate(("rl", "rr")):
             X = plant.EvalBodyPoseInWorld(ctx, car.corners[c].wheel)
@@ -83,22 +86,27 @@ def test_the_whole_cars_power_balance_closes_at_part_throttle(skidpad_run):
         xp, xn = run.full_states[k - 1], run.full_states[k]
         vn = xn[nq:]
         plant.SetPositionsAndVelocities(ctx, xp)
-        lhs = (plant.CalcMassMatrix(ctx) @ (vn - xp[nq:]) / dt + plant.CalcBiasTerm(ctx)
-               - plant.CalcGravityGeneralizedForces(ctx))
+        lhs = (
+            plant.CalcMassMatrix(ctx) @ (vn - xp[nq:]) / dt
+            + plant.CalcBiasTerm(ctx)
+            - plant.CalcGravityGeneralizedForces(ctx)
+        )
         w["all"] += float(vn @ lhs) * dt
         T = run.full_drive_torques[k - 1]
         p = T[0] * vn[lay.wheel_spin_vdof["rl"]] + T[1] * vn[lay.wheel_spin_vdof["rr"]]
         for c, m in reaction_moments(car, xp, T).items():
             u0 = car.corners[c].upright.floating_velocities_start_in_v()
-            p += float(m @ vn[u0:u0 + 3]) - float(m @ vn[ch0:ch0 + 3])
+            p += float(m @ vn[u0 : u0 + 3]) - float(m @ vn[ch0 : ch0 + 3])
         w["drive"] += p * dt
         wrench = tire_wrenches(car, xp, dict(zip(tire_names, tire_rows[k - 1])))
         plant.SetPositionsAndVelocities(ctx, np.concatenate([xp[:nq], vn]))  # the step's velocities
         for c, (pt, F, M) in wrench.items():
             V = plant.EvalBodySpatialVelocityInWorld(ctx, car.corners[c].wheel)
             X = plant.EvalBodyPoseInWorld(ctx, car.corners[c].wheel)
-            w["tire"] += float(F @ (V.translational() + np.cross(V.rotational(), pt - X.translation()))
-                               + M @ V.rotational()) * dt
+            w["tire"] += (
+                float(F @ (V.translational() + np.cross(V.rotational(), pt - X.translation())) + M @ V.rotational())
+                * dt
+            )
         Xc = plant.EvalBodyPoseInWorld(ctx, car.chassis)
         Rc = Xc.rotation().matrix()
         Vc = plant.EvalBodySpatialVelocityInWorld(ctx, car.chassis)

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fst_drake.mechanics.free_body import force_residuals, upright_closure
 from fst_drake.events.run_folder import RunFolder
 from fst_drake.loads.cases.statics_check import StaticsCheck, steady_samples, worst_relative_error
+from fst_drake.mechanics.free_body import force_residuals, upright_closure
 from fst_drake.mechanics.weight_transfer import G, mass_properties
 from fst_drake.plant.layout import CORNERS
 
@@ -24,8 +24,9 @@ def test_uprights_close_as_free_bodies_through_the_turn_in(skidpad_run):
     assert run.status == "ok", run.reason
     t = run.full_times
     steps = np.nonzero((t >= 0.8) & (t <= 3.5))[0][::2]
-    res = upright_closure(run.cd.car, t, run.full_states, tire_rows, tire_names, steps,
-                          drive_torques=run.full_drive_torques)
+    res = upright_closure(
+        run.cd.car, t, run.full_states, tire_rows, tire_names, steps, drive_torques=run.full_drive_torques
+    )
     # A dynamic window: the loads swing by hundreds of newtons and the car turns hard.
     swing = np.ptp(res.from_constraints, axis=0).max()
     assert swing > 500.0
@@ -54,8 +55,10 @@ def test_quasi_static_statics_match_the_dynamic_link_loads_at_steady_instants(sk
         err, where = worst_relative_error(r.dynamic, r.statics_pose, floor_N=200.0)
         design, dwhere = worst_relative_error(r.dynamic, r.statics_design, floor_N=200.0)
         transfer, twhere = worst_relative_error(r.dynamic, r.transfer, floor_N=200.0)
-        print(f"t = {r.time_s:.2f} s, ay = {r.ay_mps2 / G:.2f} g: statics at pose {100 * err:.2f} % ({where}); "
-              f"lines at design {100 * design:.0f} % ({dwhere}); transfer model {100 * transfer:.0f} % ({twhere})")
+        print(
+            f"t = {r.time_s:.2f} s, ay = {r.ay_mps2 / G:.2f} g: statics at pose {100 * err:.2f} % ({where}); "
+            f"lines at design {100 * design:.0f} % ({dwhere}); transfer model {100 * transfer:.0f} % ({twhere})"
+        )
         assert err < 0.05, f"{where}: {100 * err:.2f} % at t = {r.time_s:.2f} s"
         for c in CORNERS:
             fz_t = r.transfer_contacts.tires[c].force[2]
@@ -77,8 +80,14 @@ MAX_YAW_ACCEL_RADPS2 = 0.05
 
 
 def _steady_turn_instants(run):
-    ks = steady_samples(run, min_abs_ay_g=0.8, window_s=0.25, max_ay_change_g=0.1, max_speed_change=0.3,
-                        max_yaw_accel_radps2=MAX_YAW_ACCEL_RADPS2)
+    ks = steady_samples(
+        run,
+        min_abs_ay_g=0.8,
+        window_s=0.25,
+        max_ay_change_g=0.1,
+        max_speed_change=0.3,
+        max_yaw_accel_radps2=MAX_YAW_ACCEL_RADPS2,
+    )
     ks = ks[run.time[ks] > 3.0]
     assert len(ks) >= 3, "no steady part on the circle"
     return ks[np.linspace(0, len(ks) - 1, min(5, len(ks))).astype(int)]
@@ -99,10 +108,12 @@ def _steady_turn_errors(skidpad_run):
         new, where = worst_relative_error(r.dynamic, r.turn, floor_N=200.0)
         old, owhere = worst_relative_error(r.dynamic, r.transfer, floor_N=200.0)
         t = r.turn_case.turn
-        print(f"t = {r.time_s:.2f} s, path radius {check.path_radius(int(k)):.3f} m: steady-turn method {100 * new:.2f} % "
-              f"({where}), classic {100 * old:.0f} % "
-              f"({owhere}); front steer {t.front_steer_deg:.1f} deg, steering wheel {np.degrees(t.steering_wheel_rad):.1f} "
-              f"deg (run {np.degrees(run.row(int(k))['steering_wheel_rad']):.1f}), residual {t.residual_N:.1e} N")
+        print(
+            f"t = {r.time_s:.2f} s, path radius {check.path_radius(int(k)):.3f} m: steady-turn method {100 * new:.2f} % "
+            f"({where}), classic {100 * old:.0f} % "
+            f"({owhere}); front steer {t.front_steer_deg:.1f} deg, steering wheel {np.degrees(t.steering_wheel_rad):.1f} "
+            f"deg (run {np.degrees(run.row(int(k))['steering_wheel_rad']):.1f}), residual {t.residual_N:.1e} N"
+        )
         out.append((r, new, where, old))
     return out
 

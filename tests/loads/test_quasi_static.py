@@ -54,7 +54,7 @@ def test_weight_transfer_balances_the_car(qs, vehicle):
     ax, ay, az, v = -1.0 * G, 0.9 * G, 1.2, 18.0
     cl = t.solve(ax / G, ay / G, az, v, tire_limit=False)
     D, L, pa = aero_forces(vehicle, v)
-    assert D == pytest.approx(0.5 * 1.225 * vehicle.aero.cda_m2 * v * v)
+    assert pytest.approx(0.5 * 1.225 * vehicle.aero.cda_m2 * v * v) == D
     F = {c: cl.tires[c].force for c in CORNERS}
     P = {c: cl.tires[c].point for c in CORNERS}
     assert sum(F[c][2] for c in CORNERS) == pytest.approx(m * G * az + L, rel=1e-12)
@@ -115,8 +115,9 @@ def test_roll_stiffness_matches_the_kc_rig(vehicle):
     rear = rs.rear.total_Nm_per_rad * math.pi / 180
     assert front == pytest.approx(kc["roll_stiffness_front_Nm_per_deg"], rel=0.07)
     assert rear == pytest.approx(kc["roll_stiffness_rear_Nm_per_deg"], rel=0.07)
-    kc_share = kc["roll_stiffness_front_Nm_per_deg"] / (kc["roll_stiffness_front_Nm_per_deg"]
-                                                         + kc["roll_stiffness_rear_Nm_per_deg"])
+    kc_share = kc["roll_stiffness_front_Nm_per_deg"] / (
+        kc["roll_stiffness_front_Nm_per_deg"] + kc["roll_stiffness_rear_Nm_per_deg"]
+    )
     assert rs.front_share == pytest.approx(kc_share, abs=0.01)
     # The tires in series soften both axles and keep the split within a couple of points.
     assert abs(roll_stiffness(vehicle).front_share - rs.front_share) < 0.02
@@ -163,7 +164,9 @@ def test_inboard_motors_react_the_driveshaft_torque(vehicle):
     assert t.force[0] > 500.0 and t.drive_torque_Nm == pytest.approx(t.force[0] * frame.loaded_radius, rel=1e-3)
     spin = chassis.geometry["rl"].R_wheel[:, 1]
     # The tire's moment about the spin axis, through the centre, is cancelled by the driveshaft.
-    assert float(spin @ rc.corners["rl"].wrench[3:]) == pytest.approx(0.0, abs=1e-2)  # toe: Fx is along x, not the wheel heading
+    assert float(spin @ rc.corners["rl"].wrench[3:]) == pytest.approx(
+        0.0, abs=1e-2
+    )  # toe: Fx is along x, not the wheel heading
     assert float(spin @ ru.corners["rl"].wrench[3:]) == pytest.approx(-t.drive_torque_Nm, rel=1e-3)
     assert np.max(np.abs(rc.corners["rl"].tensions - ru.corners["rl"].tensions)) > 200.0
     # The unpowered front is the same either way.
@@ -175,8 +178,15 @@ def test_loadcase_command(tmp_path, capsys):
     assert main(["loadcase", "--cases", str(CAR / "load_cases.yaml"), "--out", str(out)]) == 0
     text = capsys.readouterr().out
     assert "bump" in text and "front roll stiffness share" in text
-    for f in ("contact_forces.csv", "link_loads.csv", "deformation.csv", "wheel_deflection.csv", "case_bump.csv",
-              "assumptions.txt", "plots/link_loads.png"):
+    for f in (
+        "contact_forces.csv",
+        "link_loads.csv",
+        "deformation.csv",
+        "wheel_deflection.csv",
+        "case_bump.csv",
+        "assumptions.txt",
+        "plots/link_loads.png",
+    ):
         assert (out / f).is_file(), f
     rows = (out / "link_loads.csv").read_text().splitlines()
     assert len(rows) == 1 + 24 * len(load_cases(CAR / "load_cases.yaml"))

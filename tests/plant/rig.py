@@ -17,8 +17,9 @@ from fst_drake.plant.builder import build_car
 class SuspensionRig:
     """build_car with a fixed chassis; vertical wheel-centre forces; a steering angle."""
 
-    def __init__(self, vehicle, wheel_forces: dict[str, float], steering_wheel_rad: float = 0.0,
-                 compliant: bool = True):
+    def __init__(
+        self, vehicle, wheel_forces: dict[str, float], steering_wheel_rad: float = 0.0, compliant: bool = True
+    ):
         b = DiagramBuilder()
         self.car = build_car(b, vehicle, compliant=compliant, visuals=False, fixed_chassis=True)
         plant = self.car.plant

@@ -48,10 +48,13 @@ def _corner_loads(vehicle):
     """Vertical pad forces that carry the static weight at each corner (wheel pads)."""
     g = 9.81
     m = vehicle.total_mass
-    x_cg = (vehicle.chassis.sprung.mass * vehicle.chassis.sprung.cg[0]
-            + vehicle.chassis.driver.mass * vehicle.chassis.driver.cg[0]
-            + 2 * (vehicle.rear.unsprung.upright_mass + vehicle.rear.unsprung.wheel_mass
-                   + vehicle.rear.rocker.mass) * vehicle.rear.hardpoints.wheel_center[0]) / m
+    x_cg = (
+        vehicle.chassis.sprung.mass * vehicle.chassis.sprung.cg[0]
+        + vehicle.chassis.driver.mass * vehicle.chassis.driver.cg[0]
+        + 2
+        * (vehicle.rear.unsprung.upright_mass + vehicle.rear.unsprung.wheel_mass + vehicle.rear.rocker.mass)
+        * vehicle.rear.hardpoints.wheel_center[0]
+    ) / m
     L = -vehicle.rear.hardpoints.wheel_center[0]
     front = m * g * (1 + x_cg / L) / 2
     rear = m * g * (-x_cg / L) / 2
@@ -66,7 +69,7 @@ def test_steering_wheel_moves_the_rack_by_the_c_factor(vehicle):
     expected = vehicle.steering.c_factor * angle / (2 * math.pi)
     assert abs(rack) == pytest.approx(expected, rel=0.01)
     # Turning the wheel to the left (positive, ISO 8855) steers the front wheels left.
-    plant, ctx = rig.car.plant, rig.plant_context
+    _plant, ctx = rig.car.plant, rig.plant_context
     for c in ("fl", "fr"):
         R = rig.car.corners[c].wheel_joint.frame_on_parent().CalcPoseInWorld(ctx).rotation().matrix()
         assert math.atan2(R[1, 0], R[0, 0]) > 0.05
@@ -102,14 +105,19 @@ def test_anti_roll_bar_adds_its_rate_times_motion_ratio_squared(vehicle, axle):
     # The bar's arm turns by |D - pivot| / |A - bar pivot| of the rocker's turn
     # (the drop link is square to both arms in this car: checked below).
     hp = getattr(vehicle, axle).hardpoints
-    D, P, A, B = (np.array(getattr(hp, n)) for n in ("arb_droplink_rocker", "rocker_pivot", "arb_droplink_bar",
-                                                        "arb_bar_pivot"))
+    D, P, A, B = (
+        np.array(getattr(hp, n)) for n in ("arb_droplink_rocker", "rocker_pivot", "arb_droplink_bar", "arb_bar_pivot")
+    )
     link = A - D
     assert abs(np.dot(link, D - P)) < 1e-9 and abs(np.dot(link, A - B)) < 1e-9
     arm_ratio = np.linalg.norm(D - P) / np.linalg.norm(A - B)
     # Bar twist = arm_ratio * dtheta/dz * (z_L - z_R); energy 1/2 k (twist)^2
     # with z_L - z_R = track * roll: K_bar = k (arm_ratio * dtheta/dz * track)^2.
-    i = arm_ratio * 0.5 * (abs(dth_dz["fl" if axle == "front" else "rl"]) + abs(dth_dz["fr" if axle == "front" else "rr"]))
+    i = (
+        arm_ratio
+        * 0.5
+        * (abs(dth_dz["fl" if axle == "front" else "rl"]) + abs(dth_dz["fr" if axle == "front" else "rr"]))
+    )
     from fst_drake.vehicle.vehicle import arb_rate
 
     predicted = arb_rate(getattr(vehicle, axle)) * (i * track) ** 2

@@ -67,9 +67,11 @@ def parameters() -> RideParameters:
     row = rig.point("design", dict(rig.z0))
     ch = v.chassis
     # Sprung parts: (mass, CG, inertia about own CG as [Ixx, Iyy]).
-    parts = [(ch.sprung.mass, np.asarray(ch.sprung.cg, float), ch.sprung.inertia[:2]),
-             (ch.driver.mass, np.asarray(ch.driver.cg, float), ch.driver.inertia[:2]),
-             (v.steering.rack_mass, np.array([0.0, 0.0, 0.2]), [0.0, 0.0])]
+    parts = [
+        (ch.sprung.mass, np.asarray(ch.sprung.cg, float), ch.sprung.inertia[:2]),
+        (ch.driver.mass, np.asarray(ch.driver.cg, float), ch.driver.inertia[:2]),
+        (v.steering.rack_mass, np.array([0.0, 0.0, 0.2]), [0.0, 0.0]),
+    ]
     for c in CORNERS:
         pts = car.corners[c].geometry.points
         pivot = next((pts[k] for k in pts if k.startswith("rocker")), pts["pushrod_inboard"])
@@ -87,13 +89,13 @@ def parameters() -> RideParameters:
         xy[c] = (float(wc[0]), float(wc[1]))
         mr = row[f"{c}_motion_ratio"]
         co = v.axle(c).coilover
-        k_w[c] = co.spring.rate * mr ** 2
-        c_w[c] = 0.5 * (_slope(co.damper.bump) + _slope(co.damper.rebound)) * mr ** 2
+        k_w[c] = co.spring.rate * mr**2
+        c_w[c] = 0.5 * (_slope(co.damper.bump) + _slope(co.damper.rebound)) * mr**2
     k_arb = {}
-    for axle, (l, r) in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
+    for axle, (l, _r) in (("front", ("fl", "fr")), ("rear", ("rl", "rr"))):
         # Bar twist = arb_ratio x rocker angle per side (forces/suspension.py); rocker angle per wheel travel.
         rate = float(rig.solver.motion(l).rocker_rate) * car.corners[l].rocker_kin.arb_ratio
-        k_arb[axle] = car.arb_rates[axle] * rate ** 2
+        k_arb[axle] = car.arb_rates[axle] * rate**2
     p = RideParameters(m_s, cg, I_pitch, I_roll, m_u, xy, k_w, c_w, {}, {}, k_arb)
     for c in CORNERS:
         vm = VerticalModel(tires[c].c, tires[c].tir, tires[c].pressure_Pa)
@@ -152,8 +154,12 @@ def quarter_car_frf(p: RideParameters, corner: str, f_hz: np.ndarray) -> tuple[n
     hs, hu = [], []
     for f in f_hz:
         w = 2 * np.pi * f
-        A = np.array([[kw - w * w * ms + 1j * w * cw, -(kw + 1j * w * cw)],
-                      [-(kw + 1j * w * cw), kw + kt - w * w * mu + 1j * w * (cw + ct)]])
+        A = np.array(
+            [
+                [kw - w * w * ms + 1j * w * cw, -(kw + 1j * w * cw)],
+                [-(kw + 1j * w * cw), kw + kt - w * w * mu + 1j * w * (cw + ct)],
+            ]
+        )
         s = np.linalg.solve(A, np.array([0.0, kt + 1j * w * ct]))
         hs.append(s[0])
         hu.append(s[1])

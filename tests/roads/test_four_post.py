@@ -39,9 +39,11 @@ def test_ride_and_wheel_hop_frequencies_against_the_quarter_car(rig_run):
         ride = peak(f, hs, (0.5, 8.0))[0]
         hop = quadrature_frequency(f, hu, (8.0, 27.0))
         undamped = ride_models.quarter_car_undamped(p, corner)
-        print(f"{axle}: rig ride {r[f'{axle}_ride_frequency_hz']:.2f} Hz, quarter car {ride:.2f} Hz "
-              f"(undamped {undamped[0]:.2f}); rig hop {r[f'{axle}_wheel_hop_frequency_hz']:.1f} Hz, "
-              f"quarter car {hop:.1f} Hz (undamped {undamped[1]:.1f})")
+        print(
+            f"{axle}: rig ride {r[f'{axle}_ride_frequency_hz']:.2f} Hz, quarter car {ride:.2f} Hz "
+            f"(undamped {undamped[0]:.2f}); rig hop {r[f'{axle}_wheel_hop_frequency_hz']:.1f} Hz, "
+            f"quarter car {hop:.1f} Hz (undamped {undamped[1]:.1f})"
+        )
         assert r[f"{axle}_ride_frequency_hz"] == pytest.approx(ride, rel=0.10)
         assert r[f"{axle}_wheel_hop_frequency_hz"] == pytest.approx(hop, rel=0.15)
     assert 0.1 < r["heave_damping_ratio"] < 1.5
@@ -76,15 +78,18 @@ def test_frequency_response_matches_the_nine_dof_model_below_15_hz(rig_run, tmp_
         ratio = np.convolve(np.abs(rig), k, "same")[2:-2] / np.convolve(np.abs(model), k, "same")[2:-2]
         f_model = peak(f[band], model, (1.0, 8.0))[0]
         f_rig = peak(f[band], rig, (1.0, 8.0))[0]
-        print(f"{mode}: |rig / 9-DOF| {ratio.min():.2f}-{ratio.max():.2f} over 1-{f[band][-1]:.1f} Hz; "
-              f"peak rig {f_rig:.2f} Hz, 9-DOF {f_model:.2f} Hz")
+        print(
+            f"{mode}: |rig / 9-DOF| {ratio.min():.2f}-{ratio.max():.2f} over 1-{f[band][-1]:.1f} Hz; "
+            f"peak rig {f_rig:.2f} Hz, 9-DOF {f_model:.2f} Hz"
+        )
         if mode == "roll":
             assert np.all(np.abs(ratio - 1.0) < 0.10), (mode, ratio.min(), ratio.max())
             continue
         assert np.all(np.abs(ratio - 1.0) < 0.25), (mode, ratio.min(), ratio.max())
         assert f_rig == pytest.approx(f_model, rel=0.10)
-    assert run.results["pitch_frequency_hz"] == pytest.approx(peak(
-        resp["pitch"]["f_hz"], resp["pitch"]["body"], (0.5, 8.0))[0])
+    assert run.results["pitch_frequency_hz"] == pytest.approx(
+        peak(resp["pitch"]["f_hz"], resp["pitch"]["body"], (0.5, 8.0))[0]
+    )
     # The run folder holds frf.csv and a plot per mode.
     assert (folder / "frf.csv").is_file()
     for mode in cases:

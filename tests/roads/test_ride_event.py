@@ -12,8 +12,7 @@ pytestmark = pytest.mark.slow
 
 # 30 km/h over 3 s: 25 m of road after the 5 m lead-in, past measure_from_m = 8 m about 17 m
 # (the ride and wheel-hop modes, 3-20 Hz, are 0.4-2.8 m waves at this speed).
-RIDE = ["duration=3.0", "ride.speed_kmh=30", "ride.measure_from_m=8", "road.surface.seed=4",
-        "road.surface.length_m=60"]
+RIDE = ["duration=3.0", "ride.speed_kmh=30", "ride.measure_from_m=8", "road.surface.seed=4", "road.surface.length_m=60"]
 
 
 @pytest.fixture(scope="module")
@@ -23,8 +22,9 @@ def ride_runs(tmp_path_factory):
     out = {}
     for c in ("B", "C"):
         folder = tmp_path_factory.mktemp("ride") / f"ride_{c}"
-        out[c] = runner.run_scenario(SCENARIOS / "ride.yaml", out=folder, overrides=RIDE + [f"road.surface.class={c}"],
-                                     progress=False)
+        out[c] = runner.run_scenario(
+            SCENARIOS / "ride.yaml", out=folder, overrides=RIDE + [f"road.surface.class={c}"], progress=False
+        )
     return out
 
 
@@ -37,10 +37,12 @@ def test_ride_rms_doubles_from_class_b_to_c(ride_runs):
         assert res[c]["bump_stop_contact_s"] == 0.0
         assert min(res[c][f"{k}_fz_min_N"] for k in ("fl", "fr", "rl", "rr")) > 0.0
     ratio = res["C"]["sprung_accel_rms_mps2"] / res["B"]["sprung_accel_rms_mps2"]
-    print(f"sprung rms B {res['B']['sprung_accel_rms_mps2']:.3f}, C {res['C']['sprung_accel_rms_mps2']:.3f} "
-          f"m/s^2 (ratio {ratio:.3f}); Wk B {res['B']['sprung_accel_wk_rms_mps2']:.3f}, "
-          f"C {res['C']['sprung_accel_wk_rms_mps2']:.3f}; fl Fz rms B {res['B']['fl_fz_variation_rms_pct']:.1f} %, "
-          f"C {res['C']['fl_fz_variation_rms_pct']:.1f} %")
+    print(
+        f"sprung rms B {res['B']['sprung_accel_rms_mps2']:.3f}, C {res['C']['sprung_accel_rms_mps2']:.3f} "
+        f"m/s^2 (ratio {ratio:.3f}); Wk B {res['B']['sprung_accel_wk_rms_mps2']:.3f}, "
+        f"C {res['C']['sprung_accel_wk_rms_mps2']:.3f}; fl Fz rms B {res['B']['fl_fz_variation_rms_pct']:.1f} %, "
+        f"C {res['C']['fl_fz_variation_rms_pct']:.1f} %"
+    )
     assert ratio == pytest.approx(2.0, rel=0.15)
     for k in ("sprung_accel_wk_rms_mps2", "fl_fz_variation_rms_pct", "rr_fz_variation_rms_pct"):
         assert res["C"][k] / res["B"][k] == pytest.approx(2.0, rel=0.15), k
@@ -60,9 +62,14 @@ def test_run_folder_keeps_the_road(ride_runs):
 
 
 BUMP_X_M = 8.0
-BUMP = ["duration=1.9", "ride.speed_kmh=30", "ride.measure_from_m=1", "road.surface.type=flat",
-        "output.full_rate_loads=true",
-        f"road.obstacles=[{{type: bump, x_m: {BUMP_X_M}, height_m: 0.03, length_m: 0.4, side: left}}]"]
+BUMP = [
+    "duration=1.9",
+    "ride.speed_kmh=30",
+    "ride.measure_from_m=1",
+    "road.surface.type=flat",
+    "output.full_rate_loads=true",
+    f"road.obstacles=[{{type: bump, x_m: {BUMP_X_M}, height_m: 0.03, length_m: 0.4, side: left}}]",
+]
 
 
 @pytest.fixture(scope="module")
@@ -88,8 +95,16 @@ def test_bump_under_one_wheel_closes_the_free_body_balance(bump_run):
     t_off = np.interp(BUMP_X_M + 0.4 + 1.575 + 0.3, x_front, run.channels["time_s"])
     steps = np.nonzero((t >= t_on) & (t <= t_off))[0][::2]
     road = run.cd.systems["road"]
-    res = upright_closure(run.cd.car, t, run.full_states, run.full_tire_rows, run.tire_channel_names, steps,
-                          drive_torques=run.full_drive_torques, road=road)
+    res = upright_closure(
+        run.cd.car,
+        t,
+        run.full_states,
+        run.full_tire_rows,
+        run.tire_channel_names,
+        steps,
+        drive_torques=run.full_drive_torques,
+        road=road,
+    )
     # The bump really loads the left wheels and not the right ones.
     fz = run.channels["fl_Fz_N"]
     static = (run.vehicle.chassis.sprung.mass + run.vehicle.chassis.driver.mass) * G / 4
@@ -99,13 +114,27 @@ def test_bump_under_one_wheel_closes_the_free_body_balance(bump_run):
     assert static > 0
     print(f"fl Fz peak {fz[sel].max():.0f} N; free-body residual {res.max_residual_N:.3g} N")
     assert res.max_residual_N < 2.0, f"free-body residual {res.max_residual_N:.3g} N"
-    hand = force_residuals(run.cd.car, run.full_states, run.full_tire_rows, run.tire_channel_names, res.steps,
-                           res.from_constraints, road=road)
+    hand = force_residuals(
+        run.cd.car,
+        run.full_states,
+        run.full_tire_rows,
+        run.tire_channel_names,
+        res.steps,
+        res.from_constraints,
+        road=road,
+    )
     assert np.abs(hand).max() < 2.0
     # On the flat-road assumption the same balance does not close over the bump's slopes: the test
     # can tell (the road's normal is used, not assumed).
-    flat = upright_closure(run.cd.car, t, run.full_states, run.full_tire_rows, run.tire_channel_names, steps,
-                           drive_torques=run.full_drive_torques)
+    flat = upright_closure(
+        run.cd.car,
+        t,
+        run.full_states,
+        run.full_tire_rows,
+        run.tire_channel_names,
+        steps,
+        drive_torques=run.full_drive_torques,
+    )
     assert flat.max_residual_N > 5.0 * max(res.max_residual_N, 0.2)
 
 

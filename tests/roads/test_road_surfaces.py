@@ -11,7 +11,7 @@ import pytest
 from fst_drake.events.scenario import ObstacleDef, RoadDef, SurfaceDef
 from fst_drake.tires.enveloping import effective_profile
 from fst_drake.tires.iso8608 import isotropic_coherence
-from fst_drake.tires.road import FrictionZone, FlatRoad, GridRoad
+from fst_drake.tires.road import FlatRoad, FrictionZone, GridRoad
 from fst_drake.tires.road_build import LEAD_IN_M, build_road, write_road_profile
 
 TRACK_M = 1.24
@@ -24,8 +24,8 @@ def welch(a: np.ndarray, b: np.ndarray, dx: float, seg: int) -> tuple[np.ndarray
     acc = 0.0
     n = 0
     for i in range(0, len(a) - seg + 1, seg // 2):
-        fa = np.fft.rfft((a[i:i + seg] - a[i:i + seg].mean()) * w)
-        fb = np.fft.rfft((b[i:i + seg] - b[i:i + seg].mean()) * w)
+        fa = np.fft.rfft((a[i : i + seg] - a[i : i + seg].mean()) * w)
+        fb = np.fft.rfft((b[i : i + seg] - b[i : i + seg].mean()) * w)
         acc = acc + np.conj(fa) * fb
         n += 1
     g = 2.0 * scale * acc / n
@@ -33,8 +33,12 @@ def welch(a: np.ndarray, b: np.ndarray, dx: float, seg: int) -> tuple[np.ndarray
 
 
 def profile_from_csv(road_class: str, seed: int, tmp_path, left_right: str = "correlated", length: float = 1000.0):
-    road = build_road(RoadDef(surface=SurfaceDef(type="iso8608", road_class=road_class, seed=seed,
-                                                 length_m=length, left_right=left_right)), TRACK_M)
+    road = build_road(
+        RoadDef(
+            surface=SurfaceDef(type="iso8608", road_class=road_class, seed=seed, length_m=length, left_right=left_right)
+        ),
+        TRACK_M,
+    )
     path = write_road_profile(tmp_path, road, TRACK_M)
     with path.open() as f:
         names = f.readline().strip().split(",")
@@ -152,8 +156,9 @@ def test_grid_road_plane_height_normal_contact():
 
 
 def test_two_track_obstacle_on_one_side_only():
-    road = build_road(RoadDef(obstacles=[ObstacleDef(type="bump", x_m=20.0, height_m=0.04, length_m=1.0,
-                                                     side="left")]), TRACK_M)
+    road = build_road(
+        RoadDef(obstacles=[ObstacleDef(type="bump", x_m=20.0, height_m=0.04, length_m=1.0, side="left")]), TRACK_M
+    )
     # Crest at 20.5 m: a 1 m bump is far longer than the patch, so the enveloped crest stays near 4 cm.
     assert road.height(20.5, 0.6) == pytest.approx(0.04, rel=0.03)
     assert road.height(20.5, 0.58) == road.height(20.5, 0.62)  # any track width sees the same profile
@@ -214,8 +219,9 @@ def write_crg(path):
 def test_crg_file_heights(tmp_path):
     path = tmp_path / "road.crg"
     write_crg(path)
-    road = build_road(RoadDef(surface=SurfaceDef(type="crg", file=str(path))), TRACK_M, tire_radius_m=0.005,
-                      half_contact_m=0.0)
+    road = build_road(
+        RoadDef(surface=SurfaceDef(type="crg", file=str(path))), TRACK_M, tire_radius_m=0.005, half_contact_m=0.0
+    )
     z = crg_heights()
     for i, u in enumerate(np.arange(5) * 0.5):
         for j, v in enumerate((-1.0, 0.0, 1.0)):
@@ -228,16 +234,21 @@ def test_crg_file_heights(tmp_path):
 # -- bad input: one line, exit 2 ----------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("road_yaml, expected", [
-    ("road: {surface: {type: iso8608, class: J}}", "road.surface.class: expected an ISO 8608 class A-H, got 'J'"),
-    ("road: {surface: {type: mud}}", "road.surface.type: expected flat, iso8608 or crg"),
-    ("road: {surface: {type: crg, file: nowhere.crg}}", "road.surface.file: expected a .crg file"),
-    ("road: {surface: {type: crg, file: bad.crg}}", "expected a valid OpenCRG file"),
-    ("road: {surface: {type: iso8608, length_m: 100}, obstacles: [{type: kerb, x_m: 150, height_m: 0.05}]}",
-     "road.obstacles[0].x_m: expected the obstacle on the road"),
-    ("road: {obstacles: [{type: wall, x_m: 10, height_m: 0.05}]}", "road.obstacles[0].type: expected one of"),
-    ("road: {obstacles: [{type: bump, x_m: 10, height_m: 0.05, side: middle}]}", "road.obstacles[0].side"),
-])
+@pytest.mark.parametrize(
+    "road_yaml, expected",
+    [
+        ("road: {surface: {type: iso8608, class: J}}", "road.surface.class: expected an ISO 8608 class A-H, got 'J'"),
+        ("road: {surface: {type: mud}}", "road.surface.type: expected flat, iso8608 or crg"),
+        ("road: {surface: {type: crg, file: nowhere.crg}}", "road.surface.file: expected a .crg file"),
+        ("road: {surface: {type: crg, file: bad.crg}}", "expected a valid OpenCRG file"),
+        (
+            "road: {surface: {type: iso8608, length_m: 100}, obstacles: [{type: kerb, x_m: 150, height_m: 0.05}]}",
+            "road.obstacles[0].x_m: expected the obstacle on the road",
+        ),
+        ("road: {obstacles: [{type: wall, x_m: 10, height_m: 0.05}]}", "road.obstacles[0].type: expected one of"),
+        ("road: {obstacles: [{type: bump, x_m: 10, height_m: 0.05, side: middle}]}", "road.obstacles[0].side"),
+    ],
+)
 def test_bad_road_input(road_yaml, expected, tmp_path, capsys):
     from fst_drake.cli.main import main
 
@@ -265,12 +276,14 @@ def test_tires_feel_a_friction_zone():
     tire = TireModel(FST_TIRE)
     carrier, wheel, alpha, speed = 60.0, 10.0, 0.15, 10.0
     road = FlatRoad(zones=[FrictionZone(-1e3, 1e3, "both", 0.5)])
-    rig = build_single_wheel_rig(tire, carrier_mass=carrier, wheel_mass=wheel, spin_inertia=1e4, sled_mass=1e6,
-                                 slip_angle_rad=alpha, road=road)
+    rig = build_single_wheel_rig(
+        tire, carrier_mass=carrier, wheel_mass=wheel, spin_inertia=1e4, sled_mass=1e6, slip_angle_rad=alpha, road=road
+    )
     weight = (carrier + wheel) * 9.81
     re = VerticalModel(tire.c, tire.tir).effective_radius(weight)
-    t, data, _ = rig.simulate(0.5, speed=speed, spin_rate=speed * math.cos(alpha) / re,
-                              height=static_height(tire, weight))
+    t, data, _ = rig.simulate(
+        0.5, speed=speed, spin_rate=speed * math.cos(alpha) / re, height=static_height(tire, weight)
+    )
     names = rig.tires.channel_names()
     fy = data[-1, names.index("fl_Fy_N")]
     fz = data[-1, names.index("fl_Fz_N")]

@@ -19,10 +19,19 @@ from fst_drake.vehicle.suspension_def import BondedJoint, LinkDef
 
 
 def _lam(angles):
-    return LaminateDef(fibre_areal_weight=0.150, resin_mass_fraction=0.35, fibre_density=1800.0,
-                       matrix_density=1200.0, fibre_modulus_axial=230e9, fibre_modulus_transverse=15e9,
-                       fibre_shear_modulus=24e9, fibre_poisson=0.2, matrix_modulus=3.5e9, matrix_poisson=0.35,
-                       ply_angles_deg=list(angles))
+    return LaminateDef(
+        fibre_areal_weight=0.150,
+        resin_mass_fraction=0.35,
+        fibre_density=1800.0,
+        matrix_density=1200.0,
+        fibre_modulus_axial=230e9,
+        fibre_modulus_transverse=15e9,
+        fibre_shear_modulus=24e9,
+        fibre_poisson=0.2,
+        matrix_modulus=3.5e9,
+        matrix_poisson=0.35,
+        ply_angles_deg=list(angles),
+    )
 
 
 def test_fibre_volume_fraction_by_hand():
@@ -74,10 +83,10 @@ def test_euler_load_of_a_tube_by_the_formula():
 
 def test_link_is_tube_bonds_and_fittings_in_series():
     mat = MaterialDef(youngs_modulus=205e9)
-    bond = BondedJoint(insert_diameter=0.012, bond_length=0.02, adhesive_thickness=0.0002,
-                       adhesive_shear_modulus=1e9)
-    link = LinkDef(material="steel", outer_diameter=0.016, wall=0.001, end_fitting_stiffness=5e7,
-                   bonded_ends=2, bond=bond)
+    bond = BondedJoint(insert_diameter=0.012, bond_length=0.02, adhesive_thickness=0.0002, adhesive_shear_modulus=1e9)
+    link = LinkDef(
+        material="steel", outer_diameter=0.016, wall=0.001, end_fitting_stiffness=5e7, bonded_ends=2, bond=bond
+    )
     ks = link_stiffness(link, mat, 0.35)
     k_tube = 205e9 * tube_area(0.016, 0.001) / 0.35
     k_bond = 1e9 * math.pi * 0.012 * 0.02 / 0.0002

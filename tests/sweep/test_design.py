@@ -47,15 +47,18 @@ def test_point_names_sort_in_run_order():
     assert point_name(7, 123456) == "p000007"
 
 
-@pytest.mark.parametrize("item, sampled_, message", [
-    ("road.friction_scale", False, "expected KEY=START:STOP:N"),
-    ("road.friction_scale=0.6:1.0", False, "expected KEY=START:STOP:N"),
-    ("road.friction_scale=0.6:1.0:1", False, "N >= 2"),
-    ("road.friction_scale=0.6:1.0:two", False, "whole number"),
-    ("road.friction_scale=wet:1.0:3", False, "expected numbers"),
-    ("road.friction_scale=1.0:1.0:3", False, "differ"),
-    ("road.friction_scale=0.6:1.0:3", True, "the sample count is --sample"),
-])
+@pytest.mark.parametrize(
+    "item, sampled_, message",
+    [
+        ("road.friction_scale", False, "expected KEY=START:STOP:N"),
+        ("road.friction_scale=0.6:1.0", False, "expected KEY=START:STOP:N"),
+        ("road.friction_scale=0.6:1.0:1", False, "N >= 2"),
+        ("road.friction_scale=0.6:1.0:two", False, "whole number"),
+        ("road.friction_scale=wet:1.0:3", False, "expected numbers"),
+        ("road.friction_scale=1.0:1.0:3", False, "differ"),
+        ("road.friction_scale=0.6:1.0:3", True, "the sample count is --sample"),
+    ],
+)
 def test_bad_vary_specs_are_one_line_input_errors(item, sampled_, message):
     with pytest.raises(InputError, match=message) as exc:
         parse_vary(item, sampled=sampled_)
@@ -63,10 +66,12 @@ def test_bad_vary_specs_are_one_line_input_errors(item, sampled_, message):
 
 
 def test_definitions_differ_by_what_decides_the_points():
-    a = SweepDefinition.build(SCENARIOS / "static.yaml", None, ["road.friction_scale=0.6:1.0:3"], None, 0,
-                              ["duration=0.3"])
-    b = SweepDefinition.build(SCENARIOS / "static.yaml", None, ["road.friction_scale=0.6:1.0:4"], None, 0,
-                              ["duration=0.3"])
+    a = SweepDefinition.build(
+        SCENARIOS / "static.yaml", None, ["road.friction_scale=0.6:1.0:3"], None, 0, ["duration=0.3"]
+    )
+    b = SweepDefinition.build(
+        SCENARIOS / "static.yaml", None, ["road.friction_scale=0.6:1.0:4"], None, 0, ["duration=0.3"]
+    )
     assert a.differences(SweepDefinition.from_json(a.to_json())) == []
     assert any("--vary" in d for d in a.differences(b))
     with pytest.raises(InputError, match="also varied"):

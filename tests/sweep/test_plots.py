@@ -10,10 +10,23 @@ KEYS = ["a", "b"]
 def _rows():
     rows = []
     for i, (a, b) in enumerate([(0.0, 10.0), (0.0, 20.0), (1.0, 10.0), (1.0, 20.0)]):
-        rows.append({"point": f"p{i:04d}", "status": "ok", "reason": "", "wall_time_s": 1.0, "sim_time_s": 0.3,
-                     "worker": "w", "a": a, "b": b, "lap_s": str(5.0 + a + b / 10), "settled": "True",
-                     "load_N": 1e-14 * i, "ay_g": 1.2 + 0.01 * i,
-                     "error": ""})
+        rows.append(
+            {
+                "point": f"p{i:04d}",
+                "status": "ok",
+                "reason": "",
+                "wall_time_s": 1.0,
+                "sim_time_s": 0.3,
+                "worker": "w",
+                "a": a,
+                "b": b,
+                "lap_s": str(5.0 + a + b / 10),
+                "settled": "True",
+                "load_N": 1e-14 * i,
+                "ay_g": 1.2 + 0.01 * i,
+                "error": "",
+            }
+        )
     rows[3].update(status="diverged", error="results incomplete: no laps")
     rows.append({"point": "p0004", "status": "failed", "reason": "bad input", "a": 2.0, "b": 10.0})
     return rows

@@ -82,11 +82,11 @@ def test_a_resumed_sweep_runs_only_the_points_not_done(swept, tmp_path, capsys):
     shutil.copytree(swept, out)
     before = table(out)
     mtime = {p: (out / "points" / p / "summary.json").stat().st_mtime_ns for p in before}
-    shutil.rmtree(out / "points" / "p0002")                               # deleted: run again
+    shutil.rmtree(out / "points" / "p0002")  # deleted: run again
     drop_row(out, "p0002")
     (out / "points" / "p0001").rename(out / "points" / "p0001.partial")  # half-written: run again
     drop_row(out, "p0001")
-    drop_row(out, "p0003")                                               # row lost, folder whole: rebuilt
+    drop_row(out, "p0003")  # row lost, folder whole: rebuilt
     capsys.readouterr()
     t0 = time.time_ns()
     assert sweep(out, "--workers", "2", "--no-plots") == 0
@@ -111,8 +111,7 @@ def test_a_worker_killed_mid_point_is_run_again_and_nothing_is_lost(tmp_path, mo
     # Test-only hook (fst_drake.sweep.worker): the worker running p0001 dies
     # with os._exit(1) half-way through that point, once.
     monkeypatch.setenv(TEST_KILL_ENV, "1")
-    assert sweep(out, "--workers", "2", "--no-plots",
-                 vary=["--vary", "vehicle.chassis.driver.mass=65:85:3"]) == 0
+    assert sweep(out, "--workers", "2", "--no-plots", vary=["--vary", "vehicle.chassis.driver.mass=65:85:3"]) == 0
     assert (out / "points" / "p0001.test-killed").exists()  # it did die
     rows = table(out)
     assert sorted(rows) == ["p0000", "p0001", "p0002"]
@@ -148,10 +147,27 @@ def test_a_latin_hypercube_on_an_existing_cluster_by_its_scheduler_address(tmp_p
     from distributed import Client, LocalCluster
 
     out = tmp_path / "lhs"
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
-                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, silence_logs=logging.ERROR) as cluster:
-        assert sweep(out, "--scheduler", cluster.scheduler_address, "--sample", "3", "--no-plots",
-                     vary=["--vary", "vehicle.chassis.driver.mass=65:85"]) == 0
+    with LocalCluster(
+        n_workers=2,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+        silence_logs=logging.ERROR,
+    ) as cluster:
+        assert (
+            sweep(
+                out,
+                "--scheduler",
+                cluster.scheduler_address,
+                "--sample",
+                "3",
+                "--no-plots",
+                vary=["--vary", "vehicle.chassis.driver.mass=65:85"],
+            )
+            == 0
+        )
         with Client(cluster) as c:  # someone else's cluster: still up after the sweep
             assert len(c.scheduler_info()["workers"]) == 2
     rows = table(out)

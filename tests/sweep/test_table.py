@@ -11,10 +11,22 @@ from fst_drake.sweep.table import SweepTable
 
 
 def test_flatten_keeps_scalars_of_nested_results_and_drops_lists():
-    flat = flatten({"settled": False, "wheel_loads_N": {"fl_Fz_N": 683.4, "rr_Fz_N": 772.5},
-                    "line_crossings_s": [1.1, 9.8], "lateral_g": None, "bad": math.nan})
-    assert flat == {"settled": False, "wheel_loads_N.fl_Fz_N": 683.4, "wheel_loads_N.rr_Fz_N": 772.5,
-                    "lateral_g": None, "bad": None}
+    flat = flatten(
+        {
+            "settled": False,
+            "wheel_loads_N": {"fl_Fz_N": 683.4, "rr_Fz_N": 772.5},
+            "line_crossings_s": [1.1, 9.8],
+            "lateral_g": None,
+            "bad": math.nan,
+        }
+    )
+    assert flat == {
+        "settled": False,
+        "wheel_loads_N.fl_Fz_N": 683.4,
+        "wheel_loads_N.rr_Fz_N": 772.5,
+        "lateral_g": None,
+        "bad": None,
+    }
 
 
 def test_a_result_named_like_a_base_column_is_prefixed():
@@ -25,12 +37,27 @@ def test_a_result_named_like_a_base_column_is_prefixed():
 def test_table_is_rewritten_whole_with_columns_a_later_row_brings(tmp_path):
     t = SweepTable(tmp_path / "sweep.csv", ["road.friction_scale"])
     t.put(failed_row("p0001", {"road.friction_scale": 0.8}, "bad input\nsecond line"))
-    t.put(row_from_summary("p0000", {"road.friction_scale": 0.6},
-                           {"status": "diverged", "reason": "blew up", "results": {"a": 1.5}}, 2.0, "host:1"))
-    rows = list(csv.DictReader(open(tmp_path / "sweep.csv")))
+    t.put(
+        row_from_summary(
+            "p0000",
+            {"road.friction_scale": 0.6},
+            {"status": "diverged", "reason": "blew up", "results": {"a": 1.5}},
+            2.0,
+            "host:1",
+        )
+    )
+    with open(tmp_path / "sweep.csv") as f:
+        rows = list(csv.DictReader(f))
     assert [r["point"] for r in rows] == ["p0000", "p0001"]
-    assert list(rows[0])[:7] == ["point", "status", "reason", "wall_time_s", "sim_time_s", "worker",
-                                 "road.friction_scale"]
+    assert list(rows[0])[:7] == [
+        "point",
+        "status",
+        "reason",
+        "wall_time_s",
+        "sim_time_s",
+        "worker",
+        "road.friction_scale",
+    ]
     assert rows[0]["a"] == "1.5" and rows[1]["a"] == ""
     assert rows[1]["reason"] == "bad input"  # one line per cell
     assert set(SweepTable(tmp_path / "sweep.csv", []).read()) == {"p0000", "p0001"}

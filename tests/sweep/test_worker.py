@@ -24,8 +24,11 @@ def _fake_run(status="ok"):
         calls.append(out)
         partial = out.with_name(out.name + ".partial")
         partial.mkdir(parents=True)
-        (partial / "summary.json").write_text(json.dumps({"status": status, "reason": "", "sim_time_s": 0.3,
-                                                          "wall_time_s": 0.2, "results": {"a": {"b": 1.0}}}))
+        (partial / "summary.json").write_text(
+            json.dumps(
+                {"status": status, "reason": "", "sim_time_s": 0.3, "wall_time_s": 0.2, "results": {"a": {"b": 1.0}}}
+            )
+        )
         partial.rename(out)
         return out, None
 

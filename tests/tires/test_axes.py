@@ -74,8 +74,9 @@ def test_banked_road_uses_its_normal():
     # A wheel standing perpendicular to the banked road (its z axis along the normal), above the origin.
     n = np.array([0.0, -math.sin(bank), math.cos(bank)])
     p = 0.25 * n
-    f = contact_frame(RigidTransform(RotationMatrix.MakeXRotation(bank), p).GetAsMatrix34().tolist(), [0.0] * 6,
-                      Banked(bank))
+    f = contact_frame(
+        RigidTransform(RotationMatrix.MakeXRotation(bank), p).GetAsMatrix34().tolist(), [0.0] * 6, Banked(bank)
+    )
     assert f.z == pytest.approx(tuple(n))
     assert f.inclination == pytest.approx(0.0, abs=1e-12)
     assert f.loaded_radius == pytest.approx(0.25)

@@ -40,7 +40,12 @@ class Hand:
     # longitudinal
     def Kxk(self, Fz, p=None):
         d, q = self.dfz(Fz), self.dpi(p)
-        return Fz * (self.g("PKX1") + self.g("PKX2") * d) * math.exp(self.g("PKX3") * d) * (1 + self.g("PPX1") * q + self.g("PPX2") * q * q)
+        return (
+            Fz
+            * (self.g("PKX1") + self.g("PKX2") * d)
+            * math.exp(self.g("PKX3") * d)
+            * (1 + self.g("PPX1") * q + self.g("PPX2") * q * q)
+        )
 
     def SHx(self, Fz):
         return self.g("PHX1") + self.g("PHX2") * self.dfz(Fz)
@@ -56,8 +61,16 @@ class Hand:
     def Kya(self, Fz, gamma=0.0, p=None):
         q = self.dpi(p)
         pky4 = 2.0 if self.mf52 else self.g("PKY4")  # MF 5.2 has the constant 2 here
-        return (self.g("PKY1") * self.Fz0 * (1 + self.g("PPY1") * q) * (1 - self.g("PKY3") * abs(gamma))
-                * math.sin(pky4 * math.atan(Fz / (self.Fz0 * (self.g("PKY2") + self.g("PKY5") * gamma ** 2) * (1 + self.g("PPY2") * q)))))
+        return (
+            self.g("PKY1")
+            * self.Fz0
+            * (1 + self.g("PPY1") * q)
+            * (1 - self.g("PKY3") * abs(gamma))
+            * math.sin(
+                pky4
+                * math.atan(Fz / (self.Fz0 * (self.g("PKY2") + self.g("PKY5") * gamma**2) * (1 + self.g("PPY2") * q)))
+            )
+        )
 
     def Kyg0(self, Fz, p=None):
         d = self.dfz(Fz)
@@ -79,8 +92,12 @@ class Hand:
 
     def Dy(self, Fz, gamma=0.0, p=None):
         d, q = self.dfz(Fz), self.dpi(p)
-        return ((self.g("PDY1") + self.g("PDY2") * d) * (1 + self.g("PPY3") * q + self.g("PPY4") * q * q)
-                * (1 - self.g("PDY3") * gamma ** 2) * Fz)
+        return (
+            (self.g("PDY1") + self.g("PDY2") * d)
+            * (1 + self.g("PPY3") * q + self.g("PPY4") * q * q)
+            * (1 - self.g("PDY3") * gamma**2)
+            * Fz
+        )
 
 
 FILES = ["mf61_path", "mf52_path"]
@@ -154,6 +171,7 @@ def test_camber_thrust_sign_and_size(case):
     thrust = float(model.evaluate(Fz, 0.0, 0.0, g).Fy - model.evaluate(Fz, 0.0, 0.0, 0.0).Fy)
     # The camber stiffness Kyg0 sets the sign ...
     assert math.copysign(1.0, thrust) == math.copysign(1.0, hand.Kyg0(Fz))
+
     # ... and near zero slip Fy = Kya(gamma) (alpha + SHy(gamma)) + SVy(gamma) to first order, which
     # also carries the camber's effect on the stiffness (PKY3) acting on the conicity shift.
     def linear(gamma):
@@ -217,7 +235,11 @@ def test_mf61_rolling_resistance_by_hand(mf61_path):
     Fz = 0.8 * hand.Fz0
     p = 1.1 * hand.p0
     out = model.evaluate(Fz, 0.0, 0.0, 0.0, P=p)
-    my = (-hand.g("UNLOADED_RADIUS") * hand.Fz0
-          * (hand.g("QSY1") + hand.g("QSY2") * float(out.Fx) / hand.Fz0 + hand.g("QSY3") + hand.g("QSY4"))
-          * (Fz / hand.Fz0) ** hand.g("QSY7") * (p / hand.p0) ** hand.g("QSY8"))
+    my = (
+        -hand.g("UNLOADED_RADIUS")
+        * hand.Fz0
+        * (hand.g("QSY1") + hand.g("QSY2") * float(out.Fx) / hand.Fz0 + hand.g("QSY3") + hand.g("QSY4"))
+        * (Fz / hand.Fz0) ** hand.g("QSY7")
+        * (p / hand.p0) ** hand.g("QSY8")
+    )
     assert float(out.My) == pytest.approx(my, rel=1e-12)

@@ -49,8 +49,14 @@ def test_characteristic_columns_match_mfeval(fsae_path, reference_csv, mode):
     ref = load(reference_csv, mode)
     model = TireModel(fsae_path, tan_alpha=(mode == "121"))
     out = model.evaluate(ref["Fz_N"], ref["kappa"], ref["alpha_rad"], ref["gamma_rad"], ref["Vx_mps"], ref["P_Pa"])
-    for name, col in (("mux", "mux"), ("muy", "muy"), ("Kxk", "Kxk_N"), ("Kya", "Kya_N_per_rad"), ("t", "t_m"),
-                      ("Mzr", "Mzr_Nm")):
+    for name, col in (
+        ("mux", "mux"),
+        ("muy", "muy"),
+        ("Kxk", "Kxk_N"),
+        ("Kya", "Kya_N_per_rad"),
+        ("t", "t_m"),
+        ("Mzr", "Mzr_Nm"),
+    ):
         ok = close(getattr(out, name), ref[col], 1e-6, 1e-9)
         assert ok.all(), f"{name} differs in rows {np.flatnonzero(~ok)}"
 

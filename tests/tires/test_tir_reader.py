@@ -54,8 +54,11 @@ def test_keys_are_per_section_mass_unit_and_number(tmp_path):
 
 
 def test_comments_trailing_dollar_and_bang_lines(tmp_path):
-    text = MINIMAL.replace("PCY1 = 1.3", "$ a comment line\n! another one\nPCY1 = 1.3   $ shape factor, with = and ' inside\n"
-                                          "PEY1 = 2.5 ! trailing bang comment")
+    text = MINIMAL.replace(
+        "PCY1 = 1.3",
+        "$ a comment line\n! another one\nPCY1 = 1.3   $ shape factor, with = and ' inside\n"
+        "PEY1 = 2.5 ! trailing bang comment",
+    )
     tir = read_tir(write(tmp_path, text))
     assert tir.number("LATERAL_COEFFICIENTS", "PCY1") == 1.3
     assert tir.number("LATERAL_COEFFICIENTS", "PEY1") == 2.5
@@ -66,10 +69,19 @@ def test_dollar_inside_quotes_is_not_a_comment(tmp_path):
     assert tir.value("MDI_HEADER", "FILE_TYPE") == "tir $ not a comment"
 
 
-@pytest.mark.parametrize("text,value", [
-    ("1.0231e+001", 10.231), ("8.731E-5", 8.731e-5), ("-1.5", -1.5), (".5", 0.5), ("+2", 2.0), ("1.0D+00", 1.0),
-    ("3", 3.0), ("-0.0011733", -0.0011733),
-])
+@pytest.mark.parametrize(
+    "text,value",
+    [
+        ("1.0231e+001", 10.231),
+        ("8.731E-5", 8.731e-5),
+        ("-1.5", -1.5),
+        (".5", 0.5),
+        ("+2", 2.0),
+        ("1.0D+00", 1.0),
+        ("3", 3.0),
+        ("-0.0011733", -0.0011733),
+    ],
+)
 def test_number_formats(tmp_path, text, value):
     tir = read_tir(write(tmp_path, MINIMAL.replace("PCY1 = 1.3", f"PCY1 = {text}")))
     assert tir.number("LATERAL_COEFFICIENTS", "PCY1") == pytest.approx(value, rel=1e-15)
@@ -107,8 +119,10 @@ def test_missing_coefficients_take_the_standard_defaults(tmp_path):
 
 
 def test_table_sections_are_kept_as_tables(tmp_path):
-    text = MINIMAL + "[SHAPE]\n{radial width}\n 1.0    0.0\n 1.0    0.4\n 0.9    1.0\n" \
-                     "[DEFLECTION_LOAD_CURVE]\n{pen       fz}\n0.000 0.0\n0.001 212\n0.002 428\n"
+    text = (
+        MINIMAL + "[SHAPE]\n{radial width}\n 1.0    0.0\n 1.0    0.4\n 0.9    1.0\n"
+        "[DEFLECTION_LOAD_CURVE]\n{pen       fz}\n0.000 0.0\n0.001 212\n0.002 428\n"
+    )
     tir = read_tir(write(tmp_path, text))
     assert "SHAPE" not in tir.sections and "DEFLECTION_LOAD_CURVE" not in tir.sections
     assert tir.tables["SHAPE"].columns == ["radial", "width"]
@@ -127,14 +141,17 @@ def test_real_files_read(mf61_path, mf52_path, fsae_path):
 
 
 # -- malformed files: one line, with the line number -------------------------------------------
-@pytest.mark.parametrize("bad,line,fragment", [
-    ("PCY1 = 1.2.3", 18, "expected a number or a quoted string"),
-    ("PCY1 = 'unterminated", 18, "unterminated"),
-    ("just some words", 18, "expected KEY = value"),
-    ("[BROKEN", 18, "malformed section header"),
-    ("PCY1 = 1.3\nPCY1 = 1.4", 19, "given twice"),
-    ("PCY1 = 1.3 0.5", 18, "expected a number"),
-])
+@pytest.mark.parametrize(
+    "bad,line,fragment",
+    [
+        ("PCY1 = 1.2.3", 18, "expected a number or a quoted string"),
+        ("PCY1 = 'unterminated", 18, "unterminated"),
+        ("just some words", 18, "expected KEY = value"),
+        ("[BROKEN", 18, "malformed section header"),
+        ("PCY1 = 1.3\nPCY1 = 1.4", 19, "given twice"),
+        ("PCY1 = 1.3 0.5", 18, "expected a number"),
+    ],
+)
 def test_malformed_lines_name_file_and_line(tmp_path, bad, line, fragment):
     path = write(tmp_path, MINIMAL.replace("PCY1 = 1.3", bad))
     with pytest.raises(InputError) as err:
@@ -172,13 +189,16 @@ def test_parse_from_text_names_the_source():
         parse_tir("[MODEL]\nFITTYP = x y\n", "inline")
 
 
-@pytest.mark.parametrize("cut, named", [
-    ("[LATERAL_COEFFICIENTS]\nPCY1 = 1.3\nPDY1 = 1.4\nPKY1 = -40\n", "[LATERAL_COEFFICIENTS]"),
-    ("[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.5\nPKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS]"),
-    ("[ALIGNING_COEFFICIENTS]\nQBZ1 = 9\n", "[ALIGNING_COEFFICIENTS]"),
-    ("PDY1 = 1.4\n", "[LATERAL_COEFFICIENTS] PDY1"),
-    ("PKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS] PKX1"),
-])
+@pytest.mark.parametrize(
+    "cut, named",
+    [
+        ("[LATERAL_COEFFICIENTS]\nPCY1 = 1.3\nPDY1 = 1.4\nPKY1 = -40\n", "[LATERAL_COEFFICIENTS]"),
+        ("[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.5\nPKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS]"),
+        ("[ALIGNING_COEFFICIENTS]\nQBZ1 = 9\n", "[ALIGNING_COEFFICIENTS]"),
+        ("PDY1 = 1.4\n", "[LATERAL_COEFFICIENTS] PDY1"),
+        ("PKX1 = 30\n", "[LONGITUDINAL_COEFFICIENTS] PKX1"),
+    ],
+)
 def test_a_file_without_a_section_or_core_coefficient_is_refused_naming_it(tmp_path, cut, named):
     """Issue 13 item 6: no silent mu_y = 0 tire, no ZeroDivisionError later."""
     path = write(tmp_path, MINIMAL.replace(cut, ""))

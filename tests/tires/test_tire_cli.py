@@ -32,12 +32,28 @@ def test_eval_writes_the_forces_in_the_file_axes(tmp_path, capsys):
     out = tmp_path / "out.csv"
     assert main(["tire", "eval", str(FST_TIRE), "--input", str(points), "--output", str(out)]) == 0
     rows = read_csv(out)
-    assert list(rows[0]) == ["Fz_N", "kappa", "alpha_rad", "gamma_rad", "Vx_mps", "P_Pa",
-                             "Fx_N", "Fy_N", "Mz_Nm", "Mx_Nm", "My_Nm"]
+    assert list(rows[0]) == [
+        "Fz_N",
+        "kappa",
+        "alpha_rad",
+        "gamma_rad",
+        "Vx_mps",
+        "P_Pa",
+        "Fx_N",
+        "Fy_N",
+        "Mz_Nm",
+        "Mx_Nm",
+        "My_Nm",
+    ]
     model = TireModel(FST_TIRE)
     for row in rows:
-        ref = model.evaluate(float(row["Fz_N"]), float(row["kappa"]), float(row["alpha_rad"]),
-                             float(row["gamma_rad"]), float(row["Vx_mps"]))
+        ref = model.evaluate(
+            float(row["Fz_N"]),
+            float(row["kappa"]),
+            float(row["alpha_rad"]),
+            float(row["gamma_rad"]),
+            float(row["Vx_mps"]),
+        )
         assert float(row["P_Pa"]) == model.pressure_Pa  # INFLPRES when the column is absent
         for name, col in (("Fx", "Fx_N"), ("Fy", "Fy_N"), ("Mz", "Mz_Nm"), ("Mx", "Mx_Nm"), ("My", "My_Nm")):
             assert float(row[col]) == pytest.approx(float(getattr(ref, name)), rel=1e-10, abs=1e-9)
@@ -63,15 +79,29 @@ def test_eval_reproduces_the_mfeval_reference_in_both_modes(tmp_path, fsae_path,
         np.testing.assert_allclose(fy, [float(r["Fy_N"]) for r in rows], rtol=1e-6, atol=1e-6)
 
 
-@pytest.mark.parametrize("text,where,fragment", [
-    ("Fz_N,kappa,alpha_rad,gamma_rad\n1,2,3,4\n", "line 1", "missing column Vx_mps"),
-    ("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,0.1,abc,0,15\n", "row 1 (line 2), column alpha_rad",
-     "expected a number, got 'abc'"),
-    ("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,0.1,0,0,15\n750,0.1,0\n", "row 2 (line 3)", "expected 5 values, got 3"),
-    ("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n-5,0.1,0,0,15\n", "row 1 (line 2), column Fz_N", "expected a load >= 0"),
-    ("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,nan,0,0,15\n", "row 1 (line 2), column kappa", "finite"),
-    ("", "line 1", "empty file"),
-])
+@pytest.mark.parametrize(
+    "text,where,fragment",
+    [
+        ("Fz_N,kappa,alpha_rad,gamma_rad\n1,2,3,4\n", "line 1", "missing column Vx_mps"),
+        (
+            "Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,0.1,abc,0,15\n",
+            "row 1 (line 2), column alpha_rad",
+            "expected a number, got 'abc'",
+        ),
+        (
+            "Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,0.1,0,0,15\n750,0.1,0\n",
+            "row 2 (line 3)",
+            "expected 5 values, got 3",
+        ),
+        (
+            "Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n-5,0.1,0,0,15\n",
+            "row 1 (line 2), column Fz_N",
+            "expected a load >= 0",
+        ),
+        ("Fz_N,kappa,alpha_rad,gamma_rad,Vx_mps\n750,nan,0,0,15\n", "row 1 (line 2), column kappa", "finite"),
+        ("", "line 1", "empty file"),
+    ],
+)
 def test_eval_bad_csv_is_one_line_and_exit_2(tmp_path, capsys, text, where, fragment):
     points = tmp_path / "bad.csv"
     points.write_text(text)
@@ -94,11 +124,19 @@ def test_malformed_tir_is_one_line_and_exit_2(tmp_path, capsys):
 def test_cli_error_has_no_traceback_in_a_real_process(tmp_path):
     bad = tmp_path / "bad.tir"
     bad.write_text("[MODEL]\r\nFITTYP = 61\r\nnonsense here\r\n")
-    proc = subprocess.run([sys.executable, "-m", "fst_drake.cli.main", "tire", "info", str(bad)],
-                          capture_output=True, text=True, cwd=REPO, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-m", "fst_drake.cli.main", "tire", "info", str(bad)],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        timeout=120,
+    )
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
-    assert proc.stderr.strip() == f"fst-drake: {bad}: line 3: expected KEY = value, [SECTION] or a comment, got 'nonsense here'"
+    assert (
+        proc.stderr.strip()
+        == f"fst-drake: {bad}: line 3: expected KEY = value, [SECTION] or a comment, got 'nonsense here'"
+    )
 
 
 def test_info_reports_format_dimensions_load_and_peaks(capsys):
@@ -119,8 +157,9 @@ def test_plot_writes_the_pngs(tmp_path, capsys):
     out = tmp_path / "plots"
     assert main(["tire", "plot", str(FST_TIRE), "--out", str(out)]) == 0
     names = sorted(p.name for p in out.glob("*.png"))
-    assert names == sorted(f"fst05e_10in_{s}.png" for s in
-                           ("fy_alpha", "fx_kappa", "mz_alpha", "fy_fx_combined", "cornering_stiffness"))
+    assert names == sorted(
+        f"fst05e_10in_{s}.png" for s in ("fy_alpha", "fx_kappa", "mz_alpha", "fy_fx_combined", "cornering_stiffness")
+    )
     assert all((out / n).stat().st_size > 10_000 for n in names)
     assert capsys.readouterr().out.count(".png") == 5
 
@@ -143,8 +182,9 @@ def test_a_file_without_lateral_coefficients_is_one_line_exit_2(tmp_path, capsys
     bad.write_text(_without_section(FST_TIRE.read_text(), "LATERAL_COEFFICIENTS"))
     points = tmp_path / "points.csv"
     points.write_text(POINTS)
-    argv = ["tire", action, str(bad)] + (["--input", str(points), "--output", str(tmp_path / "o.csv")]
-                                         if action == "eval" else [])
+    argv = ["tire", action, str(bad)] + (
+        ["--input", str(points), "--output", str(tmp_path / "o.csv")] if action == "eval" else []
+    )
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1

@@ -27,9 +27,14 @@ def tire_path(request, name):
 def random_points(model: TireModel, n: int, seed: int = 0):
     rng = np.random.default_rng(seed)
     fz0 = model.nominal_load_N
-    return (rng.uniform(0.05, 2.0, n) * fz0, rng.uniform(-0.8, 0.8, n), rng.uniform(-0.4, 0.4, n),
-            rng.uniform(-0.08, 0.08, n), rng.uniform(1.5, 30.0, n),
-            (model.pressure_Pa or 1.0) * rng.uniform(0.85, 1.15, n))
+    return (
+        rng.uniform(0.05, 2.0, n) * fz0,
+        rng.uniform(-0.8, 0.8, n),
+        rng.uniform(-0.4, 0.4, n),
+        rng.uniform(-0.08, 0.08, n),
+        rng.uniform(1.5, 30.0, n),
+        (model.pressure_Pa or 1.0) * rng.uniform(0.85, 1.15, n),
+    )
 
 
 @pytest.mark.parametrize("name", ALL_FILES)
@@ -76,9 +81,19 @@ def test_scalar_specialised_and_array_paths_agree(request, name, tan_alpha):
     rng = np.random.default_rng(7)
     for _ in range(200):
         Fz = rng.uniform(1.0, 2.0 * c.FNOMIN)
-        args = (Fz, rng.uniform(-1, 1), rng.uniform(-0.5, 0.5), rng.uniform(-0.1, 0.1), rng.uniform(-3, 30),
-                (c.INFLPRES or 1.0) * rng.uniform(0.8, 1.2), rng.uniform(0, 1), rng.uniform(-3, 30), Fz, Fz,
-                rng.choice([-1.0, 1.0]))
+        args = (
+            Fz,
+            rng.uniform(-1, 1),
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(-0.1, 0.1),
+            rng.uniform(-3, 30),
+            (c.INFLPRES or 1.0) * rng.uniform(0.8, 1.2),
+            rng.uniform(0, 1),
+            rng.uniform(-3, 30),
+            Fz,
+            Fz,
+            rng.choice([-1.0, 1.0]),
+        )
         assert fast(c, *args) == pytest.approx(mf_scalar(c, *args), rel=1e-13, abs=1e-12)
 
 
@@ -111,7 +126,8 @@ def test_low_speed_steady_state_fades_to_zero(fsae_path):
     assert np.all(np.isfinite(out.Mz))
     # Continuous at VXLOW.
     assert float(model.evaluate(1000.0, 0.1, 0.05, 0.0, 1.0 - 1e-9).Fx) == pytest.approx(
-        float(model.evaluate(1000.0, 0.1, 0.05, 0.0, 1.0 + 1e-9).Fx), rel=1e-6)
+        float(model.evaluate(1000.0, 0.1, 0.05, 0.0, 1.0 + 1e-9).Fx), rel=1e-6
+    )
 
 
 # -- the FST 05e tire file -----------------------------------------------------------------------
@@ -133,7 +149,7 @@ def test_fst_tire_is_a_representative_fs_slick():
     assert abs(cambered - nominal.mu_y) / nominal.mu_y < 0.03
     # Dimensions of the class.
     c = model.c
-    assert c.R0 == pytest.approx(0.26, abs=0.005) and c.WIDTH == pytest.approx(0.18, abs=0.01)
+    assert pytest.approx(0.26, abs=0.005) == c.R0 and pytest.approx(0.18, abs=0.01) == c.WIDTH
     assert 0.7e5 <= c.INFLPRES <= 0.9e5 and 0.8e5 <= c.VERTICAL_STIFFNESS <= 1.3e5
 
 
@@ -177,7 +193,9 @@ def test_vertical_model_by_hand(fsae_path, mf61_path):
     rho, fx, fy = 0.02, 3000.0, -2000.0
     r0, fz0 = c.R0, c.FNOMIN
     q1 = math.sqrt((c.VERTICAL_STIFFNESS * r0 / fz0) ** 2 - 4 * c.Q_FZ2)
-    hand = (1 - (c.Q_FCX * fx / fz0) ** 2 - (c.Q_FCY * fy / fz0) ** 2) * (q1 * rho / r0 + c.Q_FZ2 * (rho / r0) ** 2) * fz0
+    hand = (
+        (1 - (c.Q_FCX * fx / fz0) ** 2 - (c.Q_FCY * fy / fz0) ** 2) * (q1 * rho / r0 + c.Q_FZ2 * (rho / r0) ** 2) * fz0
+    )
     assert vm.static_load(rho, 0.0, fx, fy) == pytest.approx(hand, rel=1e-12)
 
 

@@ -38,23 +38,36 @@ def build(tire, sampled=True, **kw):
 
 
 @pytest.mark.parametrize("sampled", [True, False])
-@pytest.mark.parametrize("corner,kappa,alpha,gamma", [
-    ("fl", 0.06, 0.0, 0.0),
-    ("fl", 0.0, 0.06, 0.0),
-    ("fl", -0.04, 0.05, 0.03),
-    ("fr", 0.03, -0.07, -0.02),  # right side: the left-fitted file is mirrored
-])
+@pytest.mark.parametrize(
+    "corner,kappa,alpha,gamma",
+    [
+        ("fl", 0.06, 0.0, 0.0),
+        ("fl", 0.0, 0.06, 0.0),
+        ("fl", -0.04, 0.05, 0.03),
+        ("fr", 0.03, -0.07, -0.02),  # right side: the left-fitted file is mirrored
+    ],
+)
 def test_held_slip_settles_to_the_steady_state_force(fst_tire, sampled, corner, kappa, alpha, gamma):
     carrier, wheel = 60.0, 10.0
     weight = (carrier + wheel) * G
-    rig = build(fst_tire, sampled, corner=corner, carrier_mass=carrier, wheel_mass=wheel, spin_inertia=1e4,
-                sled_mass=1e6, slip_angle_rad=alpha, inclination_rad=gamma)
+    rig = build(
+        fst_tire,
+        sampled,
+        corner=corner,
+        carrier_mass=carrier,
+        wheel_mass=wheel,
+        spin_inertia=1e4,
+        sled_mass=1e6,
+        slip_angle_rad=alpha,
+        inclination_rad=gamma,
+    )
     speed = 12.0
     vertical = VerticalModel(fst_tire.c, fst_tire.tir)
     re = vertical.effective_radius(weight)
     vx = speed * math.cos(alpha)
-    t, data, sim = rig.simulate(0.6, speed=speed, spin_rate=vx * (1.0 + kappa) / re,
-                                height=static_height(fst_tire, weight) / math.cos(gamma))
+    t, data, sim = rig.simulate(
+        0.6, speed=speed, spin_rate=vx * (1.0 + kappa) / re, height=static_height(fst_tire, weight) / math.cos(gamma)
+    )
     # Kinematics of the final state, worked out from the rig's joints (not from the tire system).
     pc = rig.plant.GetMyContextFromRoot(sim.get_context())
     v_sled = rig.sled.get_translation_rate(pc)
@@ -64,8 +77,13 @@ def test_held_slip_settles_to_the_steady_state_force(fst_tire, sampled, corner, 
     kappa_kin = (omega * vertical.effective_radius(fz, omega) - vx) / vx
     assert fz == pytest.approx(weight, rel=2e-3)
     expected = TireModel(FST_TIRE, "left" if corner == "fl" else "right").evaluate(fz, kappa_kin, alpha, gamma, vx)
-    for name, ref in (("Fx_N", expected.Fx), ("Fy_N", expected.Fy), ("Mz_Nm", expected.Mz), ("Mx_Nm", expected.Mx),
-                      ("My_Nm", expected.My)):
+    for name, ref in (
+        ("Fx_N", expected.Fx),
+        ("Fy_N", expected.Fy),
+        ("Mz_Nm", expected.Mz),
+        ("Mx_Nm", expected.Mx),
+        ("My_Nm", expected.My),
+    ):
         got = channel(rig, data, corner, name)[-1]
         assert got == pytest.approx(float(ref), rel=2e-3, abs=0.05), name
     assert channel(rig, data, corner, "slip_ratio")[-1] == pytest.approx(kappa_kin, rel=1e-3, abs=1e-5)
@@ -81,8 +99,9 @@ def test_held_slip_settles_to_the_steady_state_force(fst_tire, sampled, corner, 
 @pytest.mark.parametrize("sampled", [True, False])
 def test_braked_to_standstill_stays_still(fst_tire, sampled):
     """A light wheel (5 kg, 0.21 kg m^2) braked from 5 m/s: stops and stays stopped, no chatter."""
-    rig = build(fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0,
-                brake_damping=300.0)
+    rig = build(
+        fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0, brake_damping=300.0
+    )
     weight = 65.0 * G
     t, data, sim = rig.simulate(2.5, speed=5.0, spin_rate=5.0 / 0.258, height=static_height(fst_tire, weight))
     fx = channel(rig, data, "fl", "Fx_N")
@@ -103,8 +122,9 @@ def test_braked_to_standstill_stays_still(fst_tire, sampled):
 @pytest.mark.parametrize("sampled", [True, False])
 def test_locked_wheel_slides_to_rest_then_holds(fst_tire, sampled):
     """A wheel held by a very strong brake: slides at the locked-wheel force, stops, rocks back a little, holds."""
-    rig = build(fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0,
-                brake_damping=1e5)
+    rig = build(
+        fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0, brake_damping=1e5
+    )
     weight = 65.0 * G
     t, data, sim = rig.simulate(2.0, speed=3.0, spin_rate=0.0, height=static_height(fst_tire, weight))
     fx = channel(rig, data, "fl", "Fx_N")
@@ -120,8 +140,16 @@ def test_locked_wheel_slides_to_rest_then_holds(fst_tire, sampled):
 
 def test_sideways_slide_to_rest(fst_tire):
     """Pushed sideways at 2 m/s with no forward speed: the full sliding force, then rest without ringing."""
-    rig = build(fst_tire, True, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0,
-                slip_angle_rad=math.pi / 2, brake_damping=50.0)
+    rig = build(
+        fst_tire,
+        True,
+        carrier_mass=60.0,
+        wheel_mass=5.0,
+        spin_inertia=0.21,
+        sled_mass=70.0,
+        slip_angle_rad=math.pi / 2,
+        brake_damping=50.0,
+    )
     weight = 65.0 * G
     t, data, sim = rig.simulate(2.0, speed=2.0, height=static_height(fst_tire, weight))
     fy = channel(rig, data, "fl", "Fy_N")
@@ -134,8 +162,9 @@ def test_sideways_slide_to_rest(fst_tire):
 
 @pytest.mark.parametrize("sampled", [True, False])
 def test_standing_start_is_smooth(fst_tire, sampled):
-    rig = build(fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0,
-                drive_torque=120.0)
+    rig = build(
+        fst_tire, sampled, carrier_mass=60.0, wheel_mass=5.0, spin_inertia=0.21, sled_mass=70.0, drive_torque=120.0
+    )
     weight = 65.0 * G
     t, data, _ = rig.simulate(1.5, speed=0.0, spin_rate=0.0, height=static_height(fst_tire, weight))
     fx = channel(rig, data, "fl", "Fx_N")
@@ -178,8 +207,10 @@ def test_wheel_off_the_ground_gets_no_force(fst_tire):
 def test_channel_names_and_construction_checks(fst_tire):
     builder = DiagramBuilder()
     plant, _ = AddMultibodyPlant(MultibodyPlantConfig(time_step=1e-3, discrete_contact_approximation="sap"), builder)
-    bodies = {c: plant.AddRigidBody(f"wheel_{c}", SpatialInertia.SolidCylinderWithMass(5.0, 0.26, 0.18, [0, 1, 0]))
-              for c in ("fl", "fr", "rl", "rr")}
+    bodies = {
+        c: plant.AddRigidBody(f"wheel_{c}", SpatialInertia.SolidCylinderWithMass(5.0, 0.26, 0.18, [0, 1, 0]))
+        for c in ("fl", "fr", "rl", "rr")
+    }
     plant.Finalize()
     tires = TireSystem(plant, bodies, {c: fst_tire for c in bodies}, time_step=1e-3)
     names = tires.channel_names()

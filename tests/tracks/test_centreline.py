@@ -16,6 +16,7 @@ def _circle_map(R=15.0, w=3.5, spacing=3.0, shuffle=False, timing=True) -> ConeM
         n = int(round(2 * math.pi * r / spacing))
         a = np.linspace(0, 2 * math.pi, n, endpoint=False)
         return np.column_stack([r * np.cos(a), r * np.sin(a)])
+
     # Counter-clockwise: the left (blue) edge is the inner circle.
     left, right = ring(R - w / 2), ring(R + w / 2)
     if shuffle:
@@ -35,7 +36,7 @@ def test_circle_length_radius_width(shuffle):
     assert np.all(np.abs(r - R) < 0.01 * R)
     # Widths to the cones' inner faces: the lane less a cone's base diameter, up to the
     # sagitta of the chords between cones (spacing^2 / 8 r, the edges being polylines).
-    sagitta = 3.0 ** 2 / (8 * (R - w / 2))
+    sagitta = 3.0**2 / (8 * (R - w / 2))
     assert np.all(np.abs(tr.width_left + tr.width_right - (w - 0.228)) < sagitta + 0.01)
     # Driving direction: blue on the left means counter-clockwise.
     z = np.cross(np.append(tr.centre[1] - tr.centre[0], 0), np.append(-tr.centre[0], 0))[2]

@@ -39,9 +39,11 @@ def test_corner_outside_inside_outside():
     tr = Track("corner", np.array(pts), 4.0, 4.0, closed=False)
     rl = minimum_curvature(tr, 1.0)
     # Apex: at the middle of the bend the line is on the inside (left) bound.
-    mid = np.argmin(np.hypot(rl.points[:, 0] - R * math.sin(math.pi / 4),
-                             rl.points[:, 1] - R * (1 - math.cos(math.pi / 4))) - 0.0
-                    + 0.0 * rl.s)
+    mid = np.argmin(
+        np.hypot(rl.points[:, 0] - R * math.sin(math.pi / 4), rl.points[:, 1] - R * (1 - math.cos(math.pi / 4)))
+        - 0.0
+        + 0.0 * rl.s
+    )
     k = int(np.argmin(np.abs(rl.centre_s - (60.0 + R * math.pi / 4))))
     assert rl.offset[k] == pytest.approx(3.0, abs=0.1)
     # Its curvature there is below the centre line's 1/R: a larger radius than the bend's.

@@ -9,11 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.conftest import REPO, SHARED
-
 from fst_drake.errors import InputError
 from fst_drake.tracks.readers import detect, read_track
-from fst_drake.tracks.segments import slalom_arcs, chain_end
+from fst_drake.tracks.segments import chain_end, slalom_arcs
+from tests.conftest import REPO, SHARED
 
 TRACKS = SHARED / "reference" / "tracks" if (SHARED / "reference" / "tracks").is_dir() else None
 FILES = sorted(p for p in TRACKS.rglob("*") if p.suffix in (".csv", ".yaml", ".json")) if TRACKS else []
@@ -26,7 +25,9 @@ def _polyline_length(p: np.ndarray, closed: bool) -> float:
     return float(np.hypot(*np.diff(q, axis=0).T).sum())
 
 
-@pytest.mark.skipif(TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found")
+@pytest.mark.skipif(
+    TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found"
+)
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
 def test_reader_on_public_tracks(path, capsys):
     if path.name in NOT_A_LAP:
@@ -52,7 +53,9 @@ def test_reader_on_public_tracks(path, capsys):
         assert tr.length == pytest.approx(total, rel=0.01)
 
 
-@pytest.mark.skipif(TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found")
+@pytest.mark.skipif(
+    TRACKS is None, reason="needs the reference data in ../shared beside the checkout: reference/tracks not found"
+)
 def test_unknown_colours_counted_on_stderr(capsys):
     read_track(TRACKS / "pacsim" / "FSG24.yaml")
     err = capsys.readouterr().err
@@ -74,11 +77,13 @@ def test_detect_formats():
 def test_bad_row_one_line_exit_2(tmp_path):
     f = tmp_path / "bad.csv"
     f.write_text("tag,x,y,direction,x_variance,y_variance,xy_covariance\nblue,1.0,oops,0,0,0,0\n")
-    r = subprocess.run([sys.executable, "-m", "fst_drake.cli.main", "lapsim", str(f)], capture_output=True,
-                       text=True, cwd=REPO)
+    r = subprocess.run(
+        [sys.executable, "-m", "fst_drake.cli.main", "lapsim", str(f)], capture_output=True, text=True, cwd=REPO
+    )
     assert r.returncode == 2
-    assert r.stderr.strip().splitlines() == [f"fst-drake: {f}: row 2: expected tag,x,y,... with numbers for x "
-                                             "and y, got 'blue,1.0,oops,0,0,0,0'"]
+    assert r.stderr.strip().splitlines() == [
+        f"fst-drake: {f}: row 2: expected tag,x,y,... with numbers for x and y, got 'blue,1.0,oops,0,0,0,0'"
+    ]
 
 
 def test_slalom_leaves_on_its_line():

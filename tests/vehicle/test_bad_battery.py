@@ -17,34 +17,68 @@ KEY = "accumulator.battery"
 
 # (old text, new text, what the message must contain)
 CASES = {
-    "too many cells for 600 V": ("cells_in_series: 140", "cells_in_series: 150",
-                                 [f"{KEY}.cells_in_series: expected at most 600 V", "630 V"]),
-    "half a cell": ("cells_in_parallel: 5", "cells_in_parallel: 2.5",
-                    [f"{KEY}.cells_in_parallel: expected a whole number, got 2.5"]),
-    "no resistance": ("cell_resistance_ohm: 0.018", "cell_resistance_ohm: 0",
-                      [f"{KEY}.cell_resistance_ohm: expected a positive number"]),
-    "resistance in milliohm": ("cell_resistance_ohm: 0.018", "cell_resistance_ohm: 18",
-                               [f"{KEY}.cell_resistance_ohm: expected ohm"]),
-    "OCV table not from empty": ("- [0.00, 3.00]", "- [0.02, 3.00]",
-                                 [f"{KEY}.cell_ocv_V: expected states of charge from 0 to 1"]),
-    "OCV falling": ("- [0.50, 3.75]", "- [0.50, 3.50]",
-                    [f"{KEY}.cell_ocv_V: expected an open-circuit voltage that never falls"]),
-    "SOC out of order": ("- [0.50, 3.75]", "- [0.35, 3.75]",
-                         [f"{KEY}.cell_ocv_V: expected x values in increasing order"]),
-    "cut-off above empty OCV": ("cell_min_voltage_V: 2.5", "cell_min_voltage_V: 3.1",
-                                [f"{KEY}.cell_min_voltage_V: expected below the empty cell's open-circuit voltage"]),
-    "initial SOC in percent": ("initial_soc: 1.0", "initial_soc: 95",
-                               [f"{KEY}.initial_soc: expected a state of charge from 0 to 1, got 95"]),
+    "too many cells for 600 V": (
+        "cells_in_series: 140",
+        "cells_in_series: 150",
+        [f"{KEY}.cells_in_series: expected at most 600 V", "630 V"],
+    ),
+    "half a cell": (
+        "cells_in_parallel: 5",
+        "cells_in_parallel: 2.5",
+        [f"{KEY}.cells_in_parallel: expected a whole number, got 2.5"],
+    ),
+    "no resistance": (
+        "cell_resistance_ohm: 0.018",
+        "cell_resistance_ohm: 0",
+        [f"{KEY}.cell_resistance_ohm: expected a positive number"],
+    ),
+    "resistance in milliohm": (
+        "cell_resistance_ohm: 0.018",
+        "cell_resistance_ohm: 18",
+        [f"{KEY}.cell_resistance_ohm: expected ohm"],
+    ),
+    "OCV table not from empty": (
+        "- [0.00, 3.00]",
+        "- [0.02, 3.00]",
+        [f"{KEY}.cell_ocv_V: expected states of charge from 0 to 1"],
+    ),
+    "OCV falling": (
+        "- [0.50, 3.75]",
+        "- [0.50, 3.50]",
+        [f"{KEY}.cell_ocv_V: expected an open-circuit voltage that never falls"],
+    ),
+    "SOC out of order": (
+        "- [0.50, 3.75]",
+        "- [0.35, 3.75]",
+        [f"{KEY}.cell_ocv_V: expected x values in increasing order"],
+    ),
+    "cut-off above empty OCV": (
+        "cell_min_voltage_V: 2.5",
+        "cell_min_voltage_V: 3.1",
+        [f"{KEY}.cell_min_voltage_V: expected below the empty cell's open-circuit voltage"],
+    ),
+    "initial SOC in percent": (
+        "initial_soc: 1.0",
+        "initial_soc: 95",
+        [f"{KEY}.initial_soc: expected a state of charge from 0 to 1, got 95"],
+    ),
     "missing capacity": ("    cell_capacity_Ah: 2.6\n", "", [f"{KEY}.cell_capacity_Ah: missing key"]),
-    "unknown battery key": ("    initial_soc: 1.0\n", "    initial_soc: 1.0\n    chemistry: nmc\n",
-                            [f"{KEY}.chemistry: unknown key"]),
+    "unknown battery key": (
+        "    initial_soc: 1.0\n",
+        "    initial_soc: 1.0\n    chemistry: nmc\n",
+        [f"{KEY}.chemistry: unknown key"],
+    ),
 }
 
 MAP_CASES = {
-    "row too short": ("efficiency: [[0.8, 0.9], [0.85]]", ["motor.efficiency_map.efficiency[1]: expected one value per "
-                                                          "speed_rpm value (2), got 1"]),
-    "efficiency above 1": ("efficiency: [[0.8, 0.9], [0.85, 1.2]]",
-                           ["motor.efficiency_map.efficiency[1][1]: expected an efficiency in (0, 1], got 1.2"]),
+    "row too short": (
+        "efficiency: [[0.8, 0.9], [0.85]]",
+        ["motor.efficiency_map.efficiency[1]: expected one value per speed_rpm value (2), got 1"],
+    ),
+    "efficiency above 1": (
+        "efficiency: [[0.8, 0.9], [0.85, 1.2]]",
+        ["motor.efficiency_map.efficiency[1][1]: expected an efficiency in (0, 1], got 1.2"],
+    ),
     "missing row": ("efficiency: [[0.8, 0.9]]", ["motor.efficiency_map.efficiency: expected one row per torque_Nm"]),
 }
 
@@ -78,9 +112,12 @@ def test_bad_battery(case, pt_copy):
 @pytest.mark.parametrize("case", sorted(MAP_CASES))
 def test_bad_efficiency_map(case, pt_copy):
     rows, expected = MAP_CASES[case]
-    edit(pt_copy, "  efficiency: 0.92\n",
-         f"  efficiency: 0.92\n  efficiency_map:\n    torque_Nm: [0.0, 115.0]\n    speed_rpm: [0.0, 6500.0]\n"
-         f"    {rows}\n")
+    edit(
+        pt_copy,
+        "  efficiency: 0.92\n",
+        f"  efficiency: 0.92\n  efficiency_map:\n    torque_Nm: [0.0, 115.0]\n    speed_rpm: [0.0, 6500.0]\n"
+        f"    {rows}\n",
+    )
     with pytest.raises(InputError) as err:
         load_powertrain(pt_copy)
     for text in expected:
@@ -88,9 +125,12 @@ def test_bad_efficiency_map(case, pt_copy):
 
 
 def test_a_good_map_loads(pt_copy):
-    edit(pt_copy, "  efficiency: 0.92\n",
-         "  efficiency: 0.92\n  efficiency_map:\n    torque_Nm: [0.0, 115.0]\n    speed_rpm: [0.0, 6500.0]\n"
-         "    efficiency: [[0.8, 0.9], [0.85, 0.95]]\n")
+    edit(
+        pt_copy,
+        "  efficiency: 0.92\n",
+        "  efficiency: 0.92\n  efficiency_map:\n    torque_Nm: [0.0, 115.0]\n    speed_rpm: [0.0, 6500.0]\n"
+        "    efficiency: [[0.8, 0.9], [0.85, 0.95]]\n",
+    )
     assert load_powertrain(pt_copy).motor.efficiency_map.efficiency[1][1] == 0.95
 
 

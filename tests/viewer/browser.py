@@ -47,17 +47,31 @@ def screenshot(url: str, out: Path, budget_ms: int | None = 600, timeout_s: floa
         raise RuntimeError("chromium not found")
     out = Path(out)
     with tempfile.TemporaryDirectory(prefix="fst-chromium-") as profile:
-        cmd = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-               "--disable-background-networking", "--disable-component-update", "--disable-sync",
-               "--disable-dev-shm-usage", f"--user-data-dir={profile}",
-               f"--window-size={WINDOW[0]},{WINDOW[1]}",
-               # WebGL without a GPU: SwiftShader through ANGLE.
-               "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
-               f"--screenshot={out}"]
-        cmd += [f"--virtual-time-budget={budget_ms}"] if budget_ms is not None else [f"--timeout={int(timeout_s * 500)}"]
+        cmd = [
+            chromium,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--disable-dev-shm-usage",
+            f"--user-data-dir={profile}",
+            f"--window-size={WINDOW[0]},{WINDOW[1]}",
+            # WebGL without a GPU: SwiftShader through ANGLE.
+            "--enable-unsafe-swiftshader",
+            "--use-angle=swiftshader",
+            f"--screenshot={out}",
+        ]
+        cmd += (
+            [f"--virtual-time-budget={budget_ms}"] if budget_ms is not None else [f"--timeout={int(timeout_s * 500)}"]
+        )
         # Its own process group, so a hung browser and its helpers end together.
-        proc = subprocess.Popen(cmd + [url], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                                start_new_session=True)
+        proc = subprocess.Popen(
+            cmd + [url], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
+        )
         try:
             _, err = proc.communicate(timeout=timeout_s)
         except subprocess.TimeoutExpired:
@@ -78,12 +92,14 @@ def delayed_page(url: str, delay_s: float = 4.0):
     wrapper holds its own load back with a script that is served late, so the
     shot shows the scene. Yields the wrapper's URL; the little server stops on exit.
     """
-    page = (f'<!DOCTYPE html><html><body style="margin:0;overflow:hidden">'
-            # Sized in pixels: headless Chromium lays the page out in a smaller
-            # viewport first, and the viewer would keep that first size.
-            f'<iframe src="{url}" style="position:fixed;left:0;top:0;width:{WINDOW[0]}px;height:{WINDOW[1]}px;'
-            f'border:0"></iframe>'
-            f'<script src="/late.js"></script></body></html>').encode()
+    page = (
+        f'<!DOCTYPE html><html><body style="margin:0;overflow:hidden">'
+        # Sized in pixels: headless Chromium lays the page out in a smaller
+        # viewport first, and the viewer would keep that first size.
+        f'<iframe src="{url}" style="position:fixed;left:0;top:0;width:{WINDOW[0]}px;height:{WINDOW[1]}px;'
+        f'border:0"></iframe>'
+        f'<script src="/late.js"></script></body></html>'
+    ).encode()
 
     class Handler(http.server.BaseHTTPRequestHandler):
         def do_GET(self):  # noqa: N802 (http.server's name)

@@ -20,8 +20,8 @@ from pydrake.multibody.math import SpatialVelocity
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
-from fst_drake.events.channels import chassis_channels
 from fst_drake.events import run_folder
+from fst_drake.events.channels import chassis_channels
 from fst_drake.events.scenario import make_scenario
 from fst_drake.plant.builder import build_car
 from fst_drake.plant.geometry import LINK_NAMES, link_label
@@ -51,8 +51,11 @@ def link_force(corner: str, link: str, t: np.ndarray) -> np.ndarray:
 
 
 def tire_forces(corner: str, t: np.ndarray) -> dict[str, np.ndarray]:
-    return {"Fx": 150.0 * np.ones_like(t), "Fy": 400.0 * np.sin(2.0 * np.pi * 0.5 * t),
-            "Fz": 700.0 + 100.0 * np.cos(2.0 * np.pi * t)}
+    return {
+        "Fx": 150.0 * np.ones_like(t),
+        "Fy": 400.0 * np.sin(2.0 * np.pi * 0.5 * t),
+        "Fz": 700.0 + 100.0 * np.cos(2.0 * np.pi * t),
+    }
 
 
 def make_run_folder(out: Path, duration: float = 1.5, event: str = "skidpad") -> Path:
@@ -100,10 +103,24 @@ def make_run_folder(out: Path, duration: float = 1.5, event: str = "skidpad") ->
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    scenario = make_scenario(event, description="fabricated for the viewer tests", time_step=time_step,
-                             duration=duration, compliant_links=True)
+    scenario = make_scenario(
+        event,
+        description="fabricated for the viewer tests",
+        time_step=time_step,
+        duration=duration,
+        compliant_links=True,
+    )
     scenario.output.sample_rate_hz = SAMPLE_RATE_HZ
     run_folder.write_data(out, scenario, vehicle, times, channels, states, car.layout.nq, car.layout.nv)
-    run_folder.write_summary(out, {"status": "ok", "reason": "", "event": event, "results": {},
-                                   "time_step_s": time_step, "compliant_links": True})
+    run_folder.write_summary(
+        out,
+        {
+            "status": "ok",
+            "reason": "",
+            "event": event,
+            "results": {},
+            "time_step_s": time_step,
+            "compliant_links": True,
+        },
+    )
     return out

@@ -27,7 +27,7 @@ def assert_shows_the_car(png) -> None:
     centre = ((r0 + r1) / 2 / h, (c0 + c1) / 2 / w)
     assert 0.2 < centre[0] < 0.8 and 0.2 < centre[1] < 0.8, f"the red is not where the car should be: {centre}"
     pad = 40
-    near = dark_mask(img)[max(r0 - pad, 0):r1 + pad, max(c0 - pad, 0):c1 + pad]
+    near = dark_mask(img)[max(r0 - pad, 0) : r1 + pad, max(c0 - pad, 0) : c1 + pad]
     assert near.sum() > 0.002 * h * w, f"no black tires or carbon around the red ({near.sum()} pixels)"
 
 
@@ -40,8 +40,8 @@ def test_exported_html_renders_the_car(exported, tmp_path):
 
 @pytest.mark.usefixtures("chromium")
 def test_live_url_renders_the_car_and_the_server_stops(run_folder, tmp_path):
-    from fst_drake.viewer.replay import record_replay
     from fst_drake.events.run_folder import RunFolder
+    from fst_drake.viewer.replay import record_replay
     from fst_drake.viewer.server import start_meshcat
 
     meshcat = start_meshcat("localhost", quiet=True)

@@ -79,9 +79,22 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     served = []
     monkeypatch.setattr(live, "serve_until_interrupted", lambda meshcat: served.append(meshcat.web_url()))
     out = tmp_path / "static"
-    status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(out), "--quiet", "--view",
-                   "--set", "duration=0.3", "--set", "static.min_time=0.2",
-                   "--set", "static.settle_speed_tol=1000"])  # a short run, not a settle (issue 13 item 8)
+    status = main(
+        [
+            "run",
+            str(SCENARIOS / "static.yaml"),
+            "--out",
+            str(out),
+            "--quiet",
+            "--view",
+            "--set",
+            "duration=0.3",
+            "--set",
+            "static.min_time=0.2",
+            "--set",
+            "static.settle_speed_tol=1000",
+        ]
+    )  # a short run, not a settle (issue 13 item 8)
     said = capsys.readouterr().out
     assert status == 0, said
     assert said.startswith("meshcat: http://localhost:")
@@ -91,16 +104,17 @@ def test_run_view_then_replay_a_real_run(tmp_path, monkeypatch, capsys):
     html = tmp_path / "static.html"
     assert main(["view", str(out), "--html", str(html)]) == 0
     anim = animation(meshcat_commands(html.read_text(encoding="utf-8")))
-    from fst_drake.viewer.replay import CHASSIS_PATH
     from fst_drake.events.run_folder import RunFolder
+    from fst_drake.viewer.replay import CHASSIS_PATH
 
     run = RunFolder(out)
     last = max(anim.tracks[CHASSIS_PATH][".position"])
     from fst_drake.viewer.replay import plan_frames
 
     i = plan_frames(run.time).sample_index[last]
-    np.testing.assert_allclose(anim.value(CHASSIS_PATH, ".position", last),
-                               [run.channels[k][i] for k in ("x_m", "y_m", "z_m")], atol=1e-6)
+    np.testing.assert_allclose(
+        anim.value(CHASSIS_PATH, ".position", last), [run.channels[k][i] for k in ("x_m", "y_m", "z_m")], atol=1e-6
+    )
 
 
 def test_live_overlay_places_links_and_arrows_while_simulating():
@@ -135,8 +149,9 @@ def test_live_overlay_places_links_and_arrows_while_simulating():
     pctx = car.plant.GetMyContextFromRoot(sim.get_context())
     try:
         commands = meshcat_commands(meshcat.StaticHtml())
-        poses = {c["path"]: np.array(c["matrix"]).reshape(4, 4, order="F")
-                 for c in commands if c["type"] == "set_transform"}
+        poses = {
+            c["path"]: np.array(c["matrix"]).reshape(4, 4, order="F") for c in commands if c["type"] == "set_transform"
+        }
         info = car.corners["fl"].links["lower_front"]
         a = car.plant.EvalBodyPoseInWorld(pctx, info.body_in).multiply(info.p_in)
         b = car.plant.EvalBodyPoseInWorld(pctx, info.body_out).multiply(info.p_out)

@@ -65,11 +65,12 @@ def test_the_drawn_skidpad_is_the_driven_one():
         lay = get_event("skidpad").layout(sc.settings)
         path = skidpad_path(sc.settings)
         xy, s = path.points, path.arc_lengths
-        on_pad = xy[(s > sc.settings.entry_length_m + 0.5)
-                    & (s < s[-1] - sc.settings.exit_length_m - 31.0)]
+        on_pad = xy[(s > sc.settings.entry_length_m + 0.5) & (s < s[-1] - sc.settings.exit_length_m - 31.0)]
         mid = 0.5 * (lay.notes["inner_radius"] + lay.notes["outer_radius"])
-        r = np.minimum(np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["left_centre_y"]),
-                       np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["right_centre_y"]))
+        r = np.minimum(
+            np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["left_centre_y"]),
+            np.hypot(on_pad[:, 0], on_pad[:, 1] - lay.notes["right_centre_y"]),
+        )
         np.testing.assert_allclose(r, mid, atol=0.02)
     with pytest.raises(InputError, match="skidpad.centre_distance_m: expected"):
         event_layout({"event": "skidpad", "skidpad": {"centre_distance_m": 20.0}})

@@ -15,12 +15,12 @@ from pydrake.common.eigen_geometry import Quaternion
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 from pydrake.systems.framework import DiagramBuilder
 
+from fst_drake.events.run_folder import RunFolder
 from fst_drake.plant.builder import build_car
 from fst_drake.plant.layout import CORNERS
 from fst_drake.vehicle.vehicle import load_vehicle
 from fst_drake.viewer.colors import COMPRESSION_RGB, UNLOADED_RGB, force_rgb
 from fst_drake.viewer.replay import CHASSIS_PATH, FOLLOW_ROOTS, plan_frames
-from fst_drake.events.run_folder import RunFolder
 from tests.viewer.fabricate import PUSHROD_N, SAMPLE_RATE_HZ, TIE_ROD_N
 from tests.viewer.html_commands import animation, meshcat_commands
 
@@ -110,7 +110,7 @@ def test_links_are_rods_between_their_hardpoints(page, run, car):
         x = run.states[plan.sample_index[k]]
         X_WC = _pose(x[lay.chassis_q])
         for c in CORNERS:
-            X_WU = _pose(x[lay.upright_q[c]:lay.upright_q[c] + 7])
+            X_WU = _pose(x[lay.upright_q[c] : lay.upright_q[c] + 7])
             for name, info in car.corners[c].links.items():
                 if info.body_in is not car.chassis:
                     continue  # on the rack or a rocker: checked through the plant elsewhere
@@ -135,8 +135,9 @@ def test_links_are_coloured_by_axial_force(page, run):
     assert tie[0] > UNLOADED_RGB[0] and tie[1] < UNLOADED_RGB[1] and tie[2] < UNLOADED_RGB[2]
     # A swinging wishbone leg follows its channel frame by frame.
     i = plan.sample_index[k]
-    np.testing.assert_allclose(color("rl/lower_rear"),
-                               force_rgb(run.channels["rl_lower_rear_N"][i], abs(PUSHROD_N)), atol=1e-9)
+    np.testing.assert_allclose(
+        color("rl/lower_rear"), force_rgb(run.channels["rl_lower_rear_N"][i], abs(PUSHROD_N)), atol=1e-9
+    )
 
 
 def test_tire_force_arrows_point_along_the_force(page, run):
@@ -161,8 +162,9 @@ def test_camera_follows_by_sliding_the_scene(page):
     _, anim, plan, cg = page
     for k in _frames(plan):
         for root in FOLLOW_ROOTS:
-            np.testing.assert_allclose(anim.value(root, ".position", k),
-                                       [cg[0, 0] - cg[k, 0], cg[0, 1] - cg[k, 1], 0.0], atol=1e-9)
+            np.testing.assert_allclose(
+                anim.value(root, ".position", k), [cg[0, 0] - cg[k, 0], cg[0, 1] - cg[k, 1], 0.0], atol=1e-9
+            )
 
 
 def test_cg_trail_grows_behind_the_car(page):

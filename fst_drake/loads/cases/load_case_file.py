@@ -24,7 +24,6 @@ is then reported as limited rather than silently exceeded.
 # dataclass field types and needs real types.
 
 import dataclasses as dc
-from typing import Optional
 from pathlib import Path
 
 from fst_drake.errors import InputError
@@ -42,8 +41,8 @@ class LoadCaseDef:
     speed_mps: float = nonnegative(0.0, "m/s", optional=True)
     tire_limit: bool = optional(True)
     radius_m: float = nonnegative(0.0, "m", optional=True)  # steady turn's path radius (0: v^2 / |ay|)
-    steer_deg: Optional[float] = optional(None)  # front road-wheel steer (mean); None: from the tires' balance
-    steering_wheel_deg: Optional[float] = optional(None)  # measured steering wheel: the solve's start (its branch)
+    steer_deg: float | None = optional(None)  # front road-wheel steer (mean); None: from the tires' balance
+    steering_wheel_deg: float | None = optional(None)  # measured steering wheel: the solve's start (its branch)
 
 
 @dc.dataclass
@@ -65,11 +64,14 @@ def load_cases(path: Path) -> dict[str, LoadCaseDef]:
     f.cases = {k: f.cases[k] for k in order}
     for name, c in f.cases.items():
         if not c.az_g > 0.0:
-            raise InputError(path, f"cases.{name}.az_g",
-                             f"expected a vertical load factor > 0 (1 = the car's weight), got {c.az_g}")
+            raise InputError(
+                path, f"cases.{name}.az_g", f"expected a vertical load factor > 0 (1 = the car's weight), got {c.az_g}"
+            )
         for key in ("ax_g", "ay_g"):
             if abs(getattr(c, key)) > 5.0:
-                raise InputError(path, f"cases.{name}.{key}", f"expected an acceleration in g (|a| < 5), got {getattr(c, key)}")
+                raise InputError(
+                    path, f"cases.{name}.{key}", f"expected an acceleration in g (|a| < 5), got {getattr(c, key)}"
+                )
         if not name.replace("_", "").replace("-", "").isalnum():
             raise InputError(path, f"cases.{name}", "expected a name of letters, digits, '_' or '-' (it names files)")
     return f.cases

@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def newton(f, x0: np.ndarray, steps: np.ndarray, tol: float, max_iter: int = 30,
-            max_step: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def newton(
+    f, x0: np.ndarray, steps: np.ndarray, tol: float, max_iter: int = 30, max_step: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """Newton's method with a forward-difference Jacobian (columns by ``steps``) and a step cap."""
     x = np.array(x0, float)
     r = f(x)

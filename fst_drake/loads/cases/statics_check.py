@@ -25,15 +25,13 @@ import dataclasses as dc
 
 import numpy as np
 
-from fst_drake.loads.cases.load_case_file import LoadCaseDef
-from fst_drake.mechanics.pose import PoseReader
-from fst_drake.loads.cases.quasi_static import QuasiStaticCar
-from fst_drake.mechanics.upright_statics import corner_wrench
 from fst_drake.events.run_folder import RunFolder
-from fst_drake.plant.geometry import link_columns
-from fst_drake.mechanics.upright_statics import link_tensions
-from fst_drake.mechanics.weight_transfer import G, ContactLoads
-from fst_drake.plant.geometry import LINK_NAMES, link_label
+from fst_drake.loads.cases.load_case_file import LoadCaseDef
+from fst_drake.loads.cases.quasi_static import QuasiStaticCar
+from fst_drake.mechanics.pose import PoseReader
+from fst_drake.mechanics.upright_statics import corner_wrench, link_tensions
+from fst_drake.mechanics.weight_transfer import ContactLoads, G
+from fst_drake.plant.geometry import LINK_NAMES, link_columns, link_label
 from fst_drake.plant.layout import CORNERS
 
 
@@ -54,9 +52,14 @@ class InstantCheck:
     turn_case: object = None  # the QuasiStaticCase of the steady turn
 
 
-def steady_samples(run: RunFolder, min_abs_ay_g: float = 0.8, window_s: float = 0.5,
-                   max_ay_change_g: float = 0.05, max_speed_change: float = 0.2,
-                   max_yaw_accel_radps2: float | None = None) -> np.ndarray:
+def steady_samples(
+    run: RunFolder,
+    min_abs_ay_g: float = 0.8,
+    window_s: float = 0.5,
+    max_ay_change_g: float = 0.05,
+    max_speed_change: float = 0.2,
+    max_yaw_accel_radps2: float | None = None,
+) -> np.ndarray:
     """Sample indices where the car holds a steady turn: |ay| high and ay, speed nearly
     constant over +-``window_s``; with ``max_yaw_accel_radps2`` also the yaw rate: its rate of
     change (the sampled yaw rate's central difference) under that bound everywhere in the window.
@@ -78,8 +81,12 @@ def steady_samples(run: RunFolder, min_abs_ay_g: float = 0.8, window_s: float = 
     out = []
     for k in range(w, len(t) - w):
         sl = slice(k - w, k + w + 1)
-        if (abs(ay[k]) >= min_abs_ay_g and np.ptp(ay[sl]) <= max_ay_change_g and np.ptp(v[sl]) <= max_speed_change
-                and (rdot is None or rdot[sl].max() <= max_yaw_accel_radps2)):
+        if (
+            abs(ay[k]) >= min_abs_ay_g
+            and np.ptp(ay[sl]) <= max_ay_change_g
+            and np.ptp(v[sl]) <= max_speed_change
+            and (rdot is None or rdot[sl].max() <= max_yaw_accel_radps2)
+        ):
             out.append(k)
     return np.array(out, dtype=int)
 
@@ -94,10 +101,12 @@ class StaticsCheck:
         # driveshafts (inboard motors), or into the upright (hub motors).
         pt = run.vehicle.powertrain
         self.mount = {"inboard": "chassis", "hub": "upright"}[pt.mount] if pt is not None else "upright"
-        self.qs = QuasiStaticCar(run.vehicle, front_roll_share=front_roll_share, drive_reaction=self.mount,
-                                 method="design")
-        self.turn_qs = QuasiStaticCar(run.vehicle, front_roll_share=front_roll_share, drive_reaction="chassis",
-                                      method="steady_turn")
+        self.qs = QuasiStaticCar(
+            run.vehicle, front_roll_share=front_roll_share, drive_reaction=self.mount, method="design"
+        )
+        self.turn_qs = QuasiStaticCar(
+            run.vehicle, front_roll_share=front_roll_share, drive_reaction="chassis", method="steady_turn"
+        )
 
     def cg_acceleration(self, k: int) -> np.ndarray:
         """The run's measured acceleration (chassis origin, at the front axle) carried to the car's CG
@@ -130,12 +139,20 @@ class StaticsCheck:
         row = self.run.row(k)
         speed = float(np.linalg.norm(self.cg_velocity(k)[:2]))
         wheel = float(np.degrees(row["steering_wheel_rad"])) if steering_wheel else None
-        case = LoadCaseDef(ax_g=a[0] / G, ay_g=a[1] / G, az_g=1.0, speed_mps=speed, tire_limit=False,
-                           radius_m=radius_m or 0.0, steering_wheel_deg=wheel)
+        case = LoadCaseDef(
+            ax_g=a[0] / G,
+            ay_g=a[1] / G,
+            az_g=1.0,
+            speed_mps=speed,
+            tire_limit=False,
+            radius_m=radius_m or 0.0,
+            steering_wheel_deg=wheel,
+        )
         return self.turn_qs.solve("measured", case)
 
-    def at(self, k: int, radius_m: float | None = None, turn: bool = False,
-           steering_wheel: bool = False) -> InstantCheck:
+    def at(
+        self, k: int, radius_m: float | None = None, turn: bool = False, steering_wheel: bool = False
+    ) -> InstantCheck:
         run, qs = self.run, self.qs
         row = run.row(k)
         x = run.states[k]
@@ -157,30 +174,61 @@ class StaticsCheck:
             m_u = run.vehicle.unsprung_mass(c)
             # Chassis-mounted motors: the driveshaft's torque on the wheel is a load on the free body.
             T = row.get(f"{c}_drive_torque_Nm", 0.0) if self.mount == "chassis" else 0.0
-            W = corner_wrench(p.lines, p.tire_force, p.contact_point, p.tire_moment, m_u, ch.gravity_C, a_u,
-                              spin_axis=p.spin_axis, drive_torque=T, angular_momentum_rate=dH)
+            W = corner_wrench(
+                p.lines,
+                p.tire_force,
+                p.contact_point,
+                p.tire_moment,
+                m_u,
+                ch.gravity_C,
+                a_u,
+                spin_axis=p.spin_axis,
+                drive_torque=T,
+                angular_momentum_rate=dH,
+            )
             pose_T[c] = link_tensions(p.lines, W)
             # Design lines: the same loads moved with the wheel centre to its design place.
             d = qs.lines[c]
             shift = d.reference - p.wheel_centre
-            W_d = corner_wrench(d, p.tire_force, p.contact_point + shift, p.tire_moment, m_u, ch.gravity_C, a_u,
-                                spin_axis=p.spin_axis, drive_torque=T, angular_momentum_rate=dH)
+            W_d = corner_wrench(
+                d,
+                p.tire_force,
+                p.contact_point + shift,
+                p.tire_moment,
+                m_u,
+                ch.gravity_C,
+                a_u,
+                spin_axis=p.spin_axis,
+                drive_torque=T,
+                angular_momentum_rate=dH,
+            )
             design_T[c] = link_tensions(d, W_d)
             tire_F[c] = p.tire_force
-        case = LoadCaseDef(ax_g=row["ax_mps2"] / G, ay_g=row["ay_mps2"] / G, az_g=1.0, speed_mps=speed,
-                           tire_limit=False)
+        case = LoadCaseDef(
+            ax_g=row["ax_mps2"] / G, ay_g=row["ay_mps2"] / G, az_g=1.0, speed_mps=speed, tire_limit=False
+        )
         qcase = qs.solve("measured", case)
         tcase = self.turn_at(k, radius_m, steering_wheel) if turn else None
-        return InstantCheck(index=k, time_s=row["time_s"], ax_mps2=row["ax_mps2"], ay_mps2=row["ay_mps2"],
-                            speed_mps=speed, dynamic=dynamic, statics_pose=pose_T, statics_design=design_T,
-                            transfer={c: qcase.corners[c].tensions for c in CORNERS},
-                            measured_tire_force=tire_F, transfer_contacts=qcase.contacts,
-                            turn=None if tcase is None else {c: tcase.corners[c].tensions for c in CORNERS},
-                            turn_case=tcase)
+        return InstantCheck(
+            index=k,
+            time_s=row["time_s"],
+            ax_mps2=row["ax_mps2"],
+            ay_mps2=row["ay_mps2"],
+            speed_mps=speed,
+            dynamic=dynamic,
+            statics_pose=pose_T,
+            statics_design=design_T,
+            transfer={c: qcase.corners[c].tensions for c in CORNERS},
+            measured_tire_force=tire_F,
+            transfer_contacts=qcase.contacts,
+            turn=None if tcase is None else {c: tcase.corners[c].tensions for c in CORNERS},
+            turn_case=tcase,
+        )
 
 
-def worst_relative_error(reference: dict[str, np.ndarray], other: dict[str, np.ndarray],
-                         floor_N: float = 200.0) -> tuple[float, str]:
+def worst_relative_error(
+    reference: dict[str, np.ndarray], other: dict[str, np.ndarray], floor_N: float = 200.0
+) -> tuple[float, str]:
     """Largest |other - reference| / |reference| over links carrying more than ``floor_N``."""
     worst, where = 0.0, ""
     for c in CORNERS:

@@ -10,7 +10,7 @@ import numpy as np
 
 from fst_drake.loads.cases.numerics import newton
 from fst_drake.mechanics.upright_statics import LinkLines, corner_wrench, link_tensions
-from fst_drake.mechanics.weight_transfer import G, ContactLoads, WeightTransfer
+from fst_drake.mechanics.weight_transfer import ContactLoads, G, WeightTransfer
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
 
@@ -120,8 +120,7 @@ class SteadyTurnModel:
         from fst_drake.mechanics.deformation import corner_stiffnesses
 
         geo = all_corners(vehicle)
-        self.link_k = {c: np.array([corner_stiffnesses(vehicle, geo[c])[n].total for n in LINK_NAMES])
-                       for c in CORNERS}
+        self.link_k = {c: np.array([corner_stiffnesses(vehicle, geo[c])[n].total for n in LINK_NAMES]) for c in CORNERS}
         self.compliant = True
         self.twists = {c: np.zeros(6) for c in CORNERS}  # [v (m); w (rad)] about the wheel centre, chassis axes
 
@@ -178,8 +177,8 @@ class SteadyTurnModel:
         tw = self.twists[c]
         if not np.any(tw):
             return wp
-        from fst_drake.plant.wheel_measures import contact_point
         from fst_drake.mechanics.deformation import rotation_of
+        from fst_drake.plant.wheel_measures import contact_point
 
         R = rotation_of(tw[3:]) @ wp.R_hub
         centre = wp.center + tw[:3]
@@ -201,6 +200,7 @@ class SteadyTurnModel:
 
     def _tau(self, az_g: float) -> np.ndarray:
         """Springs, bars and gravity (scaled by the load factor) on the held car, at rest."""
+
         def make():
             q = self.plant.GetPositions(self.solver.ctx)
             x = np.concatenate([q, np.zeros(self.plant.num_velocities())])
@@ -211,8 +211,14 @@ class SteadyTurnModel:
         return self._cached(("tau", float(az_g)), make)
 
     # -- the tires at the current pose -------------------------------------------------
-    def _tires(self, Fz: dict[str, float] | None, kappa: np.ndarray, beta: float, v: float, r: float,
-               ) -> dict[str, TurnTire]:
+    def _tires(
+        self,
+        Fz: dict[str, float] | None,
+        kappa: np.ndarray,
+        beta: float,
+        v: float,
+        r: float,
+    ) -> dict[str, TurnTire]:
         """The four tires at the current pose and road plane. ``Fz`` None: each tire's vertical
         load from its deflection on the road plane (the vertical model the simulation uses)."""
         from fst_drake.plant.wheel_measures import steer_angle
@@ -251,16 +257,26 @@ class SteadyTurnModel:
             spin = wp.spin_axis
             # The wheel's spin balance: what the driveshaft must give (zero on a free-rolling wheel).
             T = -float(spin @ (np.cross(p - wp.center, F) + M))
-            out[c] = TurnTire(corner=c, point=p, force=F, moment=M, slip_angle_rad=alpha, slip_ratio=float(kappa[i]),
-                              inclination_rad=float(cf.inclination), steer_rad=float(steer_angle(wp)),
-                              drive_torque_Nm=T, spin_axis=spin.copy(),
-                              spin_rate_radps=float(roll / re) if re > 0.0 else float(abs(cf.vx) / cf.loaded_radius),
-                              wheel_centre=wp.center.copy())
+            out[c] = TurnTire(
+                corner=c,
+                point=p,
+                force=F,
+                moment=M,
+                slip_angle_rad=alpha,
+                slip_ratio=float(kappa[i]),
+                inclination_rad=float(cf.inclination),
+                steer_rad=float(steer_angle(wp)),
+                drive_torque_Nm=T,
+                spin_axis=spin.copy(),
+                spin_rate_radps=float(roll / re) if re > 0.0 else float(abs(cf.vx) / cf.loaded_radius),
+                wheel_centre=wp.center.copy(),
+            )
         return out
 
     # -- the whole car's balance ------------------------------------------------------------
-    def _car_balance(self, tt: dict[str, TurnTire], v: float, beta: float, r: float, a_cg: np.ndarray,
-                     az: float) -> tuple[np.ndarray, np.ndarray]:
+    def _car_balance(
+        self, tt: dict[str, TurnTire], v: float, beta: float, r: float, a_cg: np.ndarray, az: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The whole car's (force, moment about its CG) imbalance, road axes: tires, aero (drag
         along -x and downforce along -z of the chassis, as the plant applies it), gravity, the
         d'Alembert force ``-m a`` and the spinning wheels' ``dH/dt = Omega x H``."""
@@ -305,8 +321,13 @@ class SteadyTurnModel:
             v_patch = point_velocity(mo.omega, mo.v_center, wp.center, t.point)
             a_u = a_c + np.cross(w, np.cross(w, wp.center - cg))
             dH = np.cross(w, self.i_spin[c] * t.spin_rate_radps * t.spin_axis)
-            work = (tau @ mo.dv + t.force @ v_patch + t.moment @ mo.omega
-                    + self.m_u[c] * (dg - a_u) @ mo.v_center - dH @ mo.omega)
+            work = (
+                tau @ mo.dv
+                + t.force @ v_patch
+                + t.moment @ mo.omega
+                + self.m_u[c] * (dg - a_u) @ mo.v_center
+                - dH @ mo.omega
+            )
             if c[0] == "r":
                 work += t.drive_torque_Nm * float(t.spin_axis @ mo.omega)
             out.append(float(work))
@@ -334,8 +355,9 @@ class SteadyTurnModel:
             W = corner_wrench(L, t.force, t.point, t.moment, self.m_u[c], g, a_u, t.spin_axis, torque, dH)
             T[c] = link_tensions(L, W)
         i = LINK_NAMES.index("steer")
-        st = steering_twist(self.vehicle, {c: T[c][i] for c in ("fl", "fr")},
-                            {c: lines[c].directions[i] for c in ("fl", "fr")})
+        st = steering_twist(
+            self.vehicle, {c: T[c][i] for c in ("fl", "fr")}, {c: lines[c].directions[i] for c in ("fl", "fr")}
+        )
         out = {}
         for c in CORNERS:
             L = lines[c]
@@ -356,8 +378,14 @@ class SteadyTurnModel:
         return LinkLines(L.names, L.inboard, out, L.reference + point_motion(tw, centre, L.reference))
 
     # -- the solve ------------------------------------------------------------------------
-    def solve(self, contacts: ContactLoads, radius_m: float | None = None, steer_deg: float | None = None,
-              brake_share: float = 0.5, steering_wheel_deg: float | None = None) -> SteadyTurn:
+    def solve(
+        self,
+        contacts: ContactLoads,
+        radius_m: float | None = None,
+        steer_deg: float | None = None,
+        brake_share: float = 0.5,
+        steering_wheel_deg: float | None = None,
+    ) -> SteadyTurn:
         """The steady turn at the contacts' accelerations and speed.
 
         ``steer_deg`` (mean front road-wheel steer) holds the steer and drops the yaw balance.
@@ -408,8 +436,11 @@ class SteadyTurnModel:
             F, M = self._car_balance(tt, v, beta, r, a_cg, az)
             res = [F[0], F[1], M[2]]
             for c in CORNERS:
-                fx_w = float(tt[c].force @ np.cross(tt[c].spin_axis, [0.0, 0.0, 1.0]) /
-                             np.linalg.norm(np.cross(tt[c].spin_axis, [0.0, 0.0, 1.0])))
+                fx_w = float(
+                    tt[c].force
+                    @ np.cross(tt[c].spin_axis, [0.0, 0.0, 1.0])
+                    / np.linalg.norm(np.cross(tt[c].spin_axis, [0.0, 0.0, 1.0]))
+                )
                 if braking:
                     share = brake_share if c[0] == "f" else 1.0 - brake_share
                     res.append(fx_w - 0.5 * share * F_L)
@@ -482,12 +513,22 @@ class SteadyTurnModel:
         res, tt = balance(X)
         lines = {c: self._deflected_lines(c) for c in CORNERS}
         travel = {c: float(self._wheel(c).contact[2] - self.z0[c]) for c in CORNERS}
-        return SteadyTurn(radius_m=R, yaw_rate_radps=float(r), body_slip_rad=float(X[1]), steering_wheel_rad=float(X[0]),
-                          longitudinal_N=float(X[2]), travel_m=travel, tires=tt, lines=lines,
-                          residual_N=float(np.max(np.abs(res))), R_road=self.R_rc.copy())
+        return SteadyTurn(
+            radius_m=R,
+            yaw_rate_radps=float(r),
+            body_slip_rad=float(X[1]),
+            steering_wheel_rad=float(X[0]),
+            longitudinal_N=float(X[2]),
+            travel_m=travel,
+            tires=tt,
+            lines=lines,
+            residual_N=float(np.max(np.abs(res))),
+            R_road=self.R_rc.copy(),
+        )
 
-    def _pads(self, tt: dict[str, TurnTire], pads: dict[str, float], a_cg: np.ndarray, r: float,
-              az: float) -> dict[str, float]:
+    def _pads(
+        self, tt: dict[str, TurnTire], pads: dict[str, float], a_cg: np.ndarray, r: float, az: float
+    ) -> dict[str, float]:
         """Pads where each corner's free motion is in equilibrium under the tire forces ``tt``."""
         theta = self._pose_key[0]
 

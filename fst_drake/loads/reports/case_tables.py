@@ -76,9 +76,24 @@ def hardpoint_rows(case: CaseLoads) -> list[dict]:
 
     def add(corner, part, point_name, body, p, F, M=None, axial=math.nan):
         M = np.zeros(3) if M is None else M
-        rows.append({"corner": corner, "part": part, "point": point_name, "body": body,
-                     "x_m": p[0], "y_m": p[1], "z_m": p[2], "Fx_N": F[0], "Fy_N": F[1], "Fz_N": F[2],
-                     "Mx_Nm": M[0], "My_Nm": M[1], "Mz_Nm": M[2], "axial_force_N": axial})
+        rows.append(
+            {
+                "corner": corner,
+                "part": part,
+                "point": point_name,
+                "body": body,
+                "x_m": p[0],
+                "y_m": p[1],
+                "z_m": p[2],
+                "Fx_N": F[0],
+                "Fy_N": F[1],
+                "Fz_N": F[2],
+                "Mx_Nm": M[0],
+                "My_Nm": M[1],
+                "Mz_Nm": M[2],
+                "axial_force_N": axial,
+            }
+        )
 
     for c in CORNERS:
         cc = case.corners[c]
@@ -104,12 +119,25 @@ def deformation_rows(vehicle, case: CaseLoads) -> list[dict]:
         for j, n in enumerate(LINK_NAMES):
             ldef = getattr(axle.links, n)
             d = link_deformation(case.corners[c].tensions[j], ks[n], ldef, vehicle.materials[ldef.material])
-            rows.append({"case": case.name, "corner": c, "link": link_label(c, n), "material": ldef.material,
-                         "force_N": d.force_N, "stiffness_N_per_m": ks[n].total, "stretch_mm": d.stretch_m * 1e3,
-                         "tube_stretch_mm": d.tube_stretch_m * 1e3, "stress_MPa": d.stress_Pa * 1e-6,
-                         "strain_ue": d.strain * 1e6, "bond_shear_MPa": d.bond_shear_Pa * 1e-6,
-                         "euler_load_N": d.euler_load_N, "buckling_sf": d.buckling_safety_factor,
-                         "strength_MPa": d.strength_Pa * 1e-6, "strength_sf": d.strength_safety_factor})
+            rows.append(
+                {
+                    "case": case.name,
+                    "corner": c,
+                    "link": link_label(c, n),
+                    "material": ldef.material,
+                    "force_N": d.force_N,
+                    "stiffness_N_per_m": ks[n].total,
+                    "stretch_mm": d.stretch_m * 1e3,
+                    "tube_stretch_mm": d.tube_stretch_m * 1e3,
+                    "stress_MPa": d.stress_Pa * 1e-6,
+                    "strain_ue": d.strain * 1e6,
+                    "bond_shear_MPa": d.bond_shear_Pa * 1e-6,
+                    "euler_load_N": d.euler_load_N,
+                    "buckling_sf": d.buckling_safety_factor,
+                    "strength_MPa": d.strength_Pa * 1e-6,
+                    "strength_sf": d.strength_safety_factor,
+                }
+            )
     return rows
 
 
@@ -122,8 +150,11 @@ def wheel_rows(vehicle, case: CaseLoads) -> list[dict]:
         ks = corner_stiffnesses(vehicle, geo[c])
         stretches[c] = np.array([case.corners[c].tensions[j] / ks[n].total for j, n in enumerate(LINK_NAMES)])
     i_steer = LINK_NAMES.index("steer")
-    st = steering_twist(vehicle, {c: case.corners[c].tensions[i_steer] for c in ("fl", "fr")},
-                        {c: case.corners[c].lines.directions[i_steer] for c in ("fl", "fr")})
+    st = steering_twist(
+        vehicle,
+        {c: case.corners[c].tensions[i_steer] for c in ("fl", "fr")},
+        {c: case.corners[c].lines.directions[i_steer] for c in ("fl", "fr")},
+    )
     rows = []
     for c in CORNERS:
         cc = case.corners[c]
@@ -134,15 +165,21 @@ def wheel_rows(vehicle, case: CaseLoads) -> list[dict]:
             d1 = corner_deflection(geo[c], cc.lines, stretches[c], motion, R_wheel=cc.R_wheel)
         else:
             d1 = d0
-        rows.append({"case": case.name, "corner": c,
-                     "camber_change_deg": math.degrees(d0.camber_change_rad),
-                     "toe_change_deg": math.degrees(d0.toe_change_rad),
-                     "toe_change_with_column_deg": math.degrees(d1.toe_change_rad),
-                     "wheel_centre_dx_mm": d0.wheel_centre_m[0] * 1e3, "wheel_centre_dy_mm": d0.wheel_centre_m[1] * 1e3,
-                     "wheel_centre_dz_mm": d0.wheel_centre_m[2] * 1e3,
-                     "rack_force_N": st.rack_force_N if c[0] == "f" else math.nan,
-                     "pinion_torque_Nm": st.pinion_torque_Nm if c[0] == "f" else math.nan,
-                     "shaft_twist_deg": math.degrees(st.shaft_twist_rad) if c[0] == "f" else math.nan,
-                     "column_twist_deg": math.degrees(st.column_twist_rad) if c[0] == "f" else math.nan,
-                     "rack_travel_mm": st.rack_m * 1e3 if c[0] == "f" else math.nan})
+        rows.append(
+            {
+                "case": case.name,
+                "corner": c,
+                "camber_change_deg": math.degrees(d0.camber_change_rad),
+                "toe_change_deg": math.degrees(d0.toe_change_rad),
+                "toe_change_with_column_deg": math.degrees(d1.toe_change_rad),
+                "wheel_centre_dx_mm": d0.wheel_centre_m[0] * 1e3,
+                "wheel_centre_dy_mm": d0.wheel_centre_m[1] * 1e3,
+                "wheel_centre_dz_mm": d0.wheel_centre_m[2] * 1e3,
+                "rack_force_N": st.rack_force_N if c[0] == "f" else math.nan,
+                "pinion_torque_Nm": st.pinion_torque_Nm if c[0] == "f" else math.nan,
+                "shaft_twist_deg": math.degrees(st.shaft_twist_rad) if c[0] == "f" else math.nan,
+                "column_twist_deg": math.degrees(st.column_twist_rad) if c[0] == "f" else math.nan,
+                "rack_travel_mm": st.rack_m * 1e3 if c[0] == "f" else math.nan,
+            }
+        )
     return rows

@@ -10,15 +10,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from fst_drake.output import save_figure  # noqa: E402
 from fst_drake.plant.geometry import LINK_NAMES, link_label  # noqa: E402
 from fst_drake.plant.layout import CORNERS  # noqa: E402
-from fst_drake.output import save_figure  # noqa: E402
 
 
-
-
-def envelope_plot(path: Path, corner: str, per_run: list[tuple[str, np.ndarray, np.ndarray]],
-                  euler: np.ndarray) -> None:
+def envelope_plot(
+    path: Path, corner: str, per_run: list[tuple[str, np.ndarray, np.ndarray]], euler: np.ndarray
+) -> None:
     """One corner's link load envelopes: a bar from the largest compression to the largest
     tension over all runs, each run's own range as a marker, and the buckling safety factor.
 
@@ -69,8 +68,16 @@ def case_bars(path: Path, names: list[str], tensions: dict[str, dict[str, np.nda
     plt.close(fig)
 
 
-def compare_plot(path: Path, x: np.ndarray, xlabel: str, panels: list[tuple[str, np.ndarray, np.ndarray]],
-                 labels: tuple[str, str], ncols: int = 4, scale: float = 1.0, unit: str = "") -> None:
+def compare_plot(
+    path: Path,
+    x: np.ndarray,
+    xlabel: str,
+    panels: list[tuple[str, np.ndarray, np.ndarray]],
+    labels: tuple[str, str],
+    ncols: int = 4,
+    scale: float = 1.0,
+    unit: str = "",
+) -> None:
     """A and B overlaid (upper row of each pair) and B - A (lower row), one panel per channel."""
     n = len(panels)
     rows = 2 * int(np.ceil(n / ncols))
