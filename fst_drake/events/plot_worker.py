@@ -22,6 +22,9 @@ import traceback
 from pathlib import Path
 from types import SimpleNamespace
 
+# What an event's plots read of its run (the whole RunData holds the diagram, which does not pickle).
+_WHAT_PLOTS_READ = ("channels", "results", "status", "reason", "times", "end_time", "scenario", "vehicle")
+
 
 class PlotWorker:
     """A forked process that draws one run's plots (:meth:`submit`, then :meth:`wait`)."""
@@ -65,16 +68,7 @@ class PlotWorker:
         fd, path = tempfile.mkstemp(prefix="fst-drake-plots-", suffix=".pickle")
         self._job_file = Path(path)
         with os.fdopen(fd, "wb") as f:
-            seen = SimpleNamespace(
-                channels=run.channels,
-                results=run.results,
-                status=run.status,
-                reason=run.reason,
-                times=run.times,
-                end_time=run.end_time,
-                scenario=run.scenario,
-                vehicle=run.vehicle,
-            )
+            seen = SimpleNamespace(**{k: getattr(run, k, None) for k in _WHAT_PLOTS_READ})
             pickle.dump((event, seen, Path(folder)), f, protocol=pickle.HIGHEST_PROTOCOL)
         fd, self._job_w = self._job_w, None  # the file object owns the descriptor from here
         with os.fdopen(fd, "wb") as f:

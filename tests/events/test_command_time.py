@@ -19,7 +19,20 @@ from tests.conftest import SCENARIOS
 
 def test_a_run_keeps_its_command_time_and_the_split(tmp_path, capsys):
     status = main(
-        ["run", str(SCENARIOS / "static.yaml"), "--out", str(tmp_path / "s"), "--quiet", "--set", "duration=0.4"]
+        # A short stand-in for a run: the settle's tolerance loosened so 0.4 s counts as settled.
+        [
+            "run",
+            str(SCENARIOS / "static.yaml"),
+            "--out",
+            str(tmp_path / "s"),
+            "--quiet",
+            "--set",
+            "duration=0.4",
+            "--set",
+            "static.min_time=0.3",
+            "--set",
+            "static.settle_speed_tol=1000",
+        ]
     )
     out = capsys.readouterr().out
     assert status == 0
@@ -43,6 +56,7 @@ def _channels(n: int = 200) -> dict[str, np.ndarray]:
         "ax_mps2": 0 * t,
         "ay_mps2": 4.0 * (t > 1.0),
         "yaw_rate_radps": 0.3 * (t > 1.0),
+        "steering_wheel_rad": 0.17 * (t > 1.0),
         "x_m": 16.0 * t,
         "y_m": 0 * t,
     }
@@ -69,7 +83,8 @@ def test_a_failure_in_the_plot_helper_is_the_commands(tmp_path):
         pytest.skip("no os.fork here")
     ch = _channels()
     del ch["yaw_rate_radps"]
-    worker.submit("step_steer", SimpleNamespace(channels=ch, scenario=None, vehicle=None), tmp_path)
+    sc = load_scenario(SCENARIOS / "step_steer.yaml")
+    worker.submit("step_steer", SimpleNamespace(channels=ch, scenario=sc, vehicle=None), tmp_path)
     with pytest.raises(RuntimeError, match="KeyError: 'yaw_rate_radps'"):
         worker.wait()
     # A helper that gets no job exits on its own.
