@@ -187,7 +187,7 @@ def make_stop_condition(scenario, cd):
     s = scenario.four_post
     end = s.settle_s + len(s.modes) * s.mode_duration_s
 
-    def stop(t, x):
+    def stop(t, x, context):
         return ("ok", "every mode run") if t >= end - 1e-9 else None
 
     return stop

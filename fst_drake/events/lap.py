@@ -546,7 +546,7 @@ def lap_stop_condition(scenario, cd):
     end += st.run_out_m
     limit = st.off_track_m + 0.5 * float(np.max(track.width_left + track.width_right))
 
-    def stop(t, x):
+    def stop(t, x, context):
         drv = cd.systems["driver"]
         if drv._last_s + s_from > end:
             return ("ok", "past the finish line")

@@ -6,6 +6,7 @@ import csv
 import json
 import math
 
+from fst_drake.events.run_folder import FORMAT_VERSION
 from fst_drake.sweep.rows import failed_row, flatten, read_finished_summary, row_from_summary
 from fst_drake.sweep.table import SweepTable
 
@@ -68,7 +69,7 @@ def test_only_whole_uninterrupted_run_folders_count_as_done(tmp_path):
     def folder(name: str, status: str):
         d = tmp_path / name
         d.mkdir()
-        (d / "summary.json").write_text(json.dumps({"status": status, "results": {}}))
+        (d / "summary.json").write_text(json.dumps({"format_version": FORMAT_VERSION, "status": status, "results": {}}))
         return d
 
     assert read_finished_summary(folder("p0000", "ok"))["status"] == "ok"

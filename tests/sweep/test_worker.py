@@ -8,6 +8,7 @@ import pytest
 
 import fst_drake.events.runner as runner
 from fst_drake.errors import InputError, SimulationDiverged
+from fst_drake.events.run_folder import FORMAT_VERSION
 from fst_drake.sweep.worker import run_point
 
 PARAMS = {"road.friction_scale": 0.8}
@@ -26,7 +27,14 @@ def _fake_run(status="ok"):
         partial.mkdir(parents=True)
         (partial / "summary.json").write_text(
             json.dumps(
-                {"status": status, "reason": "", "sim_time_s": 0.3, "wall_time_s": 0.2, "results": {"a": {"b": 1.0}}}
+                {
+                    "format_version": FORMAT_VERSION,
+                    "status": status,
+                    "reason": "",
+                    "sim_time_s": 0.3,
+                    "wall_time_s": 0.2,
+                    "results": {"a": {"b": 1.0}},
+                }
             )
         )
         partial.rename(out)
@@ -50,7 +58,9 @@ def test_a_point_already_whole_is_not_run_again_and_an_interrupted_one_is(tmp_pa
     _call(tmp_path / "p0003")
     row = _call(tmp_path / "p0003")  # e.g. the worker died after the folder was whole
     assert len(calls) == 1 and row["status"] == "ok" and row["wall_time_s"] == 0.2
-    (tmp_path / "p0003" / "summary.json").write_text(json.dumps({"status": "interrupted", "results": {}}))
+    (tmp_path / "p0003" / "summary.json").write_text(
+        json.dumps({"format_version": FORMAT_VERSION, "status": "interrupted", "results": {}})
+    )
     assert _call(tmp_path / "p0003")["status"] == "ok"
     assert len(calls) == 2
 

@@ -33,7 +33,7 @@ def test_view_rejects_what_is_not_a_run_folder(tmp_path, capsys, run_folder):
     shutil.copytree(run_folder, broken)
     (broken / "states.npz").unlink()
     assert main(["view", str(broken), "--html", str(tmp_path / "y.html")]) == 2
-    assert "states.npz: file not found" in capsys.readouterr().err
+    assert "states.npz: missing" in capsys.readouterr().err
     assert not (tmp_path / "y.html").exists()
 
     assert main(["view", str(run_folder), "--html", str(tmp_path / "z.html"), "--fps", "0"]) == 2
@@ -53,7 +53,7 @@ def test_live_view_draws_the_layout_then_the_replay(run_folder, tmp_path, capsys
     from fst_drake.viewer.live import open_live_view, show_finished_run
 
     scenario = tmp_path / "accel.yaml"
-    scenario.write_text("event: acceleration\nduration: 1.0\n")
+    scenario.write_text("event: acceleration\ntime_step: 0.002\nduration: 1.0\n")
     meshcat = open_live_view(scenario, [], wait_s=0.0)
     replay = None
     try:
