@@ -30,7 +30,7 @@ def test_uprights_close_as_free_bodies_through_the_turn_in(skidpad_run):
     # A dynamic window: the loads swing by hundreds of newtons and the car turns hard.
     swing = np.ptp(res.from_constraints, axis=0).max()
     assert swing > 500.0
-    ay = run.channels["ay_mps2"][(run.time >= 0.8) & (run.time <= 3.5)]
+    ay = run.channels["ay_mps2"][(run.times >= 0.8) & (run.times <= 3.5)]
     assert np.abs(ay).max() > 0.8 * G
     assert res.max_residual_N < 2.0, f"free-body residual {res.max_residual_N:.3g} N"
     hand = force_residuals(run.cd.car, run.full_states, tire_rows, tire_names, res.steps, res.from_constraints)

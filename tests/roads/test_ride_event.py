@@ -84,7 +84,7 @@ def test_bump_under_one_wheel_closes_the_free_body_balance(bump_run):
     """A 30 mm bump under the left wheels: the link forces (constraint law), the tire wrench on the
     sloped road, gravity and each upright's inertia balance at every plant step over it."""
     from fst_drake.constants import G
-    from fst_drake.loads.free_body import force_residuals, upright_closure
+    from fst_drake.mechanics.free_body import force_residuals, upright_closure
 
     _, run = bump_run
     assert run.status == "ok", run.reason
@@ -143,7 +143,7 @@ def test_loads_pick_up_the_bump_strike(bump_run, tmp_path):
     strike (the front wheel on the bump), not the run's start or end, and its governing case poses
     the car on the bump's road."""
     from fst_drake.events.run_folder import RunFolder
-    from fst_drake.loads.run_loads import analyse_runs
+    from fst_drake.loads.runs.run_loads import analyse_runs
 
     folder, run = bump_run
     rf = RunFolder(folder)
