@@ -79,6 +79,7 @@ def test_an_out_inside_a_file_is_refused(tmp_path, capsys):
     assert "not a folder" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_default_outputs_go_under_runs_in_the_working_directory(tmp_path, monkeypatch, capsys):
     """``tire plot`` wrote next to the .tir (into the package's models) and ``compare``/``loads``/
     ``loadcase`` into loads/: every default is runs/ in the working directory."""

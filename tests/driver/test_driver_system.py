@@ -106,6 +106,7 @@ def test_path_follower_holds_a_constant_radius_circle():
     assert ch["driver_distance_m"][-1] == pytest.approx(3 * lap_time * 10.0, rel=0.01)
 
 
+@pytest.mark.slow
 def test_cross_track_integral_removes_an_understeering_cars_offset():
     """A bicycle that understeers (K = 0.003 rad per m/s^2: 19 % less curvature at 10 m/s)."""
     lap_time = 2 * math.pi * R_SKIDPAD / 10.0

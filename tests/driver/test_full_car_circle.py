@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
@@ -10,6 +11,7 @@ from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import SCENARIOS
 
 
+@pytest.mark.slow
 def test_path_follower_holds_a_circle_within_centimetres():
     sc = load_scenario(
         SCENARIOS / "constant_radius.yaml",

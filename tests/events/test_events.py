@@ -21,6 +21,7 @@ from tests.events.conftest import event_run
 _run = event_run
 
 
+@pytest.mark.slow
 def test_acceleration_is_plausible(acceleration):
     r = acceleration.results
     assert acceleration.status == "ok"
@@ -35,6 +36,7 @@ def test_acceleration_is_plausible(acceleration):
     assert r["max_lateral_offset_m"] < 0.5
 
 
+@pytest.mark.slow
 def test_skidpad_is_plausible_and_judged_by_its_tires(skidpad):
     r = skidpad.results
     assert skidpad.status == "ok", skidpad.reason
@@ -55,6 +57,7 @@ def test_skidpad_is_plausible_and_judged_by_its_tires(skidpad):
     assert t == pytest.approx(2 * math.pi * 9.125 / r["timed_speed_mps"], rel=0.05)
 
 
+@pytest.mark.slow
 def test_braking_from_100_without_a_locked_wheel():
     run = _run("braking")
     r = run.results
@@ -67,6 +70,7 @@ def test_braking_from_100_without_a_locked_wheel():
     assert 1.0 < r["mean_decel_g"] < 1.8
 
 
+@pytest.mark.slow
 def test_halving_the_time_step_changes_the_results_little(acceleration, skidpad):
     acc_fine = _run("acceleration", "time_step=0.001")
     assert acc_fine.results["time_s"] == pytest.approx(acceleration.results["time_s"], rel=0.005)
@@ -74,6 +78,7 @@ def test_halving_the_time_step_changes_the_results_little(acceleration, skidpad)
     assert skid_fine.results["mean_lap_s"] == pytest.approx(skidpad.results["mean_lap_s"], rel=0.005)
 
 
+@pytest.mark.slow
 def test_acceleration_command_line_writes_plots(tmp_path, capsys):
     out = tmp_path / "acc"
     assert main(["run", str(SCENARIOS / "acceleration.yaml"), "--out", str(out), "--quiet"]) == 0

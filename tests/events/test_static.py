@@ -87,6 +87,7 @@ def test_every_upright_is_in_equilibrium(static_run):
         assert np.linalg.norm(F) < 1.0, (c, F)
 
 
+@pytest.mark.slow
 def test_static_command_line(tmp_path, capsys):
     status = main(["run", str(SCENARIOS / "static.yaml"), "--out", str(tmp_path / "s"), "--quiet"])
     out = capsys.readouterr().out

@@ -104,6 +104,7 @@ def build(regen: bool):
 
 
 @pytest.mark.parametrize("regen", [False, True])
+@pytest.mark.slow
 def test_accelerate_hold_brake_and_stop(regen):
     diagram, plant, logs, names, pt = build(regen)
     sim = Simulator(diagram)

@@ -7,6 +7,7 @@ import json
 import math
 
 import numpy as np
+import pytest
 
 from fst_drake.cli.main import main
 from tests.kc.cars import set_hardpoints
@@ -46,6 +47,7 @@ FIGURES += [
 ]
 
 
+@pytest.mark.slow
 def test_kc_writes_csv_json_and_plots(car_dir, tmp_path, capsys):
     out = tmp_path / "kc"
     assert main(["kc", "--vehicle", str(car_dir), "--out", str(out)]) == 0

@@ -51,6 +51,7 @@ def _stiffer_links(folder, factor: float) -> None:
         set_values(folder, file, values)
 
 
+@pytest.mark.slow
 def test_compliance_steer_is_linear_in_the_lateral_force(car_dir):
     s, lat = _lateral(car_dir)
     f = lat["fy_input_N"]
@@ -71,6 +72,7 @@ def test_compliance_steer_is_linear_in_the_lateral_force(car_dir):
     assert s["lateral_stiffness_front_N_per_mm"] > 0 and s["lateral_stiffness_rear_N_per_mm"] > 0
 
 
+@pytest.mark.slow
 def test_stiffer_links_steer_less_and_rigid_links_not_at_all(car_dir, tmp_path):
     _stiff_column(car_dir)  # so that the links are the only compliance left
     base, _ = _lateral(car_dir)

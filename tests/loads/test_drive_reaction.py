@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
@@ -11,6 +12,7 @@ from fst_drake.vehicle.vehicle import load_vehicle
 from tests.conftest import SCENARIOS
 
 
+@pytest.mark.slow
 def test_launch_closes_only_with_the_driveshaft_torque_on_the_wheel():
     sc = load_scenario(SCENARIOS / "acceleration.yaml", ["duration=1.0", "output.full_rate_loads=true"])
     run = simulate(sc, load_vehicle())

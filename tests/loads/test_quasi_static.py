@@ -123,7 +123,9 @@ def test_roll_stiffness_matches_the_kc_rig(vehicle):
     assert abs(roll_stiffness(vehicle).front_share - rs.front_share) < 0.02
 
 
-@pytest.mark.parametrize("name", ["bump", "braking_cornering", "traction_cornering"])
+@pytest.mark.parametrize(
+    "name", ["bump", "braking_cornering", pytest.param("traction_cornering", marks=pytest.mark.slow)]
+)
 def test_every_corner_is_in_equilibrium(qs, name):
     """Link forces + tire + the unsprung body's weight and inertia (+ driveshaft, + gyroscopic) = 0."""
     case = load_cases(CAR / "load_cases.yaml")[name]
@@ -173,6 +175,7 @@ def test_inboard_motors_react_the_driveshaft_torque(vehicle):
     np.testing.assert_allclose(rc.corners["fl"].tensions, ru.corners["fl"].tensions, atol=1e-9)
 
 
+@pytest.mark.slow
 def test_loadcase_command(tmp_path, capsys):
     out = tmp_path / "qs"
     assert main(["loadcase", "--cases", str(CAR / "load_cases.yaml"), "--out", str(out)]) == 0

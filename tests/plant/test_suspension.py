@@ -97,6 +97,7 @@ def _roll_stiffness(vehicle, axle: str, dF: float = 150.0):
 
 
 @pytest.mark.parametrize("axle", ["front", "rear"])
+@pytest.mark.slow
 def test_anti_roll_bar_adds_its_rate_times_motion_ratio_squared(vehicle, axle):
     no_bar = copy.deepcopy(vehicle)
     getattr(no_bar, axle).anti_roll_bar.enabled = False

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from fst_drake.sweep.plots import numeric_result_columns, plot_sweep
 
 KEYS = ["a", "b"]
@@ -36,6 +38,7 @@ def test_numeric_columns_skip_text_and_parameters():
     assert numeric_result_columns(_rows(), KEYS) == ["lap_s", "settled", "load_N", "ay_g"]
 
 
+@pytest.mark.slow
 def test_a_grid_and_a_sample_of_two_parameters_each_give_a_png_per_result(tmp_path):
     for is_grid in (True, False):
         files = plot_sweep(_rows(), KEYS, tmp_path / str(is_grid), is_grid=is_grid)
