@@ -175,10 +175,12 @@ def test_inboard_motors_react_the_driveshaft_torque(vehicle):
     np.testing.assert_allclose(rc.corners["fl"].tensions, ru.corners["fl"].tensions, atol=1e-9)
 
 
-@pytest.mark.slow
 def test_loadcase_command(tmp_path, capsys):
     out = tmp_path / "qs"
-    assert main(["loadcase", "--cases", str(CAR / "load_cases.yaml"), "--out", str(out)]) == 0
+    # The command's files and rows for every shipped case, by the classic method (the steady turn's
+    # own solves are tested above, case by case: a whole file of them takes minutes here).
+    cases = ["loadcase", "--cases", str(CAR / "load_cases.yaml"), "--method", "design", "--out", str(out)]
+    assert main(cases) == 0
     text = capsys.readouterr().out
     assert "bump" in text and "front roll stiffness share" in text
     for f in (
