@@ -93,7 +93,18 @@ def _steady_turn_instants(run):
     return ks[np.linspace(0, len(ks) - 1, min(5, len(ks))).astype(int)]
 
 
+_STEADY_TURN_ERRORS: dict[str, list] = {}
+
+
 def _steady_turn_errors(skidpad_run):
+    """The solves of :func:`_solve_steady_turns`, once per run folder (two tests read them)."""
+    folder = str(skidpad_run[0])
+    if folder not in _STEADY_TURN_ERRORS:
+        _STEADY_TURN_ERRORS[folder] = _solve_steady_turns(skidpad_run)
+    return _STEADY_TURN_ERRORS[folder]
+
+
+def _solve_steady_turns(skidpad_run):
     """The steady-turn method at steady instants, driven by the run's measured CG acceleration, CG speed,
     the radius of the CG's path (speed over yaw rate) and steering-wheel angle (channel
     ``steering_wheel_rad``; a measured input like ax, ay and speed). The steering wheel does not change
