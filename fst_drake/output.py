@@ -1,4 +1,9 @@
-"""Writing results: JSON, CSV and figures, each one way for the whole package.
+"""Writing results: where they go, JSON, CSV and figures, each one way for the whole package.
+
+Every command that writes checks its output location with :func:`check_writable`
+before it starts its work, so an unwritable ``--out`` is one line and exit status 2
+at once, not a traceback after the work. Default outputs go under ``runs/`` in the
+working directory (:func:`default_output`), never into the package or its models.
 
 Numbers are written with 9 significant digits. In CSV a NaN (not measured) is
 an empty cell and an infinity is ``inf`` / ``-inf`` (a buckling safety factor
@@ -12,11 +17,15 @@ import csv
 import json
 import math
 import os
+import tempfile
+import time
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from fst_drake.errors import InputError
 
 
 def jsonable(obj: Any) -> Any:
@@ -148,3 +157,37 @@ def _atomic_write_text(path: Path, text: str) -> None:
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text)
     os.replace(tmp, path)
+
+
+RUNS_DIR = Path("runs")
+
+
+def default_output(kind: str) -> Path:
+    """``runs/<kind>-<date>-<time>`` in the working directory."""
+    return RUNS_DIR / f"{kind}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+
+def check_writable(path: Path, option: str = "--out") -> Path:
+    """Refuse ``path`` (a folder or file to create) if it cannot be written.
+
+    The nearest folder that exists on the way to ``path`` must be a folder and
+    take a new file: that is tried (a temporary file, removed at once), so a
+    read-only file system or a folder without write permission is caught
+    whoever runs the command. Nothing is created otherwise.
+    """
+    path = Path(path)
+    base = path.parent if not path.exists() else path
+    while not base.exists() and base != base.parent:
+        base = base.parent
+    base = base if str(base) else Path(".")
+    if not base.is_dir():
+        raise InputError(path, option, f"expected a location that can be written, got {base}, which is not a folder")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".fst-drake-write-check-", dir=base)
+    except OSError as exc:
+        raise InputError(
+            path, option, f"expected a location that can be written, got {base} ({exc.strerror or exc})"
+        ) from None
+    os.close(fd)
+    os.unlink(probe)
+    return path

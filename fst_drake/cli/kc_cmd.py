@@ -38,8 +38,8 @@ def register(sub) -> None:
 
 
 def _run(args) -> int:
-    from fst_drake.cli.outputs import RUNS_DIR, check_writable
     from fst_drake.kc.run import run_kc
+    from fst_drake.output import RUNS_DIR, check_writable
 
     check_writable(args.out if args.out is not None else RUNS_DIR / "x")
     from fst_drake.kc.sim_rig import NotSettled

@@ -136,8 +136,8 @@ def register(sub) -> None:
 
 def _out_folder(out: Path | None, kind: str) -> Path:
     """The output folder (default ``runs/<kind>-<time>``), checked before any work: new and writable."""
-    from fst_drake.cli.outputs import check_writable, default_output
     from fst_drake.errors import InputError
+    from fst_drake.output import check_writable, default_output
 
     out = Path(out) if out is not None else default_output(kind)
     if out.exists():

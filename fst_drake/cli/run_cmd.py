@@ -61,8 +61,8 @@ def _print_times(run) -> None:
 
 
 def _run(args) -> int:
-    from fst_drake.cli.outputs import RUNS_DIR, check_writable
     from fst_drake.events.runner import run_scenario
+    from fst_drake.output import RUNS_DIR, check_writable
 
     check_writable(args.out if args.out is not None else RUNS_DIR / "x")
 

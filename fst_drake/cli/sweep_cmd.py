@@ -105,8 +105,8 @@ def _default_out(scenario: Path) -> Path:
 
 
 def _run(args) -> int:
-    from fst_drake.cli.outputs import check_writable
     from fst_drake.errors import InputError
+    from fst_drake.output import check_writable
     from fst_drake.sweep.run import DEFAULT_RETRIES, run_sweep
     from fst_drake.sweep.spec import SweepDefinition
 

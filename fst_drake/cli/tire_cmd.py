@@ -159,7 +159,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
-    from fst_drake.cli.outputs import check_writable, default_output
+    from fst_drake.output import check_writable, default_output
     from fst_drake.tires.magic_formula import TireModel
     from fst_drake.tires.plots import plot_tire
 

@@ -40,7 +40,7 @@ def _view(args) -> int:
     if not args.fps > 0:
         raise InputError("--fps", str(args.fps), "expected a positive number of frames per second")
     if args.html is not None:
-        from fst_drake.cli.outputs import check_writable
+        from fst_drake.output import check_writable
         from fst_drake.viewer.html_export import export_html
 
         check_writable(args.html, "--html")

@@ -23,10 +23,8 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import platform
 import shutil
-import time
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -34,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from fst_drake.errors import InputError
-from fst_drake.output import read_columns, write_columns, write_json
+from fst_drake.output import check_writable, default_output, read_columns, write_columns, write_json
 
 # 2: summary.json carries format_version and command_time_s; the car in
 # vehicle/ is always the car as used (overrides applied).
@@ -51,8 +49,7 @@ INCOMPLETE_STATUSES = ("interrupted", "diverged")
 
 def default_folder(scenario_path: Path) -> Path:
     """``runs/<scenario>-<date>-<time>`` in the working directory."""
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    return Path("runs") / f"{Path(scenario_path).stem}-{stamp}"
+    return default_output(Path(scenario_path).stem)
 
 
 def check_can_create(out: Path) -> None:
@@ -61,12 +58,7 @@ def check_can_create(out: Path) -> None:
     for final in (out, out.with_name(out.name + INTERRUPTED_SUFFIX)):
         if final.exists():
             raise InputError(final, None, "already exists; choose another --out (a run folder is never overwritten)")
-    parent = out.parent if str(out.parent) else Path(".")
-    probe = parent
-    while not probe.exists() and probe != probe.parent:
-        probe = probe.parent
-    if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(out, None, f"cannot be created: {probe} is not a writable folder")
+    check_writable(out)
 
 
 def begin(out: Path) -> Path:

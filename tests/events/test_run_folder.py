@@ -72,7 +72,7 @@ def test_the_writer_refuses_an_existing_or_unwritable_out(tmp_path):
     with pytest.raises(InputError, match="cut.interrupted: already exists"):
         run_folder.check_can_create(tmp_path / "cut")
     (tmp_path / "a_file").write_text("")
-    with pytest.raises(InputError, match="a_file is not a writable folder"):
+    with pytest.raises(InputError, match="a_file, which is not a folder"):
         run_folder.check_can_create(tmp_path / "a_file" / "runs" / "x")
     ro = tmp_path / "ro"
     ro.mkdir()
@@ -80,7 +80,7 @@ def test_the_writer_refuses_an_existing_or_unwritable_out(tmp_path):
     try:
         if os.access(ro, os.W_OK):  # root ignores the mode bits
             pytest.skip("running as a user who can write anywhere (root): no read-only folder to test")
-        with pytest.raises(InputError, match="not a writable folder"):
+        with pytest.raises(InputError, match="expected a location that can be written"):
             run_folder.check_can_create(ro / "runs" / "x")
     finally:
         ro.chmod(0o700)
