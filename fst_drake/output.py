@@ -17,6 +17,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import tempfile
 import time
 from collections.abc import Iterable
@@ -191,3 +192,22 @@ def check_writable(path: Path, option: str = "--out") -> Path:
     os.close(fd)
     os.unlink(probe)
     return path
+
+
+def begin_folder(out: Path, what: str = "folder", option: str = "--out") -> Path:
+    """Start writing the folder ``out`` as ``out.partial`` (a stale one removed) and return that.
+
+    ``out`` must not exist (results are never overwritten) and must be writable;
+    the caller renames the partial folder to ``out`` when it is complete, so a
+    folder under its plain name is always whole. ``what`` and ``option`` (where the
+    user named it) are for the message.
+    """
+    out = Path(out)
+    if out.exists():
+        raise InputError(out, None, f"already exists; choose another {option} (a {what} is never overwritten)")
+    check_writable(out, option)
+    partial = out.with_name(out.name + ".partial")
+    if partial.exists():
+        shutil.rmtree(partial)
+    partial.mkdir(parents=True)
+    return partial

@@ -24,7 +24,6 @@ from __future__ import annotations
 import hashlib
 import json
 import platform
-import shutil
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -32,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from fst_drake.errors import InputError
-from fst_drake.output import check_writable, default_output, read_columns, write_columns, write_json
+from fst_drake.output import begin_folder, check_writable, default_output, read_columns, write_columns, write_json
 
 # 2: summary.json carries format_version and command_time_s; the car in
 # vehicle/ is always the car as used (overrides applied).
@@ -64,11 +63,7 @@ def check_can_create(out: Path) -> None:
 def begin(out: Path) -> Path:
     """Create ``out.partial`` (removing a stale one) and return it."""
     check_can_create(out)
-    partial = Path(out).with_name(Path(out).name + PARTIAL_SUFFIX)
-    if partial.exists():
-        shutil.rmtree(partial)
-    partial.mkdir(parents=True)
-    return partial
+    return begin_folder(out, "run folder")
 
 
 def finish(partial: Path, out: Path, status: str) -> Path:

@@ -12,7 +12,6 @@ Two plants of the same car, as ``build_car`` makes them with the chassis held:
 from __future__ import annotations
 
 import dataclasses as dc
-import shutil
 import time
 from pathlib import Path
 
@@ -106,12 +105,7 @@ def write_csv(path: Path, rows: list[dict]) -> None:
 def write_folder(result: KcResult, out: Path, plots: bool = True) -> Path:
     """Write ``out`` (as ``out.partial``, renamed when complete); ``out`` must not exist."""
     out = Path(out)
-    if out.exists():
-        raise InputError(str(out), None, "already exists; choose another --out (a K&C folder is never overwritten)")
-    partial = out.with_name(out.name + ".partial")
-    if partial.exists():
-        shutil.rmtree(partial)
-    partial.mkdir(parents=True)
+    partial = output.begin_folder(out, "K&C folder")
     write_csv(partial / "kc.csv", result.rows)
     doc = {"vehicle": result.vehicle.files.name, "vehicle_folder": str(result.vehicle.folder)}
     doc.update({k: float(v) for k, v in result.summary.items()})

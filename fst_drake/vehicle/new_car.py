@@ -7,6 +7,7 @@ import shutil
 from pathlib import Path
 
 from fst_drake.errors import InputError
+from fst_drake.output import begin_folder
 
 MODELS = Path(__file__).resolve().parents[2] / "models"
 BUILT_IN = {"fst05e": MODELS / "fst05e", "ev4wd": MODELS / "ev4wd"}
@@ -21,12 +22,8 @@ def new_car(folder: Path | str, source: str = "fst05e") -> Path:
     if source not in BUILT_IN:
         raise InputError("--from", None, f"expected one of {', '.join(sorted(BUILT_IN))}, got {source!r}")
     folder = Path(folder)
-    if folder.exists():
-        raise InputError(str(folder), None, "already exists: choose a new folder (nothing is overwritten)")
-    partial = folder.with_name(folder.name + ".partial")
-    if partial.exists():
-        shutil.rmtree(partial)
-    shutil.copytree(BUILT_IN[source], partial)
+    partial = begin_folder(folder, "car folder", option="DIR")
+    shutil.copytree(BUILT_IN[source], partial, dirs_exist_ok=True)
     top = partial / "vehicle.yaml"
     text = top.read_text(encoding="utf-8")
     # Only the name line changes; the comments above it still say what the car was copied from.
