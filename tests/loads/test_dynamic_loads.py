@@ -136,7 +136,8 @@ def test_the_steady_turn_method_improves_on_the_classic_one_on_the_skid_pad(skid
     heave, roll and pitch from the whole car's balance and each corner's equilibrium), driven by the
     run's measured CG acceleration, CG speed, path radius and steering-wheel angle, against the run's
     link loads at the steady instants (yaw rate steady too). Measured (worst link > 200 N) at
-    t = 5.40, 6.07, 7.40, 8.07, 8.74 s: 2.0, 0.9, 2.2, 4.7, 1.9 %; 102-118 % for the classic method.
+    t = 5.40, 6.07, 7.40, 8.07, 8.74 s: 2.0, 0.9, 2.5, 5.0 (4.96), 2.1 %; 102-120 % for the classic method
+    (since g = 9.80665; 2.2, 4.7, 1.9 % at t = 7.40, 8.07, 8.74 s with g = 9.81).
     The residual bar: the front axle at its peak (t = 7.4 s) leaves a fold the solve closes to ~1 N
     of the car's ~4 kN of tire forces.
 

@@ -34,13 +34,15 @@ def find_chromium() -> str | None:
     return None
 
 
-def screenshot(url: str, out: Path, budget_ms: int | None = 600, timeout_s: float = 45.0) -> Path:
+def screenshot(url: str, out: Path, budget_ms: int | None = 600, timeout_s: float = 120.0) -> Path:
     """Load ``url`` in headless Chromium and save a PNG of the window; raises if none was written.
 
     ``budget_ms`` is virtual time for a page that loads everything itself (an
     exported HTML file). A page fed over a websocket (a live Meshcat) never
     lets virtual time run out; pass None and let the page's own load event
-    decide when the shot is taken (see :func:`delayed_page`).
+    decide when the shot is taken (see :func:`delayed_page`). ``timeout_s`` only guards
+    against a hung browser: software WebGL on a loaded 2-core machine (the suite runs on two
+    workers) has taken over 45 s to render the exported file.
     """
     chromium = find_chromium()
     if chromium is None:

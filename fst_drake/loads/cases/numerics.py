@@ -6,13 +6,36 @@ import numpy as np
 
 
 def newton(
-    f, x0: np.ndarray, steps: np.ndarray, tol: float, max_iter: int = 30, max_step: np.ndarray | None = None
+    f,
+    x0: np.ndarray,
+    steps: np.ndarray,
+    tol: float,
+    max_iter: int = 30,
+    max_step: np.ndarray | None = None,
+    stall_iter: int | None = None,
+    stall_rtol: float = 1e-3,
+    stall_floor: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Newton's method with a forward-difference Jacobian (columns by ``steps``) and a step cap."""
+    """Newton's method with a forward-difference Jacobian (columns by ``steps``) and a step cap.
+
+    It stops at ``tol`` (the worst residual), after ``max_iter`` iterations, or, given
+    ``stall_iter``, when the worst residual is still above ``stall_floor`` and the last
+    ``stall_iter`` iterations together cut the residual's norm by less than ``stall_rtol`` of
+    it: a problem with no root (a steady turn beyond the tires' grip) stalls on a plateau, and
+    further iterations only cost time (each is a Jacobian of ``len(x0)`` evaluations). Below
+    the floor (an answer the caller would accept) it iterates on as without the check."""
     x = np.array(x0, float)
     r = f(x)
+    norms = [float(np.linalg.norm(r))]
     for _ in range(max_iter):
         if np.max(np.abs(r)) < tol:
+            break
+        if (
+            stall_iter is not None
+            and len(norms) > stall_iter
+            and np.max(np.abs(r)) > stall_floor
+            and norms[-1] > (1.0 - stall_rtol) * norms[-1 - stall_iter]
+        ):
             break
         J = np.empty((len(r), len(x)))
         for j in range(len(x)):
@@ -48,4 +71,5 @@ def newton(
                     break
                 mu *= 10.0
         x, r = x_new, r_new
+        norms.append(float(np.linalg.norm(r)))
     return x, r

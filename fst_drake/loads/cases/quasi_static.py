@@ -23,7 +23,7 @@ import dataclasses as dc
 import numpy as np
 
 from fst_drake.loads.cases.load_case_file import LoadCaseDef
-from fst_drake.loads.cases.steady_turn import SteadyTurn, SteadyTurnModel
+from fst_drake.loads.cases.steady_turn import RESIDUAL_FRACTION, SteadyTurn, SteadyTurnModel
 from fst_drake.mechanics.upright_statics import LinkLines, corner_wrench, design_lines, link_tensions
 from fst_drake.mechanics.weight_transfer import ContactLoads, G, WeightTransfer
 from fst_drake.plant.geometry import all_corners
@@ -132,7 +132,7 @@ class QuasiStaticCar:
             result = self.solve_turn(name, case, contacts, radius, steer, wheel)
             # A steady turn the full model cannot balance (beyond the tires' grip
             # at the solved loads) is no answer: use the classic method, and say so.
-            limit = STEADY_TURN_RESIDUAL_FRACTION * self.transfer.mass.mass * G
+            limit = RESIDUAL_FRACTION * self.transfer.mass.mass * G
             if result.turn is None or result.turn.residual_N <= limit:
                 return result
             design = self._solve_design(name, case, contacts)
@@ -206,6 +206,3 @@ class QuasiStaticCar:
 
 
 METHODS = ("steady_turn", "design")
-# A steady-turn solve counts as converged when the whole car's worst force or
-# moment imbalance is under this fraction of its weight (about 3 N here).
-STEADY_TURN_RESIDUAL_FRACTION = 1e-3

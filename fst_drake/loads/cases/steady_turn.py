@@ -14,6 +14,10 @@ from fst_drake.mechanics.weight_transfer import ContactLoads, G, WeightTransfer
 from fst_drake.plant.geometry import LINK_NAMES, all_corners
 from fst_drake.plant.layout import CORNERS
 
+# A steady turn counts as balanced when the whole car's worst force or moment imbalance is
+# under this fraction of its weight (about 3 N here).
+RESIDUAL_FRACTION = 1e-3
+
 
 @dc.dataclass(frozen=True)
 class TurnTire:
@@ -453,6 +457,10 @@ class SteadyTurnModel:
                 res += list(self._corner_work(tt, a_cg, r, az))
             return np.array(res), tt
 
+        # A solve stalled above the balance bar (no root: beyond the tires' grip) stops there;
+        # below it the solver iterates on to its tolerance.
+        bar = RESIDUAL_FRACTION * m * G
+        stall = {"stall_iter": 6, "stall_floor": bar}
         steps = np.array([1e-4, 1e-6, 1e-2, 1e-6, 1e-6, 1e-6, 1e-6])
         cap = np.array([0.3, 0.05, 500.0, 0.05, 0.05, 0.05, 0.05])
         if steer_deg is None and steering_wheel_deg is not None:
@@ -460,16 +468,16 @@ class SteadyTurnModel:
             # yaw balance left out), then released below with every equation in: Newton stays on
             # the root next to it (past the front tires' peak, if the measured angle is).
             held = lambda y: balance(np.concatenate([[x[0]], y]), Fz0)[0][[0, 1, 3, 4, 5, 6]]
-            y, _ = newton(held, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
+            y, _ = newton(held, x[1:], steps[1:], tol=1e-3, max_step=cap[1:], **stall)
             x = np.concatenate([[x[0]], y])
         # 1. A first guess: the weight transfer's vertical loads, pads where each corner is in
         #    equilibrium under them, the road plane through the loaded tires.
         for _ in range(3):
             if steer_deg is None:
-                x, res = newton(lambda xx: balance(xx, Fz0)[0], x, steps, tol=1e-3, max_step=cap)
+                x, res = newton(lambda xx: balance(xx, Fz0)[0], x, steps, tol=1e-3, max_step=cap, **stall)
             else:
                 sub = lambda y: balance(np.concatenate([[x[0]], y]), Fz0)[0][[0, 1, 3, 4, 5, 6]]
-                y, _ = newton(sub, x[1:], steps[1:], tol=1e-3, max_step=cap[1:])
+                y, _ = newton(sub, x[1:], steps[1:], tol=1e-3, max_step=cap[1:], **stall)
                 x = np.concatenate([[x[0]], y])
             res, tt = balance(x, Fz0)
             self.road_plane(Fz0, v / 0.2)
@@ -489,11 +497,11 @@ class SteadyTurnModel:
 
         def whole(X):
             if steer_deg is None:
-                X, _ = newton(lambda xx: balance(xx)[0], X, steps_f, tol=1e-3, max_step=cap_f, max_iter=40)
+                X, _ = newton(lambda xx: balance(xx)[0], X, steps_f, tol=1e-3, max_step=cap_f, max_iter=40, **stall)
                 return X
             keep = [i for i in range(14) if i != 2]
             sub = lambda y: balance(np.concatenate([[X[0]], y]))[0][keep]
-            y, _ = newton(sub, X[1:], steps_f[1:], tol=1e-3, max_step=cap_f[1:], max_iter=40)
+            y, _ = newton(sub, X[1:], steps_f[1:], tol=1e-3, max_step=cap_f[1:], max_iter=40, **stall)
             return np.concatenate([[X[0]], y])
 
         X = whole(X)
@@ -501,7 +509,10 @@ class SteadyTurnModel:
         #    travel under the column's twist) under the solved loads, the whole problem solved again
         #    with the wheels there, until the loads and the deflections agree (a few passes: the
         #    twist is small and linear in the loads).
-        if self.compliant:
+        # A turn the rigid car cannot balance (beyond the tires' grip) is no answer the compliance
+        # passes would mend: they would only repeat the stalled solve (minutes a case).
+        balanced = float(np.max(np.abs(balance(X)[0]))) <= bar
+        if self.compliant and balanced:
             for _ in range(8):
                 res, tt = balance(X)
                 new = self._compliance(tt, a_cg, r, az)
