@@ -11,8 +11,8 @@ Signals (``signal``): ``sweep``, an exponential sine sweep from ``f_min_hz``
 to ``f_max_hz`` at constant pad velocity amplitude ``velocity_mps`` (capped at
 ``max_amplitude_m`` of displacement at the low end, as a rig's actuators
 are), or ``random``, band-limited random displacement over the same band with
-the same constant-velocity spectrum (a road's slope -2), seeded. Ends taper
-over ``TAPER_S``.
+the same constant-velocity spectrum (a road's slope -2), seeded, its FRF
+averaged over Welch segments of ``segment_s``. Ends taper over ``TAPER_S``.
 
 Frequency responses per mode (H1 over the mode's window; :mod:`fst_drake.events.frf`)
 of the body's motion and of each tire load over the pad input, written to
@@ -21,10 +21,14 @@ and warp in metres of pad travel; pitch in radians (rear pad minus front pad
 over the wheelbase, nose down positive as ISO 8855's pitch), roll in radians
 (left minus right over the track, right side down positive).
 
-Results: ``front_ride_frequency_hz`` and ``rear_ride_frequency_hz`` (peaks
-of the body's displacement above each axle over the pads in heave, 0.5-8 Hz:
-the damped resonance a rig shows, which for a car damped near critical, as
-FS cars are, lies well above the undamped sqrt(ride rate / mass)),
+Results (``frequency_basis`` says so in the summary: these are what the rig
+shows, the damped peaks of its FRFs, not the undamped natural frequencies
+``fst-drake check`` gives): ``front_ride_frequency_hz`` and
+``rear_ride_frequency_hz`` (peaks of the body's displacement above each axle
+over the pads in heave, 0.5-8 Hz: the damped resonance a rig shows, which for
+a car damped near critical, as FS cars are, lies well above the undamped
+sqrt(ride rate / mass); the peak is a parabola fitted over its top, as broad
+as the damping makes it, :func:`~fst_drake.events.frf.peak`),
 ``front_wheel_hop_frequency_hz`` and ``rear_wheel_hop_frequency_hz`` (where
 the wheel centres' displacement lags the pads by 90 deg in heave, 8-30 Hz:
 a wheel hop damped too much to show a peak still shows that phase at its
@@ -57,9 +61,12 @@ MODE_GAINS = {
     "warp": {"fl": 1.0, "fr": -1.0, "rl": -1.0, "rr": 1.0},
 }
 TAPER_S = 0.5
+FREQUENCY_BASIS = (
+    "damped FRF peaks, not undamped natural frequencies: ride, heave, pitch and roll where |body / pads| "
+    "peaks; wheel hop where the wheel lags the pads by 90 deg"
+)
 RIDE_BAND_HZ = (0.5, 8.0)
 HOP_BAND_HZ = (8.0, 30.0)
-RANDOM_SEGMENT_S = 8.0  # Welch segments of the random signal: 0.125 Hz resolution
 
 
 @dc.dataclass
@@ -75,6 +82,9 @@ class FourPostDef:
     mode_duration_s: float = positive(20.0, unit="s", optional=True)
     settle_s: float = positive(1.0, unit="s", optional=True)
     seed: int = optional(1)
+    # Welch segments of the random signal's FRF estimate: 8 s is 0.125 Hz resolution; shorter segments
+    # average more of them (a mode of 20 s has 4 of 8 s at half overlap, 19 of 2 s).
+    segment_s: float = positive(8.0, unit="s", optional=True)
 
 
 def check_settings(s, file: str) -> None:
@@ -225,7 +235,7 @@ def mode_responses(run) -> dict[str, dict]:
         sel = k == i
         if sel.sum() < 0.9 * s.mode_duration_s / dt:
             continue  # the run stopped before this mode was done
-        seg = None if s.signal == "sweep" else RANDOM_SEGMENT_S
+        seg = None if s.signal == "sweep" else min(s.segment_s, s.mode_duration_s)
         x = sig[sel]
         # Body displacement at a point (x_p, y_p) of the chassis: z0 - x_p pitch + y_p roll (small angles).
         z_front = z0[sel] - g["x_front"] * pitch[sel]
@@ -243,6 +253,7 @@ def mode_responses(run) -> dict[str, dict]:
         r = {"f_hz": f, "body": h_body, "coherence": coh, "input": x_in}
         r["z_front"] = frf_h1(x, z_front, dt, seg)[1]
         r["z_rear"] = frf_h1(x, z_rear, dt, seg)[1]
+        r["z_cg"] = frf_h1(x, z_cg, dt, seg)[1]
         for c in CORNERS:
             r[f"{c}_fz"] = frf_h1(x, ch_at(run, f"{c}_Fz_N")[sel], dt, seg)[1]
             r[f"{c}_wheel"] = frf_h1(x, ch_at(run, f"{c}_wheel_center_z_m")[sel], dt, seg)[1]
@@ -252,7 +263,7 @@ def mode_responses(run) -> dict[str, dict]:
 
 def results(run) -> dict:
     resp = mode_responses(run)
-    out: dict = {"modes_run": list(resp)}
+    out: dict = {"modes_run": list(resp), "frequency_basis": FREQUENCY_BASIS}
     if "heave" in resp:
         r = resp["heave"]
         f = r["f_hz"]

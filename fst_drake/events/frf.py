@@ -4,7 +4,8 @@
 (Welch, Hann window, half overlap) with the ordinary coherence; one segment
 with no window suits a sine sweep that starts and ends at rest inside the
 record. :func:`peak` finds the largest magnitude in a band and refines its
-frequency by a parabola through the three samples around it (on |H|);
+frequency by a parabola fitted to |H| over the peak's top (the three samples
+around it at least);
 :func:`half_power_damping` reads a damping ratio off the peak's half-power
 bandwidth, zeta = (f2 - f1) / (2 f_n), which is exact in the limit of light
 damping of a single mode.
@@ -14,7 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["frf_h1", "peak", "half_power_damping"]
+__all__ = ["frf_h1", "peak", "half_power_damping", "quadrature_frequency"]
+
+PEAK_TOP = 0.10  # peak: the fit spans the samples within this fraction of the peak
 
 
 def frf_h1(
@@ -50,20 +53,48 @@ def frf_h1(
     return f, h, coh
 
 
-def peak(f: np.ndarray, h: np.ndarray, band: tuple[float, float]) -> tuple[float, float]:
-    """(frequency, |H|) of the largest |H| with ``band[0] <= f <= band[1]``, refined by a parabola."""
+def peak(f: np.ndarray, h: np.ndarray, band: tuple[float, float], top: float = PEAK_TOP) -> tuple[float, float]:
+    """(frequency, |H|) of the largest |H| with ``band[0] <= f <= band[1]``, refined by a parabola.
+
+    The peak is found on |H|'s 5-sample running mean, and the parabola is a least-squares fit to |H|
+    over the contiguous samples around it where that mean stays within ``top`` (10 %) of its value
+    there, and at least the three samples around it. A sharp peak is then about the classic three-point
+    refinement; a broad one (a mode damped near critical, as a car's ride is) is fitted over its whole
+    top, so a few per cent of noise in the estimate (a sine sweep's single record) moves it by a
+    fraction of a bin, not by a bin or two. On a base-excited oscillator damped at 0.5 the fit's own
+    bias is 0.5 %.
+    """
     m = np.abs(h)
-    idx = np.flatnonzero((f >= band[0]) & (f <= band[1]) & np.isfinite(m))
+    ok = np.isfinite(m)
+    idx = np.flatnonzero((f >= band[0]) & (f <= band[1]) & ok)
     if not len(idx):
         return float("nan"), float("nan")
-    i = int(idx[np.argmax(m[idx])])
-    if 0 < i < len(f) - 1:
-        a, b, c = m[i - 1], m[i], m[i + 1]
-        den = a - 2 * b + c
-        d = 0.5 * (a - c) / den if den != 0 else 0.0
-        d = float(np.clip(d, -0.5, 0.5))
-        return float(f[i] + d * (f[i + 1] - f[i])), float(b - 0.25 * (a - c) * d)
-    return float(f[i]), float(m[i])
+    mean = np.convolve(np.where(ok, m, 0.0), np.ones(5) / 5.0, "same")
+    count = np.convolve(ok.astype(float), np.ones(5) / 5.0, "same")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mean = np.where(count > 0, mean / count, np.nan)  # the edges average what they have
+    i = int(idx[np.nanargmax(mean[idx])])
+    if not (0 < i < len(f) - 1):
+        return float(f[i]), float(m[i])
+    level = (1.0 - top) * mean[i]
+    lo_lim, hi_lim = max(int(idx[0]), 1), min(int(idx[-1]), len(f) - 2)
+    lo = i
+    while lo - 1 >= lo_lim and mean[lo - 1] >= level:
+        lo -= 1
+    hi = i
+    while hi + 1 <= hi_lim and mean[hi + 1] >= level:
+        hi += 1
+    lo, hi = min(lo, i - 1), max(hi, i + 1)
+    x = f[lo : hi + 1] - f[i]
+    y = m[lo : hi + 1]
+    sel = np.isfinite(y)
+    if sel.sum() < 3:
+        return float(f[i]), float(m[i])
+    a, b, c = np.polyfit(x[sel], y[sel], 2)
+    if not a < 0.0:
+        return float(f[i]), float(m[i])
+    d = float(np.clip(-b / (2.0 * a), x[0], x[-1]))
+    return float(f[i] + d), float(c + d * (b + a * d))
 
 
 def half_power_damping(f: np.ndarray, h: np.ndarray, band: tuple[float, float]) -> float:

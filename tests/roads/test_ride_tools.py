@@ -71,3 +71,42 @@ def test_pad_road_moves_each_quadrant():
     assert road.height(-1.5, -0.6) == pytest.approx(0.02)
     (c, n) = road.contact((0.0, 0.6, 0.3), (0.0, 0.0, -1.0))
     assert c[2] == pytest.approx(0.02) and n == (0.0, 0.0, 1.0)
+
+
+def test_peak_of_a_broad_rippled_response():
+    """A base-excited oscillator damped at 0.5 (a car's ride) sampled every 0.2 Hz, with 2 % noise bin to
+    bin (a short sweep's single-record estimate): the peak fitted over its top lands within 2.5 % rms
+    and 8 % at worst of the clean curve's (the largest sample refined by three points: 6 % rms)."""
+    fn, zeta = 3.2, 0.5
+    f = np.arange(0.2, 10.0, 0.2)
+    r = f / fn
+    clean = np.sqrt((1 + (2 * zeta * r) ** 2) / ((1 - r * r) ** 2 + (2 * zeta * r) ** 2))
+    fine = np.arange(0.2, 10.0, 1e-4)
+    rf = fine / fn
+    true_peak = fine[np.argmax((1 + (2 * zeta * rf) ** 2) / ((1 - rf * rf) ** 2 + (2 * zeta * rf) ** 2))]
+    assert peak(f, clean, (0.5, 8.0))[0] == pytest.approx(true_peak, rel=0.01)
+    rng = np.random.default_rng(3)
+    found = np.array([peak(f, clean * (1.0 + 0.02 * rng.standard_normal(len(f))), (0.5, 8.0))[0] for _ in range(300)])
+    err = found / true_peak - 1.0
+    assert np.sqrt(np.mean(err**2)) < 0.025 and np.abs(err).max() < 0.08
+    # A sharp peak is still refined as by three points: exact for a parabola.
+    g = np.arange(0.0, 10.0, 0.25)
+    assert peak(g, 50.0 - (g - 4.1) ** 2, (1.0, 8.0))[0] == pytest.approx(4.1, abs=1e-9)
+
+
+def test_four_post_pads_move_as_each_mode_says():
+    """Heave: all four together; pitch: front against rear; roll: left against right; warp: the
+    diagonals in phase (fl with rr), against each other."""
+    from fst_drake.events.four_post import FourPostDef, pad_heights
+
+    s = FourPostDef(mode_duration_s=3.0, settle_s=0.5)
+    t = np.arange(0.0, s.settle_s + 4 * s.mode_duration_s, 0.005)
+    z = pad_heights(s, t)
+    expected = {"heave": (1, 1, 1, 1), "pitch": (-1, -1, 1, 1), "roll": (1, -1, 1, -1), "warp": (1, -1, -1, 1)}
+    for i, mode in enumerate(s.modes):
+        sel = (t >= s.settle_s + i * s.mode_duration_s) & (t < s.settle_s + (i + 1) * s.mode_duration_s)
+        assert np.abs(z["fl"][sel]).max() > 1e-3
+        signal = expected[mode][0] * z["fl"][sel]
+        for c, sign in zip(("fl", "fr", "rl", "rr"), expected[mode]):
+            np.testing.assert_allclose(z[c][sel], sign * signal, atol=1e-15)
+    assert np.all(z["fl"][t < s.settle_s] == 0.0)
