@@ -7,6 +7,15 @@ mode's signal: heave (all four pads together), pitch (front against rear),
 roll (left against right), warp (diagonals against each other). The modes run
 one after the other, ``mode_duration_s`` each, after ``settle_s`` at rest.
 
+The pads are what a real rig's are: vertical actuators under flat plates, on
+which the tires stand with their friction. They do not move sideways, and a
+standing tire holds its contact patch like a lateral spring of its carcass
+stiffness (:mod:`fst_drake.tires.transient`). In roll the body therefore does
+not turn about its CG, as the classic 9-DOF ride model has it, but about an
+axis near its roll centres, and its CG sways sideways on the tires: a coupled
+roll-sway mode (about 4.5 Hz on the FST 05e) where the 9-DOF model has a pure
+roll mode. Heave and pitch hardly feel it (the wheels roll on the pads).
+
 Signals (``signal``): ``sweep``, an exponential sine sweep from ``f_min_hz``
 to ``f_max_hz`` at constant pad velocity amplitude ``velocity_mps`` (capped at
 ``max_amplitude_m`` of displacement at the low end, as a rig's actuators

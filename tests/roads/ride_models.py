@@ -2,7 +2,10 @@
 
 The thesis's vibrational model: a rigid sprung body (heave, pitch, roll) on four
 suspension springs and dampers, four unsprung masses on tire springs (9 DOF),
-and its quarter of one corner (2 DOF). Parameters come from the vehicle
+and its quarter of one corner (2 DOF); and the 9-DOF model completed by the
+car's lateral side (:func:`complete_matrices`: the body's sway and yaw on the
+standing tires' lateral stiffness, through the suspension's kinematic lateral
+rates), which a rig whose pads hold the tires needs for roll. Parameters come from the vehicle
 description and the rigid K&C kinematics (motion ratios at design), never from
 a four-post run:
 
@@ -13,7 +16,13 @@ a four-post run:
   (bar ratio x rocker rate)^2 on the left-right difference of travel; wheel damping: the
   mean of the damper's bump and rebound low-speed slopes x motion ratio^2;
 - tire rate: the tangent of the .tir vertical model at the static corner load;
-  tire damping VERTICAL_DAMPING.
+  tire damping VERTICAL_DAMPING;
+- the lateral side: yaw inertia and the roll-yaw product of inertia of the same parts;
+  the upright's and wheel's inertia about x; per corner the contact point's and the
+  wheel centre's lateral motion and the upright's rotation about x per metre of wheel
+  rise (the K&C rig's rigid kinematics at design); the standing tire's lateral
+  stiffness (the carcass stiffness of the .tir file, LATERAL_STIFFNESS and PCFY*) and
+  its low-speed damping (the tire system's rule, fst_drake/tires/transient.py).
 """
 
 from __future__ import annotations
