@@ -65,24 +65,26 @@ def peak(f: np.ndarray, h: np.ndarray, band: tuple[float, float], top: float = P
     bias is 0.5 %.
     """
     m = np.abs(h)
-    ok = np.isfinite(m)
-    idx = np.flatnonzero((f >= band[0]) & (f <= band[1]) & ok)
+    ok = (f >= band[0]) & (f <= band[1]) & np.isfinite(m)
+    idx = np.flatnonzero(ok)
     if not len(idx):
         return float("nan"), float("nan")
-    mean = np.convolve(np.where(ok, m, 0.0), np.ones(5) / 5.0, "same")
-    count = np.convolve(ok.astype(float), np.ones(5) / 5.0, "same")
+    # The running mean of the band's samples only (the band's edges average what they have: a DC bin
+    # or a poorly excited end outside the band does not leak in).
+    mean = np.convolve(np.where(ok, m, 0.0), np.ones(5), "same")
+    count = np.convolve(ok.astype(float), np.ones(5), "same")
     with np.errstate(divide="ignore", invalid="ignore"):
-        mean = np.where(count > 0, mean / count, np.nan)  # the edges average what they have
+        mean = np.where(ok & (count > 0), mean / count, np.nan)
     i = int(idx[np.nanargmax(mean[idx])])
-    if not (0 < i < len(f) - 1):
-        return float(f[i]), float(m[i])
+    first, last = int(idx[0]), int(idx[-1])
+    if not (first < i < last):
+        return float(f[i]), float(m[i])  # at the band's edge: no peak inside it to refine
     level = (1.0 - top) * mean[i]
-    lo_lim, hi_lim = max(int(idx[0]), 1), min(int(idx[-1]), len(f) - 2)
     lo = i
-    while lo - 1 >= lo_lim and mean[lo - 1] >= level:
+    while lo - 1 >= first and mean[lo - 1] >= level:
         lo -= 1
     hi = i
-    while hi + 1 <= hi_lim and mean[hi + 1] >= level:
+    while hi + 1 <= last and mean[hi + 1] >= level:
         hi += 1
     lo, hi = min(lo, i - 1), max(hi, i + 1)
     x = f[lo : hi + 1] - f[i]

@@ -241,10 +241,11 @@ def complete_matrices(p: RideParameters):
     - the standing tire: lateral spring k_y and damper c_y on the contact point's lateral displacement
       y_cp = y + (x - x_cg) yaw - (z_cp - z_cg) roll + patch_dy r (the pads do not move sideways).
 
-    Left out: the preload's geometric stiffness (the static loads times the kinematics' curvature,
-    e.g. gravity on the CG's height above the roll axis, about 2 % of the roll stiffness), bump steer and
-    the steering's compliance, the tires' longitudinal stiffness (the wheels roll on the pads).
-    With k_y = 0 (pads that let the tires slide sideways freely) it has the 9-DOF model's roll.
+    Left out: the preload's geometric stiffness (the static loads times the kinematics' curvature, e.g.
+    gravity on the CG's height above the roll axis, m g h: of the order of 1 % of the roll stiffness),
+    bump steer and the steering's compliance, the tires' longitudinal stiffness (the wheels roll on the
+    pads). With k_y = 0 (pads that let the tires slide sideways freely) it has the 9-DOF model's roll
+    (tests/roads/test_ride_models.py).
     """
     M9, C9, K9, Kp9, Cp9 = nine_dof_matrices(p)
     n = 9

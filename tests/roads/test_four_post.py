@@ -15,16 +15,16 @@ from tests.roads import ride_models
 
 pytestmark = pytest.mark.slow
 
-# Sweeps of 5 s per mode (0.2 Hz resolution): the results are those of 8 s sweeps within 1 % (ride,
-# pitch, roll) and 2.5 % (wheel hop).
-SWEEP = ["four_post.mode_duration_s=5", "duration=22"]
-# Band-limited random heave, 12 s averaged over 2 s segments (11 at half overlap, 0.5 Hz resolution).
+# Sweeps of 4 s per mode (0.25 Hz resolution): the results are those of 8 s sweeps within 1.5 % (ride,
+# pitch, roll) and 3.5 % (wheel hop), with the peaks fitted over their tops (fst_drake.events.frf.peak).
+SWEEP = ["four_post.mode_duration_s=4", "duration=18"]
+# Band-limited random heave, 8 s averaged over 2 s segments (7 at half overlap, 0.5 Hz resolution).
 RANDOM = [
     "four_post.modes=[heave]",
     "four_post.signal=random",
-    "four_post.mode_duration_s=12",
+    "four_post.mode_duration_s=8",
     "four_post.segment_s=2",
-    "duration=14",
+    "duration=10",
 ]
 PADS = {
     "heave": np.array([1, 1, 1, 1.0]),
@@ -147,7 +147,7 @@ def test_frequency_response_matches_the_linear_models_below_15_hz(rig_run):
 
 
 def test_random_excitation_gives_the_sweeps_frequency_response(rig_run, random_run):
-    """The band-limited random heave's H1 estimate (Welch over 2 s segments) against the sine sweep's:
+    """The band-limited random heave's H1 estimate (Welch over 7 segments of 2 s) against the sine sweep's:
     the body's heave and the tire loads within 10 % over 2-25 Hz, where the random signal excites the car
     well (coherence above 0.9); the ride frequencies read off it within 5 %."""
     from fst_drake.events.four_post import mode_responses
