@@ -49,8 +49,18 @@ def rig_run(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def random_run(tmp_path_factory):
-    return _run(tmp_path_factory, "random", RANDOM)
+def random_run():
+    """(None, run): simulated and its results computed, without the run folder's plots and files (the
+    sweep's run tests those)."""
+    from fst_drake.events import runner
+    from fst_drake.events.four_post import EVENT
+    from fst_drake.events.scenario import load_scenario
+    from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
+
+    run = runner.simulate(load_scenario(SCENARIOS / "four_post.yaml", RANDOM), load_vehicle(DEFAULT_VEHICLE_DIR))
+    assert run.status == "ok", run.reason
+    run.results = EVENT.results(run)
+    return None, run
 
 
 def _smooth(h: np.ndarray, n: int = 5) -> np.ndarray:
