@@ -4,6 +4,9 @@
 # the limit search starts from, and again every time its figure of eight crosses x = 4-4.3 m
 # (twice a lap on each circle, and on the exit). A kerb struck hard in a corner: the vertical
 # link loads' governing case (fst-drake loads RUN_FOLDER picks it up like any run's peaks).
+# Struck at the limit, the kerb upsets the car: the whole run goes to the exit, but after the
+# third strike the car leaves the lane, so its lap times are not a skid pad result; for the
+# load case `--set duration=2` is enough (every wheel over the kerb once, 1.4-1.7 s).
 # Height and width an engineering estimate of a race-track kerb's edge (sausage kerbs are
 # 50-80 mm; a flat kerb's step is 20-40 mm).
 event: skidpad
