@@ -18,16 +18,27 @@ KERB_SECONDS = 2.0  # the entry, the turn-in and every wheel over the kerb (1.4-
 CORNERS = ("fl", "fr", "rl", "rr")
 
 
-@pytest.fixture(scope="module")
-def kerb_run(tmp_path_factory):
+def _skidpad(tmp_path_factory, scenario: str):
     from fst_drake.events import runner
 
-    out = tmp_path_factory.mktemp("kerb") / "skidpad_kerb"
+    out = tmp_path_factory.mktemp("kerb") / scenario
     folder, run = runner.run_scenario(
-        SCENARIOS / "skidpad_kerb.yaml", out=out, overrides=[f"duration={KERB_SECONDS}"], progress=False
+        SCENARIOS / f"{scenario}.yaml", out=out, overrides=[f"duration={KERB_SECONDS}"], progress=False
     )
     assert run.status == "ok", run.reason
     return folder, run
+
+
+@pytest.fixture(scope="module")
+def kerb_run(tmp_path_factory):
+    return _skidpad(tmp_path_factory, "skidpad_kerb")
+
+
+@pytest.fixture(scope="module")
+def plain_run(tmp_path_factory):
+    """The same skid pad, as long, without the kerb (this file's own: with whole files per worker the
+    load tests' longer skid pad may be on another worker)."""
+    return _skidpad(tmp_path_factory, "skidpad")
 
 
 def _channels(folder) -> dict[str, np.ndarray]:
@@ -61,8 +72,8 @@ def _over_the_kerb(ch: dict, vehicle, x0: float, length: float, reach: float) ->
     return out
 
 
-def test_the_kerb_strike_shows_in_the_tire_and_link_loads_where_the_wheels_cross_it(kerb_run, skidpad_run):
-    """The skid pad with the kerb against the same skid pad without it (tests/loads/conftest.py's run):
+def test_the_kerb_strike_shows_in_the_tire_and_link_loads_where_the_wheels_cross_it(kerb_run, plain_run):
+    """The skid pad with the kerb against the same skid pad without it:
     identical until the first wheel reaches the kerb; then each tire's load and its pushrod's force
     depart from the plain run's most while that wheel is over the kerb (its centre within a tire
     radius of the kerb's edges, from the car's own path), front wheels before rear ones, and the
@@ -73,7 +84,7 @@ def test_the_kerb_strike_shows_in_the_tire_and_link_loads_where_the_wheels_cross
 
     folder, run = kerb_run
     kerb = _channels(folder)
-    plain = _channels(skidpad_run[0])
+    plain = _channels(plain_run[0])
     radius = float(TireModel.from_file(run.vehicle.tire_path("front"), "left").c.R0)
     k_tire = _tire_rate(run.vehicle)
     windows = _over_the_kerb(kerb, run.vehicle, KERB_X_M, KERB_LENGTH_M, radius)
@@ -109,7 +120,7 @@ def test_the_kerb_strike_shows_in_the_tire_and_link_loads_where_the_wheels_cross
     assert 0.0 < lag == pytest.approx(wheelbase / speed, rel=0.3)
 
 
-def test_fst_drake_loads_takes_the_kerb_strike_as_a_load_case(kerb_run, skidpad_run, tmp_path):
+def test_fst_drake_loads_takes_the_kerb_strike_as_a_load_case(kerb_run, plain_run, tmp_path):
     """``fst-drake loads`` over the plain skid pad and the kerb run: the pushrods' compression (the
     vertical links) now peaks in the kerb run, at the strike, above the plain run's peak, and a governing
     case is that instant."""
@@ -118,10 +129,10 @@ def test_fst_drake_loads_takes_the_kerb_strike_as_a_load_case(kerb_run, skidpad_
     from fst_drake.loads.runs.envelopes import link_extremes
 
     folder, run = kerb_run
-    plain = RunFolder(skidpad_run[0])
+    plain = RunFolder(plain_run[0])
     before = link_extremes([plain])
     out = tmp_path / "loads"
-    assert main(["loads", str(skidpad_run[0]), str(folder), "--out", str(out), "--no-plots"]) == 0
+    assert main(["loads", str(plain_run[0]), str(folder), "--out", str(out), "--no-plots"]) == 0
     windows = _over_the_kerb(_channels(folder), run.vehicle, KERB_X_M, KERB_LENGTH_M, 0.3)
     rows = {r["link"]: r for r in csv.DictReader((out / "load_cases.csv").open())}
     raised = []
