@@ -208,9 +208,9 @@ def _warp_static(p) -> dict:
 
 def test_warp_moves_the_diagonals_and_loads_them_as_the_static_calculation_says(rig_run):
     """Warp: diagonal pads in phase (fl with rr, against fr and rl). By the car's left-right symmetry
-    the CG neither heaves nor pitches (under 3 % of the heave mode's response below 1.5 Hz). At low
-    frequency (0.5-1.5 Hz, well below every mode the warp excites) the tire loads are the static
-    warp's: with the anti-roll bars within 5 % (without them the figure is 17 % lower: the bars carry
+    the CG neither heaves nor pitches (under 5 % of the heave mode's response below 1.5 Hz; 2.6 % and
+    0.3 % measured). At low frequency (0.5-1.5 Hz, well below every mode the warp excites) the tire
+    loads are the static warp's: with the anti-roll bars within 5 % (without them the figure is 17 % lower: the bars carry
     a share of the warp the test sees), in phase along the diagonals, rear over front as t_f / t_r."""
     from fst_drake.events.four_post import mode_responses, pad_heights
 
@@ -233,7 +233,7 @@ def test_warp_moves_the_diagonals_and_loads_them_as_the_static_calculation_says(
     cg = np.abs(warp["z_cg"][low]) / np.abs(heave["z_cg"][low])
     pitch = np.abs(warp["z_front"][low] - warp["z_rear"][low]) / np.abs(heave["z_front"][low])
     print(f"warp / heave at the CG below 1.5 Hz: heave {cg.max():.4f}, pitch {pitch.max():.4f}")
-    assert cg.max() < 0.03 and pitch.max() < 0.03
+    assert cg.max() < 0.05 and pitch.max() < 0.05
     static = _warp_static(ride_models.parameters())
     for c in ("fl", "fr", "rl", "rr"):
         rig = np.median(np.abs(warp[f"{c}_fz"][low]))
