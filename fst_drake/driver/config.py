@@ -129,6 +129,17 @@ class PathFollowDef:
     cross_track_integral_band_m: float = optional(0.5, unit="m")
     # Feed-forward K v^2 kappa on top of the geometric steer (rad per m/s^2).
     understeer_gradient_rad_per_mps2: float = optional(0.0)
+    # The lap driver's law (fst_drake.events.lap.LapDriver; the pure pursuit above ignores these): the
+    # path's curvature this far ahead is the steering feed-forward (the steering and the yaw's lag) ...
+    feedforward_preview_s: float = optional(0.1, unit="s")
+    # ... and the offset and course error die out as a second-order system of natural frequency
+    # v / tracking_length_m (at most tracking_omega_max_radps, at least a quarter of it) and this damping.
+    tracking_length_m: float = optional(4.0, unit="m")
+    tracking_omega_max_radps: float = optional(3.0, unit="rad/s")
+    tracking_damping: float = optional(1.0)
+    # Yaw-rate feedback (the yaw rate less speed x the line's curvature), as a share of a kinematic
+    # bicycle's steer for that yaw rate.
+    yaw_damping: float = optional(0.5)
 
 
 @dataclass
@@ -215,6 +226,13 @@ def validate(d: DriverDef, file: str, key: str = "driver") -> None:
             )
         if pf.ki_cross_track_rad_per_m_s < 0.0:
             raise InputError(file, f"{k}.ki_cross_track_rad_per_m_s", "expected a gain >= 0")
+        for name in ("tracking_length_m", "tracking_omega_max_radps", "tracking_damping"):
+            if not getattr(pf, name) > 0.0:
+                raise InputError(file, f"{k}.{name}", f"expected a positive value, got {getattr(pf, name)!r}")
+        if pf.yaw_damping < 0.0:
+            raise InputError(file, f"{k}.yaw_damping", "expected a gain >= 0")
+        if pf.feedforward_preview_s < 0.0:
+            raise InputError(file, f"{k}.feedforward_preview_s", "expected a time >= 0")
         if not pf.cross_track_integral_band_m > 0.0:
             raise InputError(file, f"{k}.cross_track_integral_band_m", "expected a positive distance")
         if pf.path is not None:

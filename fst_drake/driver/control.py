@@ -61,3 +61,27 @@ def rate_limit(previous: float, desired: float, max_rate: float, dt_s: float, ma
     step = max_rate * dt_s
     value = previous + max(-step, min(step, desired - previous))
     return max(-max_abs, min(max_abs, value))
+
+
+def tracking_steer(
+    lateral_m: float,
+    course_error_rad: float,
+    speed_mps: float,
+    wheelbase_m: float,
+    omega_radps: float,
+    damping_ratio: float,
+    min_speed_mps: float = 3.0,
+) -> float:
+    """Road-wheel steer (rad) that brings a point of the car back onto a path, on top of a feed-forward.
+
+    ``lateral_m`` is the point's offset from the path (left positive), ``course_error_rad`` the
+    direction of its velocity less the path's. For a kinematic bicycle steered by ``delta`` on top of
+    the path's own steer, ``e'' = v^2 delta / L`` (small angles), so
+    ``delta = -(L / v^2) (omega^2 e + 2 zeta omega v sin(course error))`` gives the error the dynamics
+    ``e'' + 2 zeta omega e' + omega^2 e = 0``. On the path, moving along it, it asks for nothing: the
+    course (not the heading, which differs from it by the car's slip angle in a turn) is compared.
+    """
+    v = max(abs(speed_mps), min_speed_mps)
+    return -(wheelbase_m / (v * v)) * (
+        omega_radps * omega_radps * lateral_m + 2.0 * damping_ratio * omega_radps * v * math.sin(course_error_rad)
+    )

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from fst_drake.driver.path import Path as DriverPath
-from fst_drake.driver.system import _I_CTE_INT, DriverSystem
+from fst_drake.driver.system import _I_CTE_INT, _I_SPEED_INT, DriverSystem
 from fst_drake.errors import InputError
 from fst_drake.events.base import BIG_CONE, CONE_BLUE, CONE_ORANGE, CONE_YELLOW, Band, Cone, GroundLayout
 from fst_drake.events.common import ch_at
@@ -41,6 +41,9 @@ _PLANS: dict = {}
 AY_HOLD_S = 0.4
 # Time constant of the cross-track integral's leak, s (about a corner's duration at FS speeds).
 CTE_LEAK_S = 1.0
+# The lap driver's speed loop: the integral of the speed error against the plan (m/s^2 per m) trims
+# what the plan leaves out (rolling resistance, the tires' slip).
+SPEED_KI_PER_S2 = 0.5
 
 
 def resolve_track(track: str, default: str, file: str) -> str:
@@ -120,13 +123,28 @@ def plans(settings, vehicle, friction_scale: float, standing_start: bool):
 
 
 class LapDriver(DriverSystem):
-    """The path follower on the racing line with the speed target from a lap plan's profile.
+    """The lap driver: feed-forward steering and pedals from the lap plan, with feedback on what is left.
 
-    ``s_offset`` is the racing line's arc length at the driver path's start;
-    ``lap_length`` the line's length on a closed track (the profile repeats).
-    The target is the profile ``preview_time_s x v + preview_distance_m``
-    ahead of the rear axle (the point whose path distance the driver measures). With ``envelope``
-    the throttle and the brake are capped by its friction ellipse at the car's own lateral acceleration.
+    The base system measures where the reference point (``rear_axle_x_m``; the lap events give the CG,
+    the point the plan's speed profile and the timing are for) is along the path and across it; this
+    driver then replaces the base's steering and pedals:
+
+    - **steering**: the steady-state steer of the path's curvature ``feedforward_preview_s`` ahead
+      (``atan(L kappa)`` plus the front less rear axle slip angle of the car's handling diagram at
+      ``v^2 kappa``, :func:`fst_drake.lapsim.envelope.steer_table`), plus
+      :func:`~fst_drake.driver.control.tracking_steer` on the point's offset and the course error
+      (its velocity's direction against the path's: zero in a steady turn on the line, whatever the
+      car's slip angle) and a leaky integral of the offset;
+    - **pedals**: the profile's own acceleration ``a_x`` at the preview point plus the speed error over
+      ``speed_time_constant_s`` (and a small integral for the rolling resistance), turned into motor
+      torque (the throttle map inverted, the motors' limit from the envelope) or brake pedal force (the
+      hydraulics' deceleration per newton of pedal); the throttle and the brake capped by the friction
+      ellipse at the car's own recent peak lateral acceleration (trail braking, power out of a corner).
+
+    ``s_offset`` is the racing line's arc length at the driver path's start; ``lap_length`` the line's
+    length on a closed track (the profile repeats). ``profile`` is the speed plan, ``envelope`` the
+    envelope it was planned on, ``steer`` a :class:`~fst_drake.lapsim.envelope.SteerTable`,
+    ``mass_kg`` the car's, ``brake_mps2_per_N`` the deceleration per newton of pedal.
     """
 
     def __init__(
@@ -135,82 +153,162 @@ class LapDriver(DriverSystem):
         profile=None,
         s_offset: float = 0.0,
         lap_length: float | None = None,
-        preview_time_s: float = 0.3,
-        preview_distance_m: float = 1.5,
+        preview_time_s: float = 0.15,
+        preview_distance_m: float = 0.5,
         envelope=None,
+        limits=None,
+        steer=None,
+        brake_mps2_per_N: float = 0.0,
+        throttle_map=((0.0, 0.0), (1.0, 1.0)),
         **kwargs,
     ):
         super().__init__(*args, **kwargs)
         self._env = envelope
+        self._limits = limits if limits is not None else envelope
+        self._steer_tab = steer
         self._ay_hold = 0.0
         self._prof_s = np.asarray(profile.s, float)
         self._prof_v = np.asarray(profile.v, float)
+        self._prof_ax = np.asarray(profile.ax, float)
         self._s_offset = float(s_offset)
         self._lap = lap_length
         self._prev_t = float(preview_time_s)
         self._prev_d = float(preview_distance_m)
+        self._brake_per_N = float(brake_mps2_per_N)
+        tm = np.asarray(throttle_map, float)
+        # Fraction of the motors' torque -> pedal travel (the map's rising part inverted).
+        k = int(np.flatnonzero(tm[:, 1] <= tm[0, 1] + 1e-12)[-1])
+        self._map_frac, self._map_pedal = tm[k:, 1], tm[k:, 0]
+        # The path's heading and curvature against its arc length, smooth (the polyline's own heading
+        # is constant along a segment and jumps at the vertices).
+        p = self._path
+        pts = p.points
+        seg = np.diff(pts, axis=0)
+        h = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+        s = p.arc_lengths
+        self._hs = 0.5 * (s[:-1] + s[1:])
+        self._h = h
+        self._ks = s
+        self._k = np.array([p.curvature_at(x) for x in s])
         self._last_s = 0.0
         self._last_cte = 0.0
         self._last_v = 0.0
         self._target = self._profile_target
 
+    def _plan_at(self, s_line: float, table: np.ndarray) -> float:
+        if self._lap:
+            s_line = s_line % self._lap
+        return float(np.interp(s_line, self._prof_s, table))
+
     def _profile_target(self, t: float, distance: float) -> float:
         s = self._last_s + self._s_offset + self._prev_d + self._prev_t * max(self._last_v, 0.0)
-        if self._lap:
-            s = s % self._lap
-        return float(np.interp(s, self._prof_s, self._prof_v))
+        return self._plan_at(s, self._prof_v)
 
     def compute(self, x, t, old, first=False):
+        from fst_drake.driver.control import rate_limit, tracking_steer
+        from fst_drake.plant.chassis_state import read_chassis
+
         self._last_s = float(old[4])
         self._last_cte = float(old[5])
         self._last_v = float(old[7])
         new = super().compute(x, t, old, first)
+        d = self._d
+        pf = d.path_follow
+        dt = 0.0 if first else self.update_period_s
+        ch = read_chassis(x, self._chassis)
+        v = ch.forward_speed
+        vp = max(v, 0.0)
+        s_path, e = float(new[4]), float(new[5])
+        # --- steering ---
+        r = ch.yaw_rate
+        xr = self._x_rear
+        vx = ch.v[0] - r * xr * ch.ex[1]
+        vy = ch.v[1] + r * xr * ch.ex[0]
+        psi_path = float(np.interp(s_path, self._hs, self._h))
+        course = math.atan2(vy, vx) if math.hypot(vx, vy) > 1.0 else ch.heading
+        dchi = (course - psi_path + math.pi) % (2.0 * math.pi) - math.pi
+        kappa = float(np.interp(s_path + vp * pf.feedforward_preview_s, self._ks, self._k))
+        steer = math.atan(self._L * kappa)
+        if self._steer_tab is not None:
+            steer += self._steer_tab.at(vp, vp * vp * kappa)
+        omega = min(vp / pf.tracking_length_m, pf.tracking_omega_max_radps)
+        omega = max(omega, pf.tracking_omega_max_radps * 0.25)
+        steer += tracking_steer(e, dchi, vp, self._L, omega, pf.tracking_damping)
+        # Yaw damping: the yaw rate against the one the line asks for here, as road-wheel steer of a
+        # kinematic bicycle (L / v per rad/s). It counter-steers a car that starts to oversteer (which
+        # its course, still on the line, does not yet show) and adds steer to one slow to turn in.
+        k_here = float(np.interp(s_path, self._ks, self._k))
+        steer -= pf.yaw_damping * self._L / max(vp, 3.0) * (r - vp * k_here)
+        cte_int = float(old[_I_CTE_INT])
         if not first:
-            # The cross-track integral leaks (CTE_LEAK_S): on a lap of short alternating corners an
+            # The offset's integral leaks (CTE_LEAK_S): on a lap of short alternating corners an
             # integral held from the last corner would steer the car off the line down the next straight.
-            new[_I_CTE_INT] *= math.exp(-self.update_period_s / CTE_LEAK_S)
-        if self._env is not None:
-            # The friction ellipse at the lateral acceleration the car has now (v times yaw rate): the
-            # throttle only as far as the rear tires have grip left (a driver feeding in the power out
-            # of a corner), the brake eased as the turn tightens (trail braking).
-            from fst_drake.plant.chassis_state import read_chassis
-
-            ch = read_chassis(x, self._chassis)
-            v = max(ch.forward_speed, 0.0)
-            # The lateral acceleration's recent peak (decaying over AY_HOLD_S): through a slalom's
-            # change of direction |ay| passes zero for an instant, which is no time to floor it.
-            dt = 0.0 if first else self.update_period_s
-            self._ay_hold = (
-                max(abs(v * ch.yaw_rate), self._ay_hold * math.exp(-dt / AY_HOLD_S))
-                if not first
-                else abs(v * ch.yaw_rate)
-            )
-            ay = self._ay_hold
-            env = self._env
-            motor = float(np.interp(v, env.v, env._motor))
-            drag = float(np.interp(v, env.v, env._drag))
-            if motor > 0:
-                new[1] = min(new[1], max(0.0, (float(env.ax_drive(v, ay)) + drag) / motor))
-            full = float(env.ax_brake(v, 0.0))
-            if full > 0 and self._d.speed_control is not None:
-                pedal = self._d.speed_control.brake_pedal_full_N
-                new[2] = min(new[2], pedal * float(env.ax_brake(v, ay)) / full)
+            if abs(e) < pf.cross_track_integral_band_m:
+                cte_int += e * dt
+            cte_int *= math.exp(-dt / CTE_LEAK_S)
+        new[_I_CTE_INT] = cte_int
+        steer -= pf.ki_cross_track_rad_per_m_s * cte_int
+        desired = steer * self._ratio
+        if first:
+            new[0] = max(-d.max_steering_wheel_rad, min(d.max_steering_wheel_rad, desired))
+        else:
+            new[0] = rate_limit(float(old[0]), desired, d.max_steering_wheel_rate_radps, dt, d.max_steering_wheel_rad)
+        # --- pedals ---
+        env, lim = self._env, self._limits
+        sc = d.speed_control
+        ahead = self._prev_d + self._prev_t * vp
+        v_t = self._plan_at(s_path + self._s_offset + ahead, self._prof_v)
+        # The acceleration that brings the car from its speed to the plan's at the preview point: the
+        # plan's own a_x when the car is on the plan, more when it is slower (a car late out of a corner
+        # keeps accelerating until it meets the plan's braking curve), less when faster.
+        a_t = (v_t * v_t - vp * vp) / (2.0 * max(ahead, 0.5))
+        err = self._plan_at(s_path + self._s_offset, self._prof_v) - v
+        integ = float(old[_I_SPEED_INT])
+        if not first and abs(err) < sc.integral_band_mps:
+            integ += err * dt
+        elif abs(err) >= sc.integral_band_mps:
+            integ = 0.0
+        integ = max(-2.0, min(2.0, integ))
+        new[_I_SPEED_INT] = integ
+        a_des = a_t + SPEED_KI_PER_S2 * integ
+        drag = float(np.interp(vp, env.v, env._drag))
+        motor = float(np.interp(vp, env.v, env._motor))
+        # The lateral acceleration's recent peak (decaying over AY_HOLD_S): through a slalom's change of
+        # direction |ay| passes zero for an instant, which is no time to floor it.
+        ay_now = abs(vp * r)
+        self._ay_hold = ay_now if first else max(ay_now, self._ay_hold * math.exp(-dt / AY_HOLD_S))
+        ay = self._ay_hold
+        thr, brk = 0.0, 0.0
+        if v_t < 0.05 and abs(v) < sc.standstill_speed_mps:
+            brk = sc.standstill_brake_N
+        elif a_des + drag >= 0.0:
+            frac = (a_des + drag) / max(motor, 1e-6)
+            frac = min(frac, max(0.0, (float(lim.ax_drive(vp, ay)) + drag) / max(motor, 1e-6)))
+            thr = float(np.interp(min(max(frac, 0.0), 1.0), self._map_frac, self._map_pedal)) if frac > 0 else 0.0
+        else:
+            decel = -(a_des + drag)
+            decel = min(decel, max(0.0, float(lim.ax_brake(vp, ay)) - drag))
+            brk = min(decel / max(self._brake_per_N, 1e-9), sc.brake_pedal_full_N)
+        new[1], new[2] = thr, brk
+        new[6] = v_t
         return new
 
 
 def line_path(line, s_from: float, laps: int, run_out_m: float = 40.0) -> DriverPath:
-    """The racing line as the driver's path: from ``s_from`` on, ``laps`` more times round a closed line,
-    then a straight run-out."""
-    pts = line.points
+    """The racing line as the driver's path (with the line's own curvature): from ``s_from`` on, ``laps``
+    more times round a closed line, then a straight run-out."""
+    pts, k = line.points, line.curvature
+    keep = line.s >= s_from
     if line.closed:
-        parts = [pts[line.s >= s_from]] + [pts] * laps + [pts[:1]]
-        p = np.vstack(parts)
+        p = np.vstack([pts[keep]] + [pts] * laps + [pts[:1]])
+        kk = np.concatenate([k[keep]] + [k] * laps + [k[:1]])
     else:
-        p = pts[line.s >= s_from]
+        p, kk = pts[keep], k[keep]
     d = p[-1] - p[-2]
     d = d / np.linalg.norm(d)
     p = np.vstack([p, p[-1] + d * run_out_m])
-    return DriverPath(p)
+    kk = np.append(kk, 0.0)
+    return DriverPath(p, kk)
 
 
 # --- results ----------------------------------------------------------------------------------
@@ -485,7 +583,7 @@ def _setup(scenario, vehicle):
 
 
 def make_lap_driver(scenario, vehicle, car):
-    from fst_drake.events.common import channel, closed_loop, driver_def, make_driver_system
+    from fst_drake.events.common import channel, closed_loop, driver_def
 
     st, track, qss, drive, s_from, L = _setup(scenario, vehicle)
     d = driver_def(
@@ -494,23 +592,50 @@ def make_lap_driver(scenario, vehicle, car):
     from fst_drake.driver.config import SpeedTargetDef
 
     d = closed_loop(d, target=SpeedTargetDef(mode="constant", value_mps=0.0), path=True)
-    if scenario.driver is None or scenario.driver.path_follow is None:
-        # A lap is driven at up to ~30 m/s through transients (a slalom's 1 Hz weave): a longer
-        # preview than the default 0.15 s keeps pure pursuit from building up a weave of its own.
-        d.path_follow.preview_time_s = 0.3
+    from fst_drake.events.common import steering_ratio_estimate, wheelbase
+    from fst_drake.forces.brakes import torque_capacities
+    from fst_drake.mechanics.weight_transfer import mass_properties
+
     path = line_path(qss.line, s_from, lap_count(st, track) + 1)
-    return make_driver_system(
-        vehicle,
+    mp = mass_properties(vehicle)
+    r_w = float(vehicle.rear.hardpoints.wheel_center[2])
+    per_N = 0.0
+    if vehicle.brakes is not None:
+        t_f, t_r = torque_capacities(1000.0, vehicle.brakes)
+        per_N = 2.0 * (t_f + t_r) / r_w / mp.mass / 1000.0
+    pt = vehicle.powertrain
+    tmap = pt.throttle_map if pt is not None and pt.throttle_map else [[0.0, 0.0], [1.0, 1.0]]
+    return LapDriver(
         car.layout,
         d,
+        wheelbase(vehicle),
+        steering_ratio_estimate(vehicle),
+        # The point whose offset and distance along the line the driver measures: the CG (the plan's).
+        rear_axle_x_m=float(mp.cg[0]),
         path=path,
-        cls=LapDriver,
         profile=drive.profile,
         s_offset=s_from,
         lap_length=L if track.closed else None,
         preview_time_s=st.preview_time_s,
         envelope=drive.envelope,
+        limits=qss.envelope,
+        steer=steer_of(vehicle, scenario.road.friction_scale),
+        brake_mps2_per_N=per_N,
+        throttle_map=tmap,
     )
+
+
+_STEER: dict = {}
+
+
+def steer_of(vehicle, friction_scale: float):
+    """The car's steady-state steer table (:func:`fst_drake.lapsim.envelope.steer_table`), cached."""
+    key = (repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero)), friction_scale)
+    if key not in _STEER:
+        from fst_drake.lapsim.envelope import steer_table
+
+        _STEER[key] = steer_table(vehicle, friction_scale)
+    return _STEER[key]
 
 
 def start_pose(qss, line_s: float, x_cg: float) -> tuple[tuple[float, float], float]:

@@ -206,3 +206,85 @@ def point_mass_envelope(
     env._drag = np.zeros_like(v)
     env._motor = np.full_like(v, 1e9)
     return env
+
+
+@dc.dataclass
+class SteerTable:
+    """The steady-state steer a car needs on top of the geometric ``L kappa`` (the handling diagram).
+
+    ``delta_us[i, j]``: front less rear axle slip angle, rad, at speed ``v[i]`` and lateral
+    acceleration ``ay_frac[j] x ay_max(v[i])`` (a positive turn; odd in the turn's direction).
+    """
+
+    v: np.ndarray
+    ay_frac: np.ndarray
+    ay_max: np.ndarray  # at each v, m/s^2
+    delta_us: np.ndarray
+
+    def at(self, v: float, ay: float) -> float:
+        """Front less rear slip angle at speed v and lateral acceleration ay (signed), rad."""
+        i = min(max(int(np.searchsorted(self.v, v) - 1), 0), len(self.v) - 2)
+        f = min(max((v - self.v[i]) / (self.v[i + 1] - self.v[i]), 0.0), 1.0)
+        out = 0.0
+        for k, w in ((i, 1.0 - f), (i + 1, f)):
+            r = min(abs(ay) / max(self.ay_max[k], 1e-9), float(self.ay_frac[-1]))
+            out += w * float(np.interp(r, self.ay_frac, self.delta_us[k]))
+        return math.copysign(out, ay)
+
+
+def steer_table(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> SteerTable:
+    """The steady-state steer of the car's handling diagram, from the same model as :func:`car_envelope`.
+
+    At each speed and lateral acceleration each axle carries the share of ``m a_y`` that leaves no yaw
+    moment about the CG, its two tires at the loads of the envelope's model (weight, aero, the lateral
+    transfer split by the roll-stiffness share); the axle's slip angle is the one at which its two tires'
+    pure-slip side forces (the .tir file, no camber) add up to that share (the peak's where they cannot).
+    A driver's steering feed-forward: ``delta = L kappa + (alpha_f - alpha_r)``.
+    """
+    v = np.arange(0.0, 45.01, 2.5) if v_grid is None else np.asarray(v_grid, float)
+    env = car_envelope(vehicle, friction_scale, v)
+    mp = mass_properties(vehicle)
+    m = mp.mass
+    x_cg, h = float(mp.cg[0]), float(mp.cg[2])
+    geo = all_corners(vehicle)
+    l = float(geo["fl"].wheel_center[0] - geo["rl"].wheel_center[0])
+    x_r = float(geo["rl"].wheel_center[0])
+    t_f = 2.0 * abs(float(geo["fl"].wheel_center[1]))
+    t_r = 2.0 * abs(float(geo["rl"].wheel_center[1]))
+    front_share_cg = (x_cg - x_r) / l
+    a = vehicle.aero
+    q = 0.5 * (a.air_density_kgpm3 if a else 1.225) * v * v
+    drag = q * (a.cda_m2 if a else 0.0)
+    lift = q * (a.cla_m2 if a else 0.0)
+    x_a, z_a = (float(a.reference_point[0]), float(a.reference_point[2])) if a else (x_cg, h)
+    fz_f0 = m * G * front_share_cg + lift * (x_a - x_r) / l - drag * z_a / l
+    fz_r0 = m * G + lift - fz_f0
+    chi = roll_stiffness(vehicle).front_share
+    tires = {ax: TireModel(vehicle.tire_path(ax), friction_scale=friction_scale) for ax in ("front", "rear")}
+    frac = np.linspace(0.0, 1.0, 21)
+    alpha = np.radians(np.linspace(0.0, 20.0, 201))
+    out = np.zeros((len(v), len(frac)))
+    for i in range(len(v)):
+        ay = frac * env.ay_max[i]
+        slip = {}
+        for ax, fz0, share, t, cs in (
+            ("front", fz_f0[i], front_share_cg, t_f, chi),
+            ("rear", fz_r0[i], 1.0 - front_share_cg, t_r, 1.0 - chi),
+        ):
+            d = cs * m * ay * h / t
+            fo = np.maximum(0.5 * fz0 + d, 1.0)[:, None]
+            fi = np.maximum(0.5 * fz0 - d, 1.0)[:, None]
+            tire = tires[ax]
+            f_axle = np.abs(tire.evaluate(fo, 0.0, alpha[None, :], 0.0).Fy) + np.abs(
+                tire.evaluate(fi, 0.0, alpha[None, :], 0.0).Fy
+            )
+            need = share * m * ay
+            res = np.zeros(len(ay))
+            for j in range(len(ay)):
+                f = f_axle[j]
+                k = int(np.argmax(f))
+                rising = np.maximum.accumulate(f[: k + 1])
+                res[j] = float(np.interp(need[j], rising, alpha[: k + 1])) if k > 0 else 0.0
+            slip[ax] = res
+        out[i] = slip["front"] - slip["rear"]
+    return SteerTable(v=v, ay_frac=frac, ay_max=env.ay_max.copy(), delta_us=out)
