@@ -118,6 +118,9 @@ class Event:
     name: ClassVar[str] = ""
     title: ClassVar[str] = ""
     settings: ClassVar[type] = NoSettings
+    # Stream the channels to the run folder in chunks while simulating (fst_drake.events.stream): for
+    # long runs whose results need only the sample-rate data (not every plant step's state).
+    streams: ClassVar[bool] = False
 
     def check_settings(self, settings: Any, file: str) -> None:
         """Refuse settings that are inconsistent together (an InputError naming ``file`` and the key)."""

@@ -10,6 +10,7 @@ autocross's, plus the energy figures when the car has a battery model
 and efficiency scoring are not modelled.
 """
 
+import copy
 import dataclasses as dc
 
 from fst_drake.errors import InputError
@@ -33,6 +34,9 @@ class EnduranceDef:
     run_out_m: float = positive(3.0, unit="m", optional=True, doc="simulated past the last lap's line")
     off_track_m: float = positive(6.0, unit="m", optional=True, doc="past the lane's half width: the run stops")
     staging_m: float = positive(3.0, unit="m", optional=True, doc="unused on a flying lap (the plans' key)")
+    # The motors' traction control (powertrain.yaml's, as the autocross's launch control turns it on): the
+    # lap driver asks for the power out of every corner, and the rear tires' slip is the controller's.
+    traction_control: bool = optional(True)
 
 
 def check_settings(st: EnduranceDef, file: str) -> None:
@@ -41,6 +45,16 @@ def check_settings(st: EnduranceDef, file: str) -> None:
         raise InputError(file, "endurance.laps", f"expected 0 (from distance_m) or a positive count, got {st.laps}")
     if not lap.track_of(st).closed:
         raise InputError(file, "endurance.track", f"expected a closed track (a loop), got the open {st.track}")
+
+
+def adjust_vehicle(scenario, vehicle):
+    """Traction control on (or off) as the settings say."""
+    if vehicle.powertrain is None:
+        return vehicle
+    v = copy.copy(vehicle)
+    v.powertrain = copy.deepcopy(vehicle.powertrain)
+    v.powertrain.traction_control.enabled = bool(scenario.endurance.traction_control)
+    return v
 
 
 def results(run) -> dict:
@@ -70,7 +84,9 @@ class Endurance(Event):
     name = "endurance"
     title = "endurance"
     settings = EnduranceDef
+    streams = True
     check_settings = staticmethod(check_settings)
+    adjust_vehicle = staticmethod(adjust_vehicle)
     make_driver = staticmethod(lap.make_lap_driver)
     initialize = staticmethod(lap.initialize_lap)
     make_stop_condition = staticmethod(lap.lap_stop_condition)

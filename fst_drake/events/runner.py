@@ -68,6 +68,7 @@ class RunData:
     timings: dict[str, float] = field(default_factory=dict)
     settle: Any = None
     command_time: float | None = None
+    stream: Any = None  # the ChannelStream of a streamed run (fst_drake.events.stream)
 
     def sample_states(self) -> np.ndarray:
         """The plant state at each sample instant (``times``), (n, nq + nv)."""
@@ -106,12 +107,18 @@ def simulate(
     meshcat=None,
     extra: Callable | None = None,
     collect: bool = True,
+    stream_folder: Path | None = None,
+    stream_chunk_s: float | None = None,
 ) -> RunData:
     """Build the car for the scenario's event, simulate it, collect the channels.
 
     ``meshcat`` and ``extra`` (more systems for the diagram, e.g. the live
     viewer's overlays: ``extra(builder, car, spatial) -> [ChannelSource]``)
     come from the caller; ``collect=False`` skips building the channels.
+    ``stream_folder``: for an event that ``streams`` (and a run that does not keep the full-rate loads),
+    the channels are built in chunks of ``stream_chunk_s`` simulated seconds while the car runs and
+    appended to files there (:mod:`fst_drake.events.stream`); ``run.full_states`` then holds the
+    states at the samples only, and ``run.stream`` the stream.
     """
     t_enter = time.perf_counter()
     ev = get_event(scenario.event)
@@ -145,6 +152,12 @@ def simulate(
     lay = cd.car.layout
     bar = _Progress(scenario.duration, progress)
     stop = ev.make_stop_condition(scenario, cd)
+    streamer = None
+    if stream_folder is not None and ev.streams and not scenario.output.full_rate_loads:
+        from fst_drake.events.stream import CHUNK_S, ChannelStream
+
+        streamer = ChannelStream(cd, stream_folder, stream_chunk_s or CHUNK_S)
+    run.stream = streamer
     wall0 = time.perf_counter()
     cpu0 = time.process_time()
     t = 0.0
@@ -161,6 +174,8 @@ def simulate(
             x = plant.GetPositionsAndVelocities(plant_ctx)
             _check_sane(t, x, cd)
             bar.update(t, float(np.linalg.norm(x[lay.chassis_v[3:5]])))
+            if streamer is not None:
+                streamer.maybe_flush(context, t)
             if stop is not None:
                 verdict = stop(t, x, context)
                 if verdict:
@@ -179,7 +194,15 @@ def simulate(
     run.timings.update(setup=wall0 - t_enter - settle_s, settle=settle_s, simulation=run.wall_time)
     run.end_time = context.get_time()
     run.final_state = plant.GetPositionsAndVelocities(plant_ctx).copy()
-    if collect:
+    if streamer is not None:
+        t_collect = time.perf_counter()
+        streamer.flush(context, final=True)
+        if collect:
+            run.times, run.channels, run.full_states = streamer.load()
+            run.full_times = run.times
+            run.tire_channel_names = list(cd.systems["tires"].channel_names())
+        run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
+    elif collect:
         t_collect = time.perf_counter()
         _collect(run, context)
         run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
@@ -218,36 +241,53 @@ def _collect(run: RunData, context) -> None:
         times = np.array(channel_logs[0].sample_times())
     else:
         times = run.full_times[:1]
-    n = len(times)
     run.times = times
-    idx = np.clip(np.searchsorted(run.full_times, times - 1e-9), 0, max(len(run.full_times) - 1, 0))
-    states = run.sample_states()
-    ch: dict[str, np.ndarray] = {"time_s": times}
-    if len(states):
-        ch.update(chassis_channels(states, times, cd.car.layout, run.full_states, run.full_times))
-    for src, lg in zip(cd.channel_sources, channel_logs):
-        data = np.array(lg.data()).T[:n]
-        for j, name in enumerate(src.names):
-            ch[name] = data[:, j] if len(data) else np.zeros(0)
     run.tire_channel_names = list(cd.systems["tires"].channel_names())
     if cd.tire_logger is not None:
         run.full_tire_rows = np.array(cd.tire_logger.FindLog(context).data()).T
     if cd.drive_logger is not None:
         run.full_drive_torques = np.array(cd.drive_logger.FindLog(context).data()).T
+    sources = [np.array(lg.data()).T for lg in channel_logs]
+    run.channels = compute_channels(
+        cd,
+        times,
+        run.full_times,
+        run.full_states,
+        sources,
+        run.full_tire_rows if cd.tire_logger is not None else None,
+        run.full_drive_torques,
+    )
+
+
+def compute_channels(cd: CarDiagram, times, full_times, full_states, sources, tire_rows, drive_torques) -> dict:
+    """The channels at the sample instants ``times`` from the full-rate state (and tire and drive-torque
+    rows, when logged) and the channel sources' logged rows (one array per source, a row per sample).
+    Row by row: a sample's channels need only its own full-rate rows and their neighbours, so a run can
+    be collected in pieces (:mod:`fst_drake.events.stream`) to the same numbers."""
+    n = len(times)
+    idx = np.clip(np.searchsorted(full_times, times - 1e-9), 0, max(len(full_times) - 1, 0))
+    states = full_states[idx] if len(full_states) else np.zeros((0, 0))
+    ch: dict[str, np.ndarray] = {"time_s": times}
+    if len(states):
+        ch.update(chassis_channels(states, times, cd.car.layout, full_states, full_times))
+    for src, data in zip(cd.channel_sources, sources):
+        data = data[:n]
+        for j, name in enumerate(src.names):
+            ch[name] = data[:, j] if len(data) else np.zeros(0)
     if len(states):
         ch.update(wheel_channels(cd.car, states))
-        tire_rows = (run.full_tire_rows, run.tire_channel_names) if cd.tire_logger is not None else None
+        rows = (tire_rows, list(cd.systems["tires"].channel_names())) if tire_rows is not None else None
         ch.update(
             link_channels(
                 cd.car,
-                run.full_states,
+                full_states,
                 np.maximum(idx, 1),
-                tire_rows,
-                run.full_drive_torques,
+                rows,
+                drive_torques,
                 road=cd.systems.get("road"),
             )
         )
-    run.channels = ch
+    return ch
 
 
 # ----------------------------------------------------------------------------
@@ -302,7 +342,7 @@ def _simulate_and_write(
     scenario_path, scenario, vehicle, out, partial, overrides, progress, meshcat, extra, started_at, worker
 ) -> tuple[Path, RunData]:
     t_sim = time.perf_counter()
-    run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat, extra=extra)
+    run = simulate(scenario, vehicle, progress=progress, meshcat=meshcat, extra=extra, stream_folder=partial)
     run.timings["startup"] = t_sim - started_at + run.timings.pop("setup", 0.0)
     ev = get_event(scenario.event)
     t_results = time.perf_counter()
@@ -341,6 +381,8 @@ def _simulate_and_write(
         waited = time.perf_counter() - t_wait
         run.timings["plots"] += waited
         t_write += waited
+    if run.stream is not None:
+        run.stream.remove_files()  # timeseries.csv and states.npz hold it all now
     road_setup.write_profile(partial, run)  # road_profile.csv for a non-flat road
     now = time.perf_counter()
     run.timings["writing"] = now - t_write

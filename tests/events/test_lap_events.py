@@ -143,3 +143,33 @@ def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
     assert inside.all()
     # No faster than the QSS lap of the car's own envelope (a point mass at the limit everywhere).
     assert r["best_lap_s"] > r["qss_lap_s"]
+    # Within 5 % of the QSS lap of the envelope the driver plans with (the car's own, its lateral and
+    # braking limits scaled by the driver's margins), made here from the lap-time simulator's parts and
+    # the lap timed here from the CG's own crossings of the start and finish lines: the transient car
+    # drives the point mass's lap at the same limits within 5 %.
+    import copy
+
+    from fst_drake.lapsim.envelope import car_envelope
+    from fst_drake.lapsim.lap import car_width, plan_on_line
+    from fst_drake.mechanics.weight_transfer import mass_properties
+    from fst_drake.tracks.racing_line import minimum_curvature
+
+    st = run.scenario.autocross
+    env = car_envelope(run.vehicle, run.scenario.road.friction_scale)
+    scaled = copy.deepcopy(env)
+    scaled.ay_max = env.ay_max * st.lateral_margin
+    scaled.ax_brake_max = (env.ax_brake_max - env._drag) * st.brake_margin + env._drag
+    line = minimum_curvature(tr, 0.5 * car_width(run.vehicle) + 0.5)
+    qss_driver = plan_on_line(tr, line, scaled, True, st.staging_m).lap_time_s
+    x_cg = float(mass_properties(run.vehicle).cg[0])
+    ch = run.channels
+    cg = np.column_stack([ch["x_m"] + x_cg * np.cos(ch["yaw_rad"]), ch["y_m"] + x_cg * np.sin(ch["yaw_rad"])])
+    tan = tr.tangents()
+    js = [int(np.argmin(np.hypot(*(tr.centre - p).T))) for p in cg]
+    along = np.array([tr.s[j] + (p - tr.centre[j]) @ tan[j] for j, p in zip(js, cg)])
+    t = ch["time_s"]
+    lap_s = t[np.argmax(along >= tr.finish)] - t[np.argmax(along >= tr.start_s)]
+    assert abs(lap_s - r["best_lap_s"]) < 0.05
+    assert lap_s < 1.05 * qss_driver, (lap_s, qss_driver)
+    # Streamed to the run folder as it went; the complete folder holds the usual files only.
+    assert not list(folder.glob("stream*"))
