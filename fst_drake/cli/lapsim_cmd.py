@@ -44,6 +44,9 @@ def register(sub) -> None:
     )
     p.add_argument("--flying", dest="standing", action="store_false", help="a flying lap")
     p.add_argument("--friction-scale", type=float, default=1.0, help="road friction relative to the tire fit")
+    p.add_argument(
+        "--no-plots", dest="plots", action="store_false", help="leave out plots/ (a quick lap, e.g. in a sweep)"
+    )
     p.set_defaults(func=_run)
 
 
@@ -64,7 +67,12 @@ def _run(args) -> int:
     t2 = time.perf_counter()
     out = args.out or Path("runs") / f"lapsim-{Path(args.track).stem}-{time.strftime('%Y%m%d-%H%M%S')}"
     folder = write_lapsim_folder(
-        plan, out, vehicle, compare=args.compare, timings={"read_s": t1 - t0, "plan_s": t2 - t1}
+        plan,
+        out,
+        vehicle,
+        compare=args.compare,
+        timings={"read_s": t1 - t0, "plan_s": t2 - t1},
+        draw_plots=args.plots,
     )
     start = "standing start" if plan.standing_start else "flying lap"
     print(

@@ -8,15 +8,20 @@ from pathlib import Path
 import numpy as np
 
 from fst_drake.events import run_folder
-from fst_drake.lapsim import plots
 from fst_drake.lapsim.lap import LapPlan, centre_distance
 from fst_drake.output import write_columns, write_json
 
 
 def write_lapsim_folder(
-    plan: LapPlan, out: Path, vehicle, compare: Path | None = None, timings: dict | None = None
+    plan: LapPlan,
+    out: Path,
+    vehicle,
+    compare: Path | None = None,
+    timings: dict | None = None,
+    draw_plots: bool = True,
 ) -> Path:
-    """Write the folder; ``compare`` a multibody run of the same track (its speed against distance on the plot)."""
+    """Write the folder; ``compare`` a multibody run of the same track (its speed against distance on the plot).
+    ``draw_plots=False`` leaves out plots/ (and matplotlib: a sweep's quick lap)."""
     other = None
     if compare is not None:
         other = run_folder.RunFolder(compare)
@@ -75,7 +80,16 @@ def write_lapsim_folder(
         "time_split_s": timings or {},
         "written": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
-    pl = partial / "plots"
+    if draw_plots:
+        _plots(plan, partial / "plots", other, results, d)
+    write_json(partial / "summary.json", summary)
+    return run_folder.finish(partial, Path(out), "ok")
+
+
+def _plots(plan: LapPlan, pl: Path, other, results: dict, d: np.ndarray) -> None:
+    from fst_drake.lapsim import plots
+
+    p = plan.profile
     pl.mkdir()
     title = f"{plan.track.name}: QSS lap {plan.lap_time_s:.2f} s"
     xy = plan.line.points
@@ -92,5 +106,3 @@ def write_lapsim_folder(
         curves.append((f"multibody ({other.name})", ch["track_distance_m"], ch["speed_mps"]))
     plots.speed_distance(pl / "speed_distance.png", curves, title, limit=(d, p.v_corner))
     plots.gg_envelope(pl / "gg_envelope.png", plan.envelope, [("QSS lap", p.ay, p.ax)], title)
-    write_json(partial / "summary.json", summary)
-    return run_folder.finish(partial, Path(out), "ok")

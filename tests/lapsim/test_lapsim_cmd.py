@@ -35,3 +35,14 @@ def test_lapsim_writes_its_folder(tmp_path, capsys):
     assert "computed from the vehicle files" in s["method"]["envelope"]
     # Never overwritten.
     assert main(["lapsim", str(REPO / "models" / "tracks" / "endurance.yaml"), "--out", str(out)]) == 2
+
+
+def test_lapsim_without_plots_writes_the_same_lap_and_no_figures(tmp_path):
+    track = str(REPO / "models" / "tracks" / "endurance.yaml")
+    assert main(["lapsim", track, "--out", str(tmp_path / "a")]) == 0
+    assert main(["lapsim", track, "--no-plots", "--out", str(tmp_path / "b")]) == 0
+    a = json.loads((tmp_path / "a" / "summary.json").read_text())["results"]
+    b = json.loads((tmp_path / "b" / "summary.json").read_text())["results"]
+    assert a == b
+    assert (tmp_path / "a" / "lapsim.csv").read_text() == (tmp_path / "b" / "lapsim.csv").read_text()
+    assert not (tmp_path / "b" / "plots").exists()
