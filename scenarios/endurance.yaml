@@ -1,7 +1,8 @@
 # FS endurance: flying laps of a closed track to 22 km (the FS rules), the
 # number of laps from the track's length (endurance.laps overrides). Default
 # track: models/tracks/endurance.yaml (the project's own layout, 439 m: 51 laps).
-# A full 22 km is about 1400 s of simulated time: try --set endurance.laps=2 first.
+# A full 22 km is about 1230 s of simulated time (51 laps of ~24 s), about 35 min of one core
+# (0.59 simulated s per CPU s, measured on 3 laps): try --set endurance.laps=2 first.
 event: endurance
 description: "FS endurance, the project's layout, dry"
 time_step: 0.002
@@ -19,3 +20,4 @@ endurance:
   brake_margin: 0.85
   preview_time_s: 0.15
   run_in_m: 30.0
+  traction_control: true  # the motors' (powertrain.yaml's), as the autocross's launch control
