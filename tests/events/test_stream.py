@@ -68,14 +68,15 @@ def _peak(sc, car, folder, monkeypatch) -> tuple[int, int]:
 def test_memory_does_not_grow_with_the_simulated_time(tmp_path, monkeypatch):
     from fst_drake.events import lap
 
-    short, car = _autocross(0.4)
-    long, _ = _autocross(1.2)
+    warm, car = _autocross(0.2)
+    short, _ = _autocross(0.3)
+    long, _ = _autocross(0.9)
     # The lap plan and the steer table are made once a process: made here, outside the measurement.
     from fst_drake.events.registry import get_event
 
     lap.plans(short.settings, get_event("autocross").adjust_vehicle(short, car), short.road.friction_scale, True)
     lap.steer_of(car, short.road.friction_scale)
-    _peak(short, car, tmp_path / "warm", monkeypatch)  # first calls' one-time allocations (imports, caches)
+    _peak(warm, car, tmp_path / "warm", monkeypatch)  # first calls' one-time allocations (imports, caches)
     p_short, rows_short = _peak(short, car, tmp_path / "a", monkeypatch)
     p_long, rows_long = _peak(long, car, tmp_path / "b", monkeypatch)
     # The state logger never held more than a chunk (0.1 s at the 2 ms step, plus the loop's
