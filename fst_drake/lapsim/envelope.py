@@ -229,7 +229,7 @@ class SteerTable:
         for k, w in ((i, 1.0 - f), (i + 1, f)):
             r = min(abs(ay) / max(self.ay_max[k], 1e-9), float(self.ay_frac[-1]))
             out += w * float(np.interp(r, self.ay_frac, self.delta_us[k]))
-        return math.copysign(out, ay)
+        return out if ay >= 0.0 else -out
 
 
 def steer_table(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> SteerTable:

@@ -39,3 +39,26 @@ def test_rate_limit():
     assert rate_limit(0.0, 1.0, 8.0, 0.005, 2.5) == pytest.approx(0.04)
     assert rate_limit(0.0, 0.01, 8.0, 0.005, 2.5) == pytest.approx(0.01)
     assert rate_limit(2.49, 3.0, 8.0, 0.005, 2.5) == 2.5
+
+
+def test_tracking_steer_returns_a_bicycle_to_its_line_as_a_critically_damped_oscillator():
+    """A kinematic bicycle (rear-axle reference, so its course is its heading) 0.3 m beside a straight
+    line, steered only by tracking_steer: small-angle theory gives y'' + 2 zeta omega y' + omega^2 y = 0,
+    so with zeta = 1 the offset is y0 (1 + omega t) exp(-omega t), with no overshoot."""
+    import math
+
+    from fst_drake.driver.control import tracking_steer
+
+    L, v, omega, zeta, y0 = 1.53, 10.0, 2.0, 1.0, 0.3
+    x, y, psi, dt = 0.0, y0, 0.0, 1e-4
+    worst = 0.0
+    for k in range(int(3.0 / dt)):
+        t = k * dt
+        worst = max(worst, abs(y - y0 * (1.0 + omega * t) * math.exp(-omega * t)))
+        assert y > -1e-3  # never across the line
+        delta = tracking_steer(y, psi, v, L, omega, zeta)
+        x += v * math.cos(psi) * dt
+        y += v * math.sin(psi) * dt
+        psi += v * math.tan(delta) / L * dt
+    assert worst < 0.02 * y0
+    assert abs(y) < 0.02 * y0 and abs(psi) < 1e-3

@@ -49,3 +49,31 @@ def test_power_limit(car):
     )
     # Power-limited at 30 m/s on this car (the tires could give more).
     assert env.ax_drive(v) == pytest.approx((p_wheels / v - drag) / m, rel=0.02)
+
+
+def test_steer_table_starts_with_the_linear_bicycles_understeer_gradient():
+    """At small lateral acceleration the front less rear slip angle is K a_y, with the linear bicycle's
+    K = m_f / C_f - m_r / C_r (each axle's share of the mass over its two tires' cornering stiffness at
+    their static loads, from the .tir file by a finite difference here); zero in a straight line."""
+    import numpy as np
+
+    from fst_drake.lapsim.envelope import steer_table
+    from fst_drake.plant.geometry import all_corners
+
+    car = load_vehicle(DEFAULT_VEHICLE_DIR)
+    tab = steer_table(car, v_grid=np.array([0.0, 2.5]))  # no aero load to speak of
+    mp = mass_properties(car)
+    geo = all_corners(car)
+    x_f, x_r = float(geo["fl"].wheel_center[0]), float(geo["rl"].wheel_center[0])
+    share_f = (float(mp.cg[0]) - x_r) / (x_f - x_r)
+    K = 0.0
+    for axle, share, sign in (("front", share_f, 1.0), ("rear", 1.0 - share_f, -1.0)):
+        t = TireModel(car.tire_path(axle))
+        fz = 0.5 * share * mp.mass * G
+        a = 1e-3
+        c = abs(float(t.evaluate(fz, 0.0, a, 0.0).Fy) - float(t.evaluate(fz, 0.0, -a, 0.0).Fy)) / (2 * a)
+        K += sign * share * mp.mass / (2.0 * c)
+    ay = 0.05 * tab.ay_max[0]
+    assert tab.at(0.0, 0.0) == 0.0
+    assert tab.at(0.0, ay) == pytest.approx(K * ay, rel=0.15, abs=2e-5)
+    assert tab.at(0.0, -ay) == pytest.approx(-tab.at(0.0, ay))
