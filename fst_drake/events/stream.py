@@ -15,9 +15,9 @@ unwrapped across chunks.
 
 At the end :meth:`ChannelStream.load` reads the two files back (the sample-rate
 data only) for the results and the plots, and the run folder is written as
-always (``timeseries.csv``, ``states.npz``); the two stream files are removed
-when the folder is complete, and an interrupted or diverged run keeps them
-with what it had.
+always (``timeseries.csv``, ``states.npz``, whatever the run's status), and
+the stream files are removed. A process killed before that leaves them in the
+``.partial`` folder with every chunk it had finished.
 """
 
 from __future__ import annotations
