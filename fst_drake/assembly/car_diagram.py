@@ -1,6 +1,27 @@
 """The whole car as one Drake diagram: plant, force systems, driver inputs, loggers.
 
-Wiring (every port by name):
+Wiring, by default (every port by name):
+
+    driver ──discrete_state──► [θ, throttle, brake_pedal_N] (C++ demultiplexer) ──► controls
+    controls ──► [θ, 0] ──► plant steering desired state (column PD)
+    plant state, controls ──────────────────────────────────────┐
+    aero ──state (force in W, held at its own rate)──────────────┤
+    battery ──limits_W───────────────────────────────────────────┴─► whole-car forces
+    whole-car forces (tires, coilovers, ARBs, heave springs, brakes, motors, driveshaft reaction, aero)
+           ──generalized_force──► plant applied generalized force
+           ──wheel_torques──────► plant actuation (driven wheels)
+           ──powertrain_channels──► battery
+
+The per-step forces are one system (:mod:`fst_drake.forces.whole_car`) whose
+torques and powertrain channels Drake serves from its state in C++; the
+selections are C++ copies, so a plant step calls into Python twice (the
+force output and the force system's update) plus the battery's update; the
+driver and aero at their own rates. A driver without a ``discrete_state``
+output has its three output ports multiplexed instead.
+
+``separate_force_systems=True`` builds the force systems one by one (the same
+physics, one system each), as below; the whole-car system is checked against
+it (``tests/forces/test_whole_car.py``):
 
     driver ──steering_wheel_rad──► [θ, 0] ──► plant steering desired state (column PD)
            ──throttle, brake_pedal_N──► powertrain ──wheel_torques──► plant actuation (rear motors)
@@ -23,7 +44,14 @@ from typing import Any
 import numpy as np
 from pydrake.multibody.plant import ExternallyAppliedSpatialForceMultiplexer
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Adder, ConstantVectorSource, LogVectorOutput, MatrixGain
+from pydrake.systems.primitives import (
+    Adder,
+    ConstantVectorSource,
+    Demultiplexer,
+    LogVectorOutput,
+    MatrixGain,
+    Multiplexer,
+)
 
 from fst_drake.forces.aero import make_aero_system
 from fst_drake.forces.battery_system import make_battery_system
@@ -53,6 +81,7 @@ class CarDiagram:
     channel_loggers: list[Any]
     tire_logger: Any = None
     drive_logger: Any = None  # driven wheel torques every step, when the motors are inboard
+    tire_channel_names: list[str] = dc.field(default_factory=list)  # the tire channels' names, in order
 
     @property
     def plant(self):
@@ -81,6 +110,16 @@ def _tire_system(car: CarModel, friction_scale: float, road=None):
     return TireSystem(car.plant, wheels, tires, road if road is not None else FlatRoad(), time_step=car.time_step)
 
 
+def _tire_set(car: CarModel, friction_scale: float, road=None):
+    """The Magic Formula tires of the four wheels (fst_drake.tires) on ``road`` (default flat), no Drake system."""
+    from fst_drake.tires.road import FlatRoad
+    from fst_drake.tires.tire_system import TireSet
+
+    tires = load_tire_models(car.vehicle, friction_scale)
+    wheels = {c: car.corners[c].wheel for c in CORNERS}
+    return TireSet(wheels, tires, road if road is not None else FlatRoad(), time_step=car.time_step)
+
+
 def build_car_diagram(
     vehicle,
     time_step: float = 1e-3,
@@ -92,6 +131,7 @@ def build_car_diagram(
     extra: Any = None,
     full_rate_loads: bool = False,
     road: Any = None,
+    separate_force_systems: bool = False,
 ) -> CarDiagram:
     """Build the car's diagram.
 
@@ -101,7 +141,9 @@ def build_car_diagram(
     no pedals. ``extra(builder, car)`` may add systems
     (e.g. a test rig's forces) and return a list of ChannelSource. ``road`` is
     the :class:`~fst_drake.tires.road.Road` under the tires (default flat);
-    it is kept as ``systems["road"]``.
+    it is kept as ``systems["road"]``. ``separate_force_systems`` builds one
+    Drake system per force model instead of the whole-car force system (the
+    same results; slower).
     """
     builder = DiagramBuilder()
     car = build_car(builder, vehicle, time_step=time_step, compliant=compliant, visuals=meshcat is not None)
@@ -120,6 +162,69 @@ def build_car_diagram(
         if _has_input(driver, "plant_state"):
             builder.Connect(state, driver.GetInputPort("plant_state"))
     systems["driver"] = driver
+    if separate_force_systems:
+        spatial, tires_channels, drive_torques = _separate_force_systems(
+            builder, car, driver, channels, systems, friction_scale, road
+        )
+        tire_channel_names = systems["tires"].channel_names()
+    else:
+        spatial, tires_channels, drive_torques = _whole_car_forces(
+            builder, car, driver, channels, systems, friction_scale, road
+        )
+        tire_channel_names = systems["car_forces"].channel_names("tire")
+    systems["road"] = road
+    if extra is not None:
+        for src in extra(builder, car, spatial) or []:
+            channels.append(src)
+    if len(spatial) == 1:
+        builder.Connect(spatial[0], plant.get_applied_spatial_force_input_port())
+    elif spatial:
+        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(len(spatial)))
+        for i, port in enumerate(spatial):
+            builder.Connect(port, mux.get_input_port(i))
+        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+
+    if _has_output(driver, "channels"):
+        channels.append(ChannelSource(driver, driver.GetOutputPort("channels"), driver.channel_names()))
+
+    # --- logging ---------------------------------------------------------------------
+    state_logger = LogVectorOutput(state, builder, publish_period=time_step)
+    state_logger.set_name("state_log")
+    loggers = []
+    for src in channels:
+        lg = LogVectorOutput(src.port, builder, publish_period=sample_period)
+        loggers.append(lg)
+    # The tire channels at every step too: the rigid car's link loads come from
+    # the uprights' equations of motion, which need the tire wrench of each step;
+    # likewise the drive torques, whose reaction the driveshafts put into the chassis.
+    tire_logger = drive_logger = None
+    if full_rate_loads or not compliant:
+        tire_logger = LogVectorOutput(tires_channels, builder, publish_period=time_step)
+        if drive_torques is not None:
+            drive_logger = LogVectorOutput(drive_torques, builder, publish_period=time_step)
+    if meshcat is not None:
+        from pydrake.geometry import MeshcatVisualizer
+
+        MeshcatVisualizer.AddToBuilder(builder, car.scene_graph, meshcat)
+    diagram = builder.Build()
+    return CarDiagram(
+        diagram=diagram,
+        car=car,
+        systems=systems,
+        channel_sources=channels,
+        state_logger=state_logger,
+        channel_loggers=loggers,
+        tire_logger=tire_logger,
+        drive_logger=drive_logger,
+        tire_channel_names=list(tire_channel_names),
+    )
+
+
+def _separate_force_systems(builder, car, driver, channels, systems, friction_scale, road):
+    """One Drake system per force model. Returns the spatial-force ports for the plant, the tire
+    channels' port and the drive torques' port when the motors are inboard (else None)."""
+    plant = car.plant
+    state = plant.get_state_output_port()
     to_desired = builder.AddSystem(MatrixGain(np.array([[1.0], [0.0]])))
     to_desired.set_name("steering_desired_state")
     builder.Connect(driver.GetOutputPort("steering_wheel_rad"), to_desired.get_input_port())
@@ -187,7 +292,6 @@ def build_car_diagram(
     # --- spatial forces: tires + aero ---------------------------------------------
     spatial = []
     tires = _tire_system(car, friction_scale, road)
-    systems["road"] = road
     builder.AddSystem(tires)
     tires.set_name("tires")
     builder.Connect(plant.get_body_poses_output_port(), tires.GetInputPort("body_poses"))
@@ -202,50 +306,85 @@ def build_car_diagram(
         spatial.append(aero.GetOutputPort("spatial_forces"))
         channels.append(ChannelSource(aero, aero.GetOutputPort("channels"), aero.channel_names()))
         systems["aero"] = aero
-    if extra is not None:
-        for src in extra(builder, car, spatial) or []:
-            channels.append(src)
-    if len(spatial) == 1:
-        builder.Connect(spatial[0], plant.get_applied_spatial_force_input_port())
+    drive_torques = powertrain.GetOutputPort("wheel_torques") if drive_reaction is not None else None
+    return spatial, tires.GetOutputPort("channels"), drive_torques
+
+
+def _whole_car_forces(builder, car, driver, channels, systems, friction_scale, road):
+    """The whole-car force system (:mod:`fst_drake.forces.whole_car`) with the aero and the battery
+    beside it. Returns as :func:`_separate_force_systems`."""
+    from fst_drake.forces.whole_car import CONTROLS, WholeCarForces
+
+    plant = car.plant
+    state = plant.get_state_output_port()
+    if _has_output(driver, "discrete_state"):
+        # Pick the controls out of the driver's state in C++ (entries 0-2: see DriverSystem); a
+        # copy, not a matrix gain: the rest of the state may hold NaN (not-yet-known values).
+        xd = driver.GetOutputPort("discrete_state")
+        select = builder.AddSystem(Demultiplexer([len(CONTROLS), xd.size() - len(CONTROLS)]))
+        select.set_name("driver_controls")
+        builder.Connect(xd, select.get_input_port())
+        controls = select.get_output_port(0)
     else:
-        mux = builder.AddSystem(ExternallyAppliedSpatialForceMultiplexer(len(spatial)))
-        for i, port in enumerate(spatial):
-            builder.Connect(port, mux.get_input_port(i))
-        builder.Connect(mux.get_output_port(), plant.get_applied_spatial_force_input_port())
+        mux = builder.AddSystem(Multiplexer([1] * len(CONTROLS)))
+        mux.set_name("driver_controls")
+        for i, name in enumerate(CONTROLS):
+            builder.Connect(driver.GetOutputPort(name), mux.get_input_port(i))
+        controls = mux.get_output_port()
+    to_desired = builder.AddSystem(MatrixGain(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 0.0]])))
+    to_desired.set_name("steering_desired_state")
+    builder.Connect(controls, to_desired.get_input_port())
+    builder.Connect(to_desired.get_output_port(), plant.get_desired_state_input_port(car.steering_instance))
 
-    if _has_output(driver, "channels"):
-        channels.append(ChannelSource(driver, driver.GetOutputPort("channels"), driver.channel_names()))
-
-    # --- logging ---------------------------------------------------------------------
-    state_logger = LogVectorOutput(state, builder, publish_period=time_step)
-    state_logger.set_name("state_log")
-    loggers = []
-    for src in channels:
-        lg = LogVectorOutput(src.port, builder, publish_period=sample_period)
-        loggers.append(lg)
-    # The tire channels at every step too: the rigid car's link loads come from
-    # the uprights' equations of motion, which need the tire wrench of each step;
-    # likewise the drive torques, whose reaction the driveshafts put into the chassis.
-    tire_logger = drive_logger = None
-    if full_rate_loads or not compliant:
-        tire_logger = LogVectorOutput(tires.GetOutputPort("channels"), builder, publish_period=time_step)
-        if drive_reaction is not None:
-            drive_logger = LogVectorOutput(powertrain.GetOutputPort("wheel_torques"), builder, publish_period=time_step)
-    if meshcat is not None:
-        from pydrake.geometry import MeshcatVisualizer
-
-        MeshcatVisualizer.AddToBuilder(builder, car.scene_graph, meshcat)
-    diagram = builder.Build()
-    return CarDiagram(
-        diagram=diagram,
-        car=car,
-        systems=systems,
-        channel_sources=channels,
-        state_logger=state_logger,
-        channel_loggers=loggers,
-        tire_logger=tire_logger,
-        drive_logger=drive_logger,
+    powertrain = make_powertrain_system(car)  # its controller arithmetic (and the motors' inertia on the plant)
+    battery_def = car.vehicle.powertrain.accumulator.battery if powertrain is not None else None
+    aero = make_aero_system(car)
+    forces = builder.AddSystem(
+        WholeCarForces(
+            car,
+            _tire_set(car, friction_scale, road),
+            powertrain=powertrain,
+            aero_point_C=aero.reference_point if aero is not None else None,
+            battery=battery_def is not None,
+        )
     )
+    forces.set_name("car_forces")
+    systems["car_forces"] = forces
+    builder.Connect(state, forces.GetInputPort("plant_state"))
+    builder.Connect(controls, forces.GetInputPort("controls"))
+    builder.Connect(forces.GetOutputPort("generalized_force"), plant.get_applied_generalized_force_input_port())
+    channels.append(
+        ChannelSource(forces, forces.GetOutputPort("suspension_channels"), forces.channel_names("suspension"))
+    )
+    if forces.has_brakes:
+        channels.append(ChannelSource(forces, forces.GetOutputPort("brake_channels"), forces.channel_names("brake")))
+    drive_torques = None
+    if powertrain is not None:
+        torques = forces.GetOutputPort("wheel_torques")
+        builder.Connect(torques, plant.get_actuation_input_port(car.car_instance))
+        if forces.has_reaction:
+            drive_torques = torques
+        pt_channels = forces.GetOutputPort("powertrain_channels")
+        channels.append(ChannelSource(forces, pt_channels, forces.channel_names("powertrain")))
+        battery = make_battery_system(powertrain, car)
+        if battery is not None:  # state of charge; its power limits act on the torques
+            builder.AddSystem(battery)
+            builder.Connect(pt_channels, battery.GetInputPort("powertrain_channels"))
+            builder.Connect(battery.GetOutputPort("limits_W"), forces.GetInputPort("battery_limits_W"))
+            channels.append(ChannelSource(battery, battery.GetOutputPort("channels"), battery.channel_names()))
+            systems["battery"] = battery
+    else:
+        zero = builder.AddSystem(ConstantVectorSource(np.zeros(plant.num_actuated_dofs(car.car_instance))))
+        builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(car.car_instance))
+    tire_channels = forces.GetOutputPort("tire_channels")
+    channels.append(ChannelSource(forces, tire_channels, forces.channel_names("tire")))
+    if aero is not None:  # at its own rate, applied through the force system
+        builder.AddSystem(aero)
+        builder.Connect(state, aero.GetInputPort("plant_state"))
+        builder.Connect(aero.GetOutputPort("state"), forces.GetInputPort("aero_state"))
+        channels.append(ChannelSource(aero, aero.GetOutputPort("channels"), aero.channel_names()))
+        systems["aero"] = aero
+    return [], tire_channels, drive_torques
 
 
 def _has_input(system, name: str) -> bool:

@@ -135,7 +135,10 @@ class DriverSystem(LeafSystem):
         # A subclass's own memory (e.g. the skid pad's limit search) follows the
         # base state, so it lives in the context too and resets with it.
         extra = np.zeros(0) if extra_state is None else np.asarray(extra_state, float)
-        self.DeclareDiscreteState(np.concatenate([np.zeros(_N_STATE), extra]))
+        index = self.DeclareDiscreteState(np.concatenate([np.zeros(_N_STATE), extra]))
+        # The whole state as a port Drake serves in C++ (no Python call): the car's
+        # diagram picks the controls out of it (entries 0-2) with a matrix gain.
+        self.DeclareStateOutputPort("discrete_state", index)
         for i, name in enumerate(("steering_wheel_rad", "throttle", "brake_pedal_N")):
             self.DeclareVectorOutputPort(name, 1, self._slice_calc(i, i + 1), prerequisites_of_calc={self.xd_ticket()})
         self.DeclareVectorOutputPort(

@@ -229,7 +229,7 @@ def _collect(run: RunData, context) -> None:
         data = np.array(lg.data()).T[:n]
         for j, name in enumerate(src.names):
             ch[name] = data[:, j] if len(data) else np.zeros(0)
-    run.tire_channel_names = list(cd.systems["tires"].channel_names())
+    run.tire_channel_names = list(cd.tire_channel_names)
     if cd.tire_logger is not None:
         run.full_tire_rows = np.array(cd.tire_logger.FindLog(context).data()).T
     if cd.drive_logger is not None:

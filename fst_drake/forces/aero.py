@@ -143,6 +143,9 @@ class AeroSystem(LeafSystem):
         self._x_port = self.DeclareVectorInputPort("plant_state", layout.nq + layout.nv)
         # Discrete state: force in W (3), drag, downforce, airspeed, point x, ride heights (2).
         self._xd = self.DeclareDiscreteState(9)
+        # The same state as a port Drake serves in C++: the whole-car force system reads the
+        # force (entries 0-2) and its point's x (entry 6) from it and applies it on the chassis.
+        self.DeclareStateOutputPort("state", self._xd)
         self.DeclarePeriodicDiscreteUpdateEvent(update_period_s, 0.0, self._update)
         self.DeclareInitializationDiscreteUpdateEvent(self._update)
         self.DeclareAbstractOutputPort(
@@ -158,6 +161,12 @@ class AeroSystem(LeafSystem):
     def channel_names(self) -> list[str]:
         """Names of the ``channels`` output entries, ``{name}_{unit}``."""
         return list(self._names)
+
+    @property
+    def reference_point(self) -> np.ndarray:
+        """Where the aero force acts, in chassis (vehicle) coordinates, m (with a map its x moves:
+        the ``state`` output's entry 6)."""
+        return self._point.copy()
 
     def _loads(self, context: Context) -> AeroLoads:
         return aero_loads(

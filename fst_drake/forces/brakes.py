@@ -99,6 +99,62 @@ def slide_anchor(theta_rad: np.ndarray, delta_rad: np.ndarray, capacity_Nm: np.n
     return theta_rad - np.minimum(np.maximum(delta_rad, -limit), limit)
 
 
+class BrakeModel:
+    """The four brakes' arithmetic (no Drake): pedal to line pressure and capacity, the stick-slip
+    torque about each wheel's anchor angle, and the anchors' slide. :class:`BrakeSystem` is the
+    same physics on its own ports; the whole-car force system (:mod:`fst_drake.forces.whole_car`)
+    uses this one.
+    """
+
+    def __init__(
+        self, layout: CarLayout, brakes: BrakesDef, wheel_spin_inertia_kgm2: Mapping[str, float], time_step_s: float
+    ):
+        self.brakes = brakes
+        self.iq = np.array([layout.wheel_spin_q[c] for c in CORNERS], dtype=int)
+        self.iv = np.array([layout.wheel_spin_v[c] for c in CORNERS], dtype=int)
+        self.ivdof = np.array([layout.wheel_spin_vdof[c] for c in CORNERS], dtype=int)
+        inertia = np.array([float(wheel_spin_inertia_kgm2[c]) for c in CORNERS])
+        dt = float(time_step_s)
+        self.k = brakes.stick_stiffness_number * inertia / dt**2
+        self.c = brakes.stick_damping_number * inertia / dt
+        self.tpp = np.array([torque_per_pascal(brakes.front if c in FRONT_CORNERS else brakes.rear) for c in CORNERS])
+
+    def pressures(self, pedal_N: float) -> np.ndarray:
+        """Line pressure at each caliper (fl fr rl rr), Pa."""
+        p_f, p_r = line_pressures(pedal_N, self.brakes)
+        return np.array((p_f, p_f, p_r, p_r))
+
+    def step(self, x: np.ndarray, anchor: np.ndarray, pedal_N: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The torques at state ``x`` about the ``anchor`` angles, the next anchors and the pressures.
+
+        As :class:`BrakeSystem`: the stick spring-damper about the anchors,
+        saturated at the capacity; the anchors then dragged along so the spring
+        holds at most the capacity (off the pedal they follow the wheels).
+        """
+        theta = x[self.iq]
+        p = self.pressures(pedal_N)
+        cap = p * self.tpp
+        delta = theta - anchor
+        torques = stick_slip_torque(delta, x[self.iv], cap, self.k, self.c)
+        if pedal_N <= 0.0:
+            return torques, theta, p
+        return torques, slide_anchor(theta, delta, cap, self.k), p
+
+
+def spin_inertias(car: CarModel) -> dict[str, float]:
+    """Each wheel's spin inertia the brake's stick spring is sized on: the wheel, plus at the rear
+    the motor rotor reflected through the gear (``vehicle.powertrain``)."""
+    v = car.vehicle
+    pt = v.powertrain
+    inertia = {}
+    for c in CORNERS:
+        i_spin = float(v.axle(c).unsprung.wheel_inertia[1])
+        if pt is not None and c not in FRONT_CORNERS:
+            i_spin += pt.reflected_rotor_inertia_kgm2
+        inertia[c] = i_spin
+    return inertia
+
+
 # ---------------------------------------------------------------------------
 # The Drake system.
 
@@ -235,13 +291,6 @@ def make_brake_system(car: CarModel) -> BrakeSystem | None:
     v = car.vehicle
     if v.brakes is None:
         return None
-    pt = v.powertrain
-    inertia = {}
-    for c in CORNERS:
-        i_spin = float(v.axle(c).unsprung.wheel_inertia[1])
-        if pt is not None and c not in FRONT_CORNERS:
-            i_spin += pt.reflected_rotor_inertia_kgm2
-        inertia[c] = i_spin
-    system = BrakeSystem(car.layout, v.brakes, inertia, car.time_step)
+    system = BrakeSystem(car.layout, v.brakes, spin_inertias(car), car.time_step)
     system.set_name("brakes")
     return system

@@ -351,6 +351,18 @@ class PowertrainSystem(LeafSystem):
         """Names of the ``channels`` output entries, ``{name}_{unit}``."""
         return list(self._names)
 
+    @property
+    def state_layout(self) -> tuple[int, int]:
+        """(number of driven wheels, number of channels): the discrete state is the wheel torques,
+        the channels, the torque-vectoring integral, one traction-control integral per wheel and
+        the acceleration estimate's two entries (forward speed, filtered acceleration)."""
+        return self._n_out, self._n_ch
+
+    @property
+    def last_ax_state(self) -> tuple[float, float]:
+        """The acceleration estimate's new state after the last :meth:`compute`."""
+        return self._ax_new
+
     # -- events and outputs --------------------------------------------------
 
     def _initialize(self, context: Context, discrete_state: DiscreteValues) -> None:

@@ -69,15 +69,16 @@ class CoiloverModel:
         return 0.0
 
 
-class SuspensionForces(LeafSystem):
-    """Generalized forces of the four coilovers and the two anti-roll bars.
+class SuspensionModel:
+    """The coilovers, anti-roll bars and heave springs of a car as rocker torques (no Drake).
 
-    Input ``plant_state``: the plant's full state. Output ``generalized_force``
-    (size nv) for the plant's applied-generalized-force port, and ``channels``.
+    :meth:`evaluate` reads the rocker angles and rates out of the plant state
+    (a list or array) and adds the rocker torques into a generalized-force
+    vector; :class:`SuspensionForces` and the whole-car force system
+    (:mod:`fst_drake.forces.whole_car`) both use it.
     """
 
     def __init__(self, car):
-        super().__init__()
         lay = car.layout
         self._nv = lay.nv
         self._corners = []
@@ -101,7 +102,6 @@ class SuspensionForces(LeafSystem):
             axle = getattr(car.vehicle, axle_name)
             if axle.has_heave_spring:
                 self._heave.append((axle_name, axle.heave_spring, il, ir))
-        self._tau = np.zeros(self._nv)
         self._names = []
         for c in CORNERS:
             self._names += [
@@ -115,17 +115,12 @@ class SuspensionForces(LeafSystem):
         self._names += ["front_arb_torque_Nm", "rear_arb_torque_Nm"]
         for axle_name, *_ in self._heave:
             self._names += [f"{axle_name}_heave_travel_m", f"{axle_name}_heave_spring_N", f"{axle_name}_heave_damper_N"]
-        self._state_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
-        self.DeclareVectorOutputPort("generalized_force", self._nv, self._calc_force)
-        self.DeclareVectorOutputPort("channels", len(self._names), self._calc_channels)
 
     def channel_names(self) -> list[str]:
         return list(self._names)
 
-    def _evaluate(self, x: np.ndarray):
-        # One array reused every step (SetFromVector copies it); only the rocker
-        # entries are ever written, so they are the only ones to clear.
-        tau = self._tau
+    def evaluate(self, x, tau) -> list[float]:
+        """Add the rocker torques at state ``x`` into ``tau`` (size nv); return the channels."""
         ch = []
         thetas = []
         moves = []  # (compression from design, its rate, d length / d theta) per corner
@@ -137,7 +132,7 @@ class SuspensionForces(LeafSystem):
             fd = co.damper(vel)
             fb = co.stops(length)
             # The implicit joint damping already applies -c_joint * omega.
-            tau[vdof] = (fs + fd + fb) * dl + c_joint * omega
+            tau[vdof] += (fs + fd + fb) * dl + c_joint * omega
             ch += [length, vel, fs, fd, fb, theta]
             thetas.append((theta, vdof, rk.arb_ratio))
             moves.append((co.design_length - length, -vel, dl))
@@ -162,6 +157,35 @@ class SuspensionForces(LeafSystem):
             tau[thetas[il][1]] += f * r * 0.5 * moves[il][2]
             tau[thetas[ir][1]] += f * r * 0.5 * moves[ir][2]
             ch += [x_h, f_spring, f_damper]
+        return ch
+
+
+class SuspensionForces(LeafSystem):
+    """Generalized forces of the four coilovers and the two anti-roll bars.
+
+    Input ``plant_state``: the plant's full state. Output ``generalized_force``
+    (size nv) for the plant's applied-generalized-force port, and ``channels``.
+    """
+
+    def __init__(self, car):
+        super().__init__()
+        lay = car.layout
+        self._model = SuspensionModel(car)
+        self._nv = lay.nv
+        self._tau = np.zeros(self._nv)
+        self._state_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
+        self.DeclareVectorOutputPort("generalized_force", self._nv, self._calc_force)
+        self.DeclareVectorOutputPort("channels", len(self._model.channel_names()), self._calc_channels)
+
+    def channel_names(self) -> list[str]:
+        return self._model.channel_names()
+
+    def _evaluate(self, x: np.ndarray):
+        # One array reused every step (SetFromVector copies it); only the rocker
+        # entries are ever written, so they are the only ones to clear.
+        tau = self._tau
+        tau.fill(0.0)
+        ch = self._model.evaluate(x, tau)
         return tau, ch
 
     def _calc_force(self, context, output: BasicVector) -> None:

@@ -50,7 +50,7 @@ from fst_drake.tires.specialize import specialize
 from fst_drake.tires.transient import SlipDynamics
 from fst_drake.tires.vertical import VerticalModel
 
-__all__ = ["TireSystem", "CHANNELS", "DEFLECTIONS_PER_WHEEL", "corner_side"]
+__all__ = ["TireSystem", "TireSet", "CHANNELS", "DEFLECTIONS_PER_WHEEL", "corner_side"]
 
 # Per-corner output channels, in order. Forces and moments in the tire's ISO-W axes.
 CHANNELS = (
@@ -119,6 +119,102 @@ class _Wheel:
         return got
 
 
+class TireSet:
+    """The tires of a set of wheels and the road under them: the tire physics, no Drake.
+
+    :meth:`evaluate` takes each wheel's pose and spatial velocity and its
+    contact-patch deflection state, asks the road for the contact point, and
+    returns the forces, the channels and the next deflections. Used by
+    :class:`TireSystem` (poses from the plant's body ports) and by the whole-car
+    force system (poses from the plant state, :mod:`fst_drake.forces.whole_car`).
+    """
+
+    def __init__(
+        self,
+        wheel_bodies: Mapping[str, object],
+        tires: Mapping[str, TireModel],
+        road: Road | None = None,
+        friction_scale: float = 1.0,
+        time_step: float = 1e-3,
+        low_speed_damping_ratio: float = 0.5,
+    ):
+        if set(wheel_bodies) != set(tires):
+            raise ValueError(f"wheel_bodies {sorted(wheel_bodies)} and tires {sorted(tires)} name different corners")
+        if not time_step > 0.0:
+            raise ValueError(f"time_step must be positive, got {time_step}")
+        self.road = road if road is not None else FlatRoad()
+        self.wheels: list[_Wheel] = []
+        for corner, body in wheel_bodies.items():
+            tire = tires[corner]
+            side = corner_side(corner, tire.mount_side)
+            tire = tire.variant(mount_side=side, friction_scale=tire.friction_scale * friction_scale)
+            self.wheels.append(_Wheel(corner, body, tire, time_step, low_speed_damping_ratio))
+
+    @property
+    def corners(self) -> list[str]:
+        """Corner names, in the order of the channels and the state."""
+        return [w.corner for w in self.wheels]
+
+    def channel_names(self) -> list[str]:
+        """``<corner>_<quantity>_<unit>`` for every wheel (see :meth:`TireSystem.channel_names`)."""
+        return [f"{w.corner}_{ch}" for w in self.wheels for ch in CHANNELS]
+
+    def evaluate(
+        self, kinematics: list, deflections: list[float], t: float = 0.0
+    ) -> tuple[list, list[float], list[float]]:
+        """Forces, channels and next deflections of every wheel.
+
+        ``kinematics``: per wheel ``(X, V)``, the rows of its 3x4 pose ``[R | p]``
+        in W (only the spin axis, column 1, and the centre, column 3, are read)
+        and its spatial velocity ``[w, v]`` in W (``v`` of the wheel centre);
+        ``t`` the time of that state (for a road that moves).
+        Returns per wheel ``(tau_W, f_W, r_W)`` (moment and force in W at the
+        contact point, and the contact point from the wheel centre in W) or
+        ``None`` off the ground; the channels in :data:`CHANNELS` order per
+        wheel; and the next deflection state.
+        """
+        road = self.road
+        if road.time_varying:
+            road.set_time(t)
+        zoned = road.has_friction_zones
+        forces: list = []
+        channels: list[float] = []
+        next_state: list[float] = []
+        k = 0
+        for wheel, (X, V) in zip(self.wheels, kinematics):
+            u, v, fx_prev, fy_prev = deflections[k : k + DEFLECTIONS_PER_WHEEL]
+            k += DEFLECTIONS_PER_WHEEL
+            frame = contact_frame(X, V, road)
+            fz = 0.0
+            if frame is not None:
+                fz, _, re = wheel.vertical.load(frame.loaded_radius, -frame.vz, frame.spin, fx_prev, fy_prev)
+            if fz <= 0.0:
+                # Off the ground: no force, and the patch deflections relax at once.
+                if frame is None:
+                    channels.extend((0.0,) * 8 + (0.0, math.nan, 0.0, wheel.free_radius))
+                else:
+                    channels.extend((0.0,) * 8 + (frame.inclination, frame.loaded_radius, frame.vx, wheel.free_radius))
+                next_state.extend((0.0, 0.0, 0.0, 0.0))
+                forces.append(None)
+                continue
+            if zoned:
+                tire, c, props = wheel.at_friction(road.friction_scale(frame.point[0], frame.point[1]))
+            else:
+                tire, c, props = wheel.tire, wheel.c, wheel.load_properties
+            omega = frame.spin
+            gamma = frame.inclination
+            vx = frame.vx
+            vsx = vx - omega * re
+            vsy = frame.vy
+            kxk, kya, mux, muy = props(c, fz, gamma * wheel.m, wheel.pressure)
+            u, v, kappa_mf, alpha_mf, w = wheel.slip.step(u, v, vx, vsx, vsy, fz, kxk, kya, mux, muy, gamma)
+            Fx, Fy, Mz, Mx, My = tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w, omega * re)[:5]
+            forces.append((frame.to_world(Mx, My, Mz), frame.to_world(Fx, Fy, fz), frame.r_wc))
+            channels.extend((Fx, Fy, fz, Mz, Mx, My, kappa_mf, alpha_mf, gamma, frame.loaded_radius, vx, re))
+            next_state.extend((u, v, Fx, Fy))
+        return forces, channels, next_state
+
+
 class TireSystem(LeafSystem):
     """Magic Formula tires for a set of wheel bodies, as one Drake LeafSystem.
 
@@ -160,20 +256,12 @@ class TireSystem(LeafSystem):
         low_speed_damping_ratio: float = 0.5,
     ):
         LeafSystem.__init__(self)
-        if set(wheel_bodies) != set(tires):
-            raise ValueError(f"wheel_bodies {sorted(wheel_bodies)} and tires {sorted(tires)} name different corners")
-        if not time_step > 0.0:
-            raise ValueError(f"time_step must be positive, got {time_step}")
+        self._set = TireSet(wheel_bodies, tires, road, friction_scale, time_step, low_speed_damping_ratio)
         if plant.time_step() > 0.0 and abs(plant.time_step() - time_step) > 1e-12:
             raise ValueError(f"time_step {time_step} must equal the plant's time step {plant.time_step()}")
-        self._road = road if road is not None else FlatRoad()
+        self._road = self._set.road
         self._time_step = float(time_step)
-        self._wheels: list[_Wheel] = []
-        for corner, body in wheel_bodies.items():
-            tire = tires[corner]
-            side = corner_side(corner, tire.mount_side)
-            tire = tire.variant(mount_side=side, friction_scale=tire.friction_scale * friction_scale)
-            self._wheels.append(_Wheel(corner, body, tire, time_step, low_speed_damping_ratio))
+        self._wheels = self._set.wheels
         n = len(self._wheels)
         self._n = n
         self._nd = DEFLECTIONS_PER_WHEEL * n
@@ -279,45 +367,20 @@ class TireSystem(LeafSystem):
         """Forces (per wheel ``(tau_W, f_W, p_B)`` or ``None``), channels and next deflections."""
         poses = self._poses_port.Eval(context)
         velocities = self._velocities_port.Eval(context)
-        road = self._road
-        if road.time_varying:
-            # The state these inputs show is that of the step's end with sampled plant outputs.
-            road.set_time(context.get_time() + (self._time_step if self._sampled else 0.0))
-        zoned = road.has_friction_zones
-        forces: list = []
-        channels: list[float] = []
-        next_state: list[float] = []
-        k = 0
+        # The state these inputs show is that of the step's end with sampled plant outputs.
+        t = context.get_time() + (self._time_step if self._sampled else 0.0)
+        kinematics = []
         for wheel in self._wheels:
-            u, v, fx_prev, fy_prev = deflections[k : k + DEFLECTIONS_PER_WHEEL]
-            k += DEFLECTIONS_PER_WHEEL
-            X = poses[wheel.index].GetAsMatrix34().tolist()
-            frame = contact_frame(X, velocities[wheel.index].get_coeffs().tolist(), road)
-            fz = 0.0
-            if frame is not None:
-                fz, _, re = wheel.vertical.load(frame.loaded_radius, -frame.vz, frame.spin, fx_prev, fy_prev)
-            if fz <= 0.0:
-                # Off the ground: no force, and the patch deflections relax at once.
-                if frame is None:
-                    channels.extend((0.0,) * 8 + (0.0, math.nan, 0.0, wheel.free_radius))
-                else:
-                    channels.extend((0.0,) * 8 + (frame.inclination, frame.loaded_radius, frame.vx, wheel.free_radius))
-                next_state.extend((0.0, 0.0, 0.0, 0.0))
-                forces.append(None)
+            kinematics.append(
+                (poses[wheel.index].GetAsMatrix34().tolist(), velocities[wheel.index].get_coeffs().tolist())
+            )
+        forces, channels, next_state = self._set.evaluate(kinematics, deflections, t)
+        out = []
+        for (X, _), f in zip(kinematics, forces):
+            if f is None:
+                out.append(None)
                 continue
-            if zoned:
-                tire, c, props = wheel.at_friction(road.friction_scale(frame.point[0], frame.point[1]))
-            else:
-                tire, c, props = wheel.tire, wheel.c, wheel.load_properties
-            omega = frame.spin
-            gamma = frame.inclination
-            vx = frame.vx
-            vsx = vx - omega * re
-            vsy = frame.vy
-            kxk, kya, mux, muy = props(c, fz, gamma * wheel.m, wheel.pressure)
-            u, v, kappa_mf, alpha_mf, w = wheel.slip.step(u, v, vx, vsx, vsy, fz, kxk, kya, mux, muy, gamma)
-            Fx, Fy, Mz, Mx, My = tire.forces(fz, kappa_mf, alpha_mf, gamma, vx, wheel.pressure, w, omega * re)[:5]
-            r = frame.r_wc
+            r = f[2]
             r0, r1, r2 = X
             # Contact point in the wheel body frame: R_WB^T (C - p).
             p_B = (
@@ -325,10 +388,8 @@ class TireSystem(LeafSystem):
                 r0[1] * r[0] + r1[1] * r[1] + r2[1] * r[2],
                 r0[2] * r[0] + r1[2] * r[1] + r2[2] * r[2],
             )
-            forces.append((frame.to_world(Mx, My, Mz), frame.to_world(Fx, Fy, fz), p_B))
-            channels.extend((Fx, Fy, fz, Mz, Mx, My, kappa_mf, alpha_mf, gamma, frame.loaded_radius, vx, re))
-            next_state.extend((u, v, Fx, Fy))
-        return forces, channels, next_state
+            out.append((f[0], f[1], p_B))
+        return out, channels, next_state
 
     def _external_forces(self, forces: list) -> list:
         """The plant's force list for per-wheel ``(tau_W, f_W, p_B)`` (``None``: no contact).

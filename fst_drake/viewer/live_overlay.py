@@ -103,9 +103,11 @@ def live_overlay_extra(meshcat: Meshcat) -> Callable:
     def extra(builder, car: CarModel, spatial: list) -> list:
         overlay = builder.AddSystem(LiveOverlay(car, meshcat))
         builder.Connect(car.plant.get_state_output_port(), overlay.GetInputPort("plant_state"))
-        for port in spatial:
-            if port.get_system().get_name() == "tires":
-                builder.Connect(port, overlay.GetInputPort("tire_forces"))
+        tire_ports = [port for port in spatial if port.get_system().get_name() == "tires"]  # separate systems
+        if builder.HasSubsystemNamed("car_forces"):  # the whole car's force system draws its tire forces
+            tire_ports.append(builder.GetSubsystemByName("car_forces").GetOutputPort("tire_spatial_forces"))
+        if tire_ports:
+            builder.Connect(tire_ports[0], overlay.GetInputPort("tire_forces"))
         return []  # no channels to log
 
     return extra

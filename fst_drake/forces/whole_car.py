@@ -1,0 +1,372 @@
+"""Every per-step force on the car in one Drake system: one state read, one generalized-force vector.
+
+The tires, coilovers, anti-roll bars and heave springs, brakes, motors and the
+driveshafts' reaction all act every plant step and depend on the plant state
+(and on the driver's pedals). Run as separate ``LeafSystem`` s they cost one
+Python callback each per step (and one per output port read), each reading the
+plant state again, and more than the physics itself. :class:`WholeCarForces`
+runs them as one computation at the plant's step:
+
+- it reads the plant state ``x`` once (and the driver's controls, the aero
+  system's held force and the battery's power limits, all served by Drake in C++);
+- the wheels' poses and velocities follow from ``x`` with plain arithmetic: the
+  uprights are free bodies whose origin is the wheel centre, and each wheel
+  turns about a fixed axis in its upright, so no plant query is needed;
+- every force goes into one generalized-force vector: a wrench on a wheel acts
+  on its upright's six floating DOFs (moment about the wheel centre and force,
+  both in W: Drake's quaternion floating joint takes exactly those) and on the
+  spin DOF (the moment's component about the spin axis); the aero force likewise
+  on the chassis's six;
+- the motor torques and the powertrain's channels are discrete state, sent to
+  the plant, the battery and the loggers by state output ports, which Drake
+  serves without calling back into Python.
+
+The physics stays in its own modules (:class:`~fst_drake.tires.tire_system.TireSet`,
+:class:`~fst_drake.forces.suspension.SuspensionModel`,
+:class:`~fst_drake.forces.brakes.BrakeModel`,
+:class:`~fst_drake.forces.powertrain.PowertrainSystem` 's ``compute``); this module
+gathers the state for them and scatters their forces.
+
+Timing: the same as the separate systems, step for step (the car's plant has
+live output ports). At step n the plant pulls ``generalized_force``, computed
+from x_n in one cache entry (tires, suspension, brakes about their anchors, the
+driveshaft reaction of the motor torques in the state, the aero force held in
+the aero system's state); the periodic update at the same instant reads that
+cache entry (no second computation) to advance the tire deflections and brake
+anchors, and runs the motor controller on x_n, whose torques the plant gets at
+the next step (an inverter's one-period lag, as before). So one plant step is
+two calls into Python: the force output and the update.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.multibody.math import SpatialForce
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
+
+from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
+from fst_drake.forces.brakes import BrakeModel, spin_inertias
+from fst_drake.forces.drive_reaction import _rotate as _rotate_unit
+from fst_drake.forces.suspension import SuspensionModel
+from fst_drake.plant.layout import CORNERS
+from fst_drake.tires.tire_system import DEFLECTIONS_PER_WHEEL, TireSet
+
+__all__ = ["WholeCarForces", "CONTROLS"]
+
+# The ``controls`` input: the driver's outputs in this order.
+CONTROLS = ("steering_wheel_rad", "throttle", "brake_pedal_N")
+
+_ExternalForce = ExternallyAppliedSpatialForce_[float]
+
+
+def _rotate(qw: float, qx: float, qy: float, qz: float, u) -> tuple[float, float, float]:
+    """R(q) u for a quaternion q the plant keeps only nearly unit (normalised here, as Drake does for poses)."""
+    s = 2.0 / (qw * qw + qx * qx + qy * qy + qz * qz)
+    ux, uy, uz = u
+    xx, yy, zz = qx * qx * s, qy * qy * s, qz * qz * s
+    xy, xz, yz = qx * qy * s, qx * qz * s, qy * qz * s
+    wx, wy, wz = qw * qx * s, qw * qy * s, qw * qz * s
+    return (
+        (1.0 - yy - zz) * ux + (xy - wz) * uy + (xz + wy) * uz,
+        (xy + wz) * ux + (1.0 - xx - zz) * uy + (yz - wx) * uz,
+        (xz - wy) * ux + (yz + wx) * uy + (1.0 - xx - yy) * uz,
+    )
+
+
+class _WheelPath:
+    """Where one wheel's state is in x and where its forces go in the generalized forces."""
+
+    def __init__(self, car, corner: str):
+        lay = car.layout
+        ci = car.corners[corner]
+        self.q0 = lay.upright_q[corner]  # upright [qw qx qy qz x y z]: its origin is the wheel centre
+        self.w0 = ci.upright.floating_velocities_start_in_v()  # upright [w, v] in the generalized forces
+        self.v0 = lay.nq + self.w0  # ... and in x
+        self.spin_v = lay.wheel_spin_v[corner]
+        self.spin_q = lay.wheel_spin_q[corner]
+        self.spin_dof = lay.wheel_spin_vdof[corner]
+        self.axis_U = tuple(float(a) for a in ci.geometry.R_wheel[:, 1])  # spin axis in the upright frame
+        self.R_UH = np.array(ci.geometry.R_wheel, dtype=float)  # hub frame in the upright
+        self.body_index = ci.wheel.index()
+
+    def kinematics(self, x: list[float]) -> tuple[list, list, tuple[float, float, float]]:
+        """The wheel's pose rows (spin-axis and centre columns filled) and spatial velocity, and the spin axis, in W."""
+        q0 = self.q0
+        a0, a1, a2 = _rotate(x[q0], x[q0 + 1], x[q0 + 2], x[q0 + 3], self.axis_U)
+        v0 = self.v0
+        spin = x[self.spin_v]
+        X = [[0.0, a0, 0.0, x[q0 + 4]], [0.0, a1, 0.0, x[q0 + 5]], [0.0, a2, 0.0, x[q0 + 6]]]
+        V = [x[v0] + spin * a0, x[v0 + 1] + spin * a1, x[v0 + 2] + spin * a2, x[v0 + 3], x[v0 + 4], x[v0 + 5]]
+        return X, V, (a0, a1, a2)
+
+    def rotation(self, x) -> np.ndarray:
+        """R_WB of the wheel body (the spin angle included), for drawing."""
+        from pydrake.common.eigen_geometry import Quaternion
+        from pydrake.math import RotationMatrix
+
+        q = np.asarray(x[self.q0 : self.q0 + 4], dtype=float)
+        R_WU = RotationMatrix(Quaternion(q / np.linalg.norm(q))).matrix()
+        return R_WU @ self.R_UH @ RotationMatrix.MakeYRotation(float(x[self.spin_q])).matrix()
+
+    def add_wrench(self, tau: list[float], axis, m_W, f_W, r_W) -> None:
+        """Add a wrench on the wheel: moment ``m_W`` and force ``f_W`` at ``r_W`` from the centre (W)."""
+        fx, fy, fz = f_W
+        rx, ry, rz = r_W
+        mx = m_W[0] + ry * fz - rz * fy
+        my = m_W[1] + rz * fx - rx * fz
+        mz = m_W[2] + rx * fy - ry * fx
+        w0 = self.w0
+        tau[w0] += mx
+        tau[w0 + 1] += my
+        tau[w0 + 2] += mz
+        tau[w0 + 3] += fx
+        tau[w0 + 4] += fy
+        tau[w0 + 5] += fz
+        tau[self.spin_dof] += axis[0] * mx + axis[1] * my + axis[2] * mz
+
+
+class WholeCarForces(LeafSystem):
+    """Tires, suspension, brakes, motors and drive reaction (and the held aero force) of the car, as one system.
+
+    Parameters:
+        car: the built car (:class:`fst_drake.plant.builder.CarModel`).
+        tire_set: the four wheels' tires and the road (:class:`TireSet`, corners in ``CORNERS`` order).
+        powertrain: the car's :class:`~fst_drake.forces.powertrain.PowertrainSystem` (used
+            for its controller arithmetic only, not added to the diagram), or None.
+        aero_point_C: where the aero force acts (chassis coordinates; with an aero
+            map its x comes from the aero state), to take the force in through an
+            ``aero_state`` input (the aero system's ``state``); None: no aero input.
+        battery: True to declare the ``battery_limits_W`` input (the battery's ``limits_W``).
+
+    Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
+    0..1, brake pedal N), and as declared ``aero_state``, ``battery_limits_W``.
+    Output ports: ``generalized_force`` (nv, to the plant's applied generalized
+    force), ``tire_channels``, ``suspension_channels``, ``brake_channels`` (from
+    the step's cache entry); with a powertrain ``wheel_torques`` (to the plant's
+    actuation) and ``powertrain_channels`` (state output ports); and
+    ``tire_spatial_forces`` (the tire forces as the plant's spatial-force list,
+    only for drawing, e.g. the live view).
+    """
+
+    def __init__(self, car, tire_set: TireSet, powertrain=None, aero_point_C=None, battery: bool = False):
+        super().__init__()
+        lay = car.layout
+        v = car.vehicle
+        self._nv = lay.nv
+        self._dt = float(car.time_step)
+        if tire_set.corners != list(CORNERS):
+            raise ValueError(f"the tire set must have the corners {CORNERS}, got {tire_set.corners}")
+        self._tires = tire_set
+        self._wheels = [_WheelPath(car, c) for c in CORNERS]
+        self._susp = SuspensionModel(car)
+        self._brakes = BrakeModel(lay, v.brakes, spin_inertias(car), car.time_step) if v.brakes is not None else None
+        self._pt = powertrain
+        self._reaction = []
+        if powertrain is not None and v.powertrain.mount == "inboard":  # hub motors react on the upright themselves
+            for c in powertrain.driven_corners:
+                ci = car.corners[c]
+                axis = tuple(float(a) for a in ci.geometry.R_wheel[:, 1])
+                self._reaction.append((lay.upright_q[c], axis, ci.upright.floating_velocities_start_in_v()))
+        self._chassis_q = lay.chassis_q[0]
+        self._chassis_w0 = lay.chassis_v[0] - lay.nq
+
+        # Internal state: tire deflections | brake anchors (4).
+        self._nd = DEFLECTIONS_PER_WHEEL * len(CORNERS)
+        self._x_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
+        self._controls_port = self.DeclareVectorInputPort("controls", len(CONTROLS))
+        self._aero_port = None
+        if aero_point_C is not None:
+            self._aero_port = self.DeclareVectorInputPort("aero_state", 9)
+            self._aero_point = tuple(float(a) for a in aero_point_C)
+        self._lim_port = self.DeclareVectorInputPort("battery_limits_W", 2) if battery else None
+        self._internal = self.DeclareDiscreteState(self._nd + 4)
+        if powertrain is not None:
+            n, n_ch = powertrain.state_layout
+            self._n_pt = n
+            self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
+            self._pt_channels = self.DeclareDiscreteState(n_ch)
+            self._pt_memory = self.DeclareDiscreteState(1 + n + 2)  # tv integral, tc integrals, ax estimate
+        self._cache = self.DeclareCacheEntry(
+            "the step's forces and channels",
+            ValueProducer(allocate=lambda: AbstractValue.Make(()), calc=self._calc_step),
+            {self.all_input_ports_ticket(), self.xd_ticket()},
+        )
+        ticket = {self._cache.ticket()}
+        self.DeclareVectorOutputPort("generalized_force", lay.nv, self._out_force, ticket)
+        sizes = (len(tire_set.channel_names()), len(self._susp.channel_names()), len(BRAKE_CHANNELS))
+        for i, (name, size) in enumerate(zip(("tire_channels", "suspension_channels", "brake_channels"), sizes)):
+            self.DeclareVectorOutputPort(name, BasicVector(size), self._out_channels(i + 1), ticket)
+        if powertrain is not None:
+            self.DeclareStateOutputPort("wheel_torques", self._torques)
+            self.DeclareStateOutputPort("powertrain_channels", self._pt_channels)
+        self.DeclareAbstractOutputPort(
+            "tire_spatial_forces", lambda: AbstractValue.Make([_ExternalForce()]), self._calc_spatial, ticket
+        )
+        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
+        self.DeclarePeriodicDiscreteUpdateEvent(self._dt, 0.0, self._update)
+
+    # -- names -------------------------------------------------------------------------------------
+    def channel_names(self, group: str) -> list[str]:
+        """The names of one channel output (``tire``, ``suspension``, ``brake``, ``powertrain``)."""
+        if group == "tire":
+            return self._tires.channel_names()
+        if group == "suspension":
+            return self._susp.channel_names()
+        if group == "brake":
+            return list(BRAKE_CHANNELS)
+        if group == "powertrain":
+            return self._pt.channel_names() if self._pt is not None else []
+        raise KeyError(group)
+
+    @property
+    def has_brakes(self) -> bool:
+        return self._brakes is not None
+
+    @property
+    def has_powertrain(self) -> bool:
+        return self._pt is not None
+
+    @property
+    def has_reaction(self) -> bool:
+        """True when the motors sit in the chassis (their reaction goes through the driveshafts)."""
+        return bool(self._reaction)
+
+    @property
+    def tire_set(self) -> TireSet:
+        return self._tires
+
+    # -- the step ----------------------------------------------------------------------------------
+    def _calc_step(self, context, value) -> None:
+        """Everything that acts at this step, from x_n: (force, tire, suspension, brake channels, tire forces, next internal)."""
+        xa = self._x_port.Eval(context)
+        x = xa.tolist()
+        pedal = float(self._controls_port.Eval(context)[2])
+        internal = context.get_discrete_state(self._internal).value()
+        tau = [0.0] * self._nv
+
+        # Tires: poses from the state, forces onto the uprights' and wheels' DOFs.
+        kin = [w.kinematics(x) for w in self._wheels]
+        forces, tire_ch, deflections = self._tires.evaluate(
+            [(X, V) for X, V, _ in kin], internal[: self._nd].tolist(), context.get_time()
+        )
+        for wheel, (_, _, axis), f in zip(self._wheels, kin, forces):
+            if f is not None:
+                wheel.add_wrench(tau, axis, f[0], f[1], f[2])
+
+        susp_ch = self._susp.evaluate(x, tau)
+
+        anchors = internal[self._nd :]
+        if self._brakes is not None:
+            b = self._brakes
+            torques, anchors, pressures = b.step(xa, anchors, pedal)
+            if pedal > 0.0:
+                for dof, t in zip(b.ivdof.tolist(), torques.tolist()):
+                    tau[dof] += t
+            brake_ch = np.concatenate((pressures, torques, pressures * b.tpp))
+        else:
+            brake_ch = np.zeros(len(BRAKE_CHANNELS))
+
+        if self._aero_port is not None:
+            self._add_aero(x, self._aero_port.Eval(context).tolist(), tau)
+        if self._reaction:  # the motor torques the plant gets at this step
+            self._add_reaction(x, context.get_discrete_state(self._torques).value().tolist(), tau)
+        value.set_value(
+            (
+                np.array(tau),
+                np.array(tire_ch),
+                np.array(susp_ch),
+                brake_ch,
+                forces,
+                np.concatenate((deflections, anchors)),
+            )
+        )
+
+    def _add_aero(self, x: list[float], aero: list[float], tau: list[float]) -> None:
+        """The aero force (W) at its point on the chassis, onto the chassis's floating DOFs."""
+        q = self._chassis_q
+        point = (aero[6], self._aero_point[1], self._aero_point[2])
+        rx, ry, rz = _rotate(x[q], x[q + 1], x[q + 2], x[q + 3], point)
+        fx, fy, fz = aero[0], aero[1], aero[2]
+        w0 = self._chassis_w0
+        tau[w0] += ry * fz - rz * fy
+        tau[w0 + 1] += rz * fx - rx * fz
+        tau[w0 + 2] += rx * fy - ry * fx
+        tau[w0 + 3] += fx
+        tau[w0 + 4] += fy
+        tau[w0 + 5] += fz
+
+    def _add_reaction(self, x: list[float], wheel_torques: list[float], tau: list[float]) -> None:
+        """Inboard motors: each wheel's drive torque about its spin axis back onto the upright, off the chassis
+        (the axis rotated as :class:`~fst_drake.forces.drive_reaction.DriveshaftReaction` and the load
+        analysis do it)."""
+        c0 = self._chassis_w0
+        for (q0, axis_U, w0), T in zip(self._reaction, wheel_torques):
+            mx, my, mz = _rotate_unit(x[q0 : q0 + 4], axis_U)
+            tau[w0] += T * mx
+            tau[w0 + 1] += T * my
+            tau[w0 + 2] += T * mz
+            tau[c0] -= T * mx
+            tau[c0 + 1] -= T * my
+            tau[c0 + 2] -= T * mz
+
+    def _out_force(self, context, output) -> None:
+        output.SetFromVector(self._cache.Eval(context)[0])
+
+    def _out_channels(self, i: int):
+        def calc(context, output) -> None:
+            output.SetFromVector(self._cache.Eval(context)[i])
+
+        return calc
+
+    def _initialize(self, context, discrete_state) -> None:
+        internal = context.get_discrete_state(self._internal).value().copy()
+        if self._brakes is not None:  # the brakes start unloaded: anchors at the spin angles
+            internal[self._nd :] = self._x_port.Eval(context)[self._brakes.iq]
+        discrete_state.get_mutable_vector(self._internal).SetFromVector(internal)
+        self._control(context, discrete_state, integrate=False)
+
+    def _update(self, context, discrete_state) -> None:
+        discrete_state.get_mutable_vector(self._internal).SetFromVector(self._cache.Eval(context)[5])
+        self._control(context, discrete_state, integrate=True)
+
+    def _control(self, context, discrete_state, integrate: bool) -> None:
+        """The motor controller on x_n: the torques for the next step, its channels and memory."""
+        pt = self._pt
+        if pt is None:
+            return
+        steer, throttle, pedal = self._controls_port.Eval(context).tolist()
+        limits = self._lim_port.Eval(context) if self._lim_port is not None else None
+        mem = context.get_discrete_state(self._pt_memory).value()
+        n = self._n_pt
+        out, tv_int, tc_int = pt.compute(
+            self._x_port.Eval(context),
+            throttle,
+            pedal,
+            steer,
+            float(mem[0]),
+            tuple(float(v) for v in mem[1 : 1 + n]),
+            self._dt if integrate else 0.0,
+            ax_state=(float(mem[1 + n]), float(mem[2 + n])),
+            power_limits_W=limits,
+        )
+        discrete_state.get_mutable_vector(self._torques).SetFromVector(out[:n])
+        discrete_state.get_mutable_vector(self._pt_channels).SetFromVector(out[n:])
+        discrete_state.get_mutable_vector(self._pt_memory).SetFromVector([tv_int, *tc_int, *pt.last_ax_state])
+
+    # -- the tire forces as spatial forces, on demand ----------------------------------------------------
+    def _calc_spatial(self, context, output) -> None:
+        """The tire forces as ExternallyAppliedSpatialForce at the contact points (for drawing, not for the plant)."""
+        x = self._x_port.Eval(context)
+        out = []
+        for wheel, f in zip(self._wheels, self._cache.Eval(context)[4]):
+            if f is None:
+                continue
+            m, fw, r = f
+            ext = _ExternalForce()
+            ext.body_index = wheel.body_index
+            ext.p_BoBq_B = wheel.rotation(x).T @ np.asarray(r)
+            ext.F_Bq_W = SpatialForce(np.asarray(m), np.asarray(fw))
+            out.append(ext)
+        output.set_value(out)
