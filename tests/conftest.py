@@ -23,6 +23,9 @@ SCENARIOS = REPO / "scenarios"
 _CACHE = tempfile.mkdtemp(prefix="fst-drake-test-cache-")
 os.environ["FST_DRAKE_CACHE_DIR"] = _CACHE
 atexit.register(shutil.rmtree, _CACHE, ignore_errors=True)
+# The numba-compiled tires (fst_drake.tires.compiled) are content-addressed, so they may be kept
+# from one test session to the next: beside pytest's own cache, not in the user's.
+os.environ.setdefault("FST_DRAKE_NUMBA_CACHE_DIR", str(REPO / ".pytest_cache" / "fst-drake-numba"))
 
 
 def shared_file(*parts: str) -> Path:

@@ -51,6 +51,7 @@ from fst_drake.forces.brakes import BrakeModel, spin_inertias
 from fst_drake.forces.drive_reaction import _rotate as _rotate_unit
 from fst_drake.forces.suspension import SuspensionModel
 from fst_drake.plant.layout import CORNERS
+from fst_drake.tires.compiled import N_FORCE, compile_tires
 from fst_drake.tires.tire_system import DEFLECTIONS_PER_WHEEL, TireSet
 
 __all__ = ["WholeCarForces", "CONTROLS"]
@@ -139,6 +140,8 @@ class WholeCarForces(LeafSystem):
             map its x comes from the aero state), to take the force in through an
             ``aero_state`` input (the aero system's ``state``); None: no aero input.
         battery: True to declare the ``battery_limits_W`` input (the battery's ``limits_W``).
+        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) where
+            they apply; False: always the Python tire path.
 
     Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
     0..1, brake pedal N), and as declared ``aero_state``, ``battery_limits_W``.
@@ -150,7 +153,15 @@ class WholeCarForces(LeafSystem):
     only for drawing, e.g. the live view).
     """
 
-    def __init__(self, car, tire_set: TireSet, powertrain=None, aero_point_C=None, battery: bool = False):
+    def __init__(
+        self,
+        car,
+        tire_set: TireSet,
+        powertrain=None,
+        aero_point_C=None,
+        battery: bool = False,
+        compiled_tires: bool = True,
+    ):
         super().__init__()
         lay = car.layout
         v = car.vehicle
@@ -160,6 +171,9 @@ class WholeCarForces(LeafSystem):
             raise ValueError(f"the tire set must have the corners {CORNERS}, got {tire_set.corners}")
         self._tires = tire_set
         self._wheels = [_WheelPath(car, c) for c in CORNERS]
+        # The tires compiled with numba where that applies (flat road, numba installed), else None:
+        # the Python path, the same numbers (tests/tires/test_compiled_tires.py).
+        self._compiled = compile_tires(tire_set, self._wheels) if compiled_tires else None
         self._susp = SuspensionModel(car)
         self._brakes = BrakeModel(lay, v.brakes, spin_inertias(car), car.time_step) if v.brakes is not None else None
         self._pt = powertrain
@@ -244,16 +258,24 @@ class WholeCarForces(LeafSystem):
         x = xa.tolist()
         pedal = float(self._controls_port.Eval(context)[2])
         internal = context.get_discrete_state(self._internal).value()
-        tau = [0.0] * self._nv
 
         # Tires: poses from the state, forces onto the uprights' and wheels' DOFs.
-        kin = [w.kinematics(x) for w in self._wheels]
-        forces, tire_ch, deflections = self._tires.evaluate(
-            [(X, V) for X, V, _ in kin], internal[: self._nd].tolist(), context.get_time()
-        )
-        for wheel, (_, _, axis), f in zip(self._wheels, kin, forces):
-            if f is not None:
-                wheel.add_wrench(tau, axis, f[0], f[1], f[2])
+        compiled = self._compiled
+        if compiled is not None:
+            tau = np.zeros(self._nv)
+            compiled.evaluate(xa, internal, tau)
+            tire_ch = compiled.channels.copy()
+            deflections = compiled.next_deflections.copy()
+            forces = compiled.forces.copy()
+        else:
+            tau = [0.0] * self._nv
+            kin = [w.kinematics(x) for w in self._wheels]
+            forces, tire_ch, deflections = self._tires.evaluate(
+                [(X, V) for X, V, _ in kin], internal[: self._nd].tolist(), context.get_time()
+            )
+            for wheel, (_, _, axis), f in zip(self._wheels, kin, forces):
+                if f is not None:
+                    wheel.add_wrench(tau, axis, f[0], f[1], f[2])
 
         susp_ch = self._susp.evaluate(x, tau)
 
@@ -274,8 +296,8 @@ class WholeCarForces(LeafSystem):
             self._add_reaction(x, context.get_discrete_state(self._torques).value().tolist(), tau)
         value.set_value(
             (
-                np.array(tau),
-                np.array(tire_ch),
+                np.asarray(tau, dtype=float),
+                np.asarray(tire_ch, dtype=float),
                 np.array(susp_ch),
                 brake_ch,
                 forces,
@@ -360,7 +382,11 @@ class WholeCarForces(LeafSystem):
         """The tire forces as ExternallyAppliedSpatialForce at the contact points (for drawing, not for the plant)."""
         x = self._x_port.Eval(context)
         out = []
-        for wheel, f in zip(self._wheels, self._cache.Eval(context)[4]):
+        forces = self._cache.Eval(context)[4]
+        if isinstance(forces, np.ndarray):  # the compiled tires' rows: NaN off the ground
+            rows = [forces[N_FORCE * k : N_FORCE * (k + 1)] for k in range(len(self._wheels))]
+            forces = [None if np.isnan(r[0]) else (r[0:3], r[3:6], r[6:9]) for r in rows]
+        for wheel, f in zip(self._wheels, forces):
             if f is None:
                 continue
             m, fw, r = f

@@ -24,7 +24,7 @@ import math
 import textwrap
 from collections.abc import Callable
 
-__all__ = ["specialize"]
+__all__ = ["specialize", "specialized_source"]
 
 _PURE = {
     "atan": math.atan,
@@ -206,7 +206,14 @@ def specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     return _COMPILED[key]
 
 
-def _specialize(template: Callable, coeffs, namespace: dict) -> Callable:
+def specialized_source(template: Callable, coeffs, namespace: dict) -> tuple[str, str]:
+    """``(name, source)`` of ``template`` specialised for ``coeffs``: the function :func:`specialize`
+    compiles, as Python source (for another compiler, e.g. numba)."""
+    module, name = _specialized_module(template, coeffs, namespace)
+    return name, ast.unparse(module)
+
+
+def _specialized_module(template: Callable, coeffs, namespace: dict) -> tuple[ast.Module, str]:
     source = textwrap.dedent(inspect.getsource(template))
     tree = ast.parse(source)
     fn = tree.body[0]
@@ -222,6 +229,11 @@ def _specialize(template: Callable, coeffs, namespace: dict) -> Callable:
     fn.name = f"{fn.name}_specialised"
     module = ast.Module(body=[fn], type_ignores=[])
     ast.fix_missing_locations(module)
+    return module, fn.name
+
+
+def _specialize(template: Callable, coeffs, namespace: dict) -> Callable:
+    module, name = _specialized_module(template, coeffs, namespace)
     scope = dict(namespace)
     exec(compile(module, f"<Magic Formula for {getattr(coeffs, 'source', '?')}>", "exec"), scope)
-    return scope[fn.name]
+    return scope[name]
