@@ -5,17 +5,16 @@ Wiring, by default (every port by name):
     driver ──discrete_state──► [θ, throttle, brake_pedal_N] (C++ demultiplexer) ──► controls
     controls ──► [θ, 0] ──► plant steering desired state (column PD)
     plant state, controls ──────────────────────────────────────┐
-    aero ──state (force in W, held at its own rate)──────────────┤
-    battery ──limits_W───────────────────────────────────────────┴─► whole-car forces
-    whole-car forces (tires, coilovers, ARBs, heave springs, brakes, motors, driveshaft reaction, aero)
+    aero ──state (force in W, held at its own rate)──────────────┴─► whole-car forces
+    whole-car forces (tires, coilovers, ARBs, heave springs, brakes, motors, driveshaft reaction,
+                      aero, the battery's state of charge and power limits)
            ──generalized_force──► plant applied generalized force
            ──wheel_torques──────► plant actuation (driven wheels)
-           ──powertrain_channels──► battery
 
 The per-step forces are one system (:mod:`fst_drake.forces.whole_car`) whose
 torques and powertrain channels Drake serves from its state in C++; the
 selections are C++ copies, so a plant step calls into Python twice (the
-force output and the force system's update) plus the battery's update; the
+force output and the force system's update); the
 driver and aero at their own rates. A driver without a ``discrete_state``
 output has its three output ports multiplexed instead.
 
@@ -337,7 +336,7 @@ def _whole_car_forces(builder, car, driver, channels, systems, friction_scale, r
     builder.Connect(to_desired.get_output_port(), plant.get_desired_state_input_port(car.steering_instance))
 
     powertrain = make_powertrain_system(car)  # its controller arithmetic (and the motors' inertia on the plant)
-    battery_def = car.vehicle.powertrain.accumulator.battery if powertrain is not None else None
+    battery = make_battery_system(powertrain, car) if powertrain is not None else None  # its arithmetic
     aero = make_aero_system(car)
     forces = builder.AddSystem(
         WholeCarForces(
@@ -345,7 +344,7 @@ def _whole_car_forces(builder, car, driver, channels, systems, friction_scale, r
             _tire_set(car, friction_scale, road),
             powertrain=powertrain,
             aero_point_C=aero.reference_point if aero is not None else None,
-            battery=battery_def is not None,
+            battery=battery,
         )
     )
     forces.set_name("car_forces")
@@ -366,13 +365,10 @@ def _whole_car_forces(builder, car, driver, channels, systems, friction_scale, r
             drive_torques = torques
         pt_channels = forces.GetOutputPort("powertrain_channels")
         channels.append(ChannelSource(forces, pt_channels, forces.channel_names("powertrain")))
-        battery = make_battery_system(powertrain, car)
-        if battery is not None:  # state of charge; its power limits act on the torques
-            builder.AddSystem(battery)
-            builder.Connect(pt_channels, battery.GetInputPort("powertrain_channels"))
-            builder.Connect(battery.GetOutputPort("limits_W"), forces.GetInputPort("battery_limits_W"))
-            channels.append(ChannelSource(battery, battery.GetOutputPort("channels"), battery.channel_names()))
-            systems["battery"] = battery
+        if battery is not None:  # state of charge, in the force system; its power limits act on the torques
+            channels.append(
+                ChannelSource(forces, forces.GetOutputPort("battery_channels"), forces.channel_names("battery"))
+            )
     else:
         zero = builder.AddSystem(ConstantVectorSource(np.zeros(plant.num_actuated_dofs(car.car_instance))))
         builder.Connect(zero.get_output_port(), plant.get_actuation_input_port(car.car_instance))

@@ -91,22 +91,34 @@ class BatterySystem(LeafSystem):
         """Names of the ``channels`` output entries."""
         return list(CHANNELS)
 
-    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+    def step(self, soc: float, powertrain_channels) -> tuple[float, tuple[float, float]]:
+        """The state of charge after one control period drawing the powertrain's ``battery_power_W``
+        (from ``powertrain_channels``), and the power limits at it (no Drake: the whole-car force
+        system runs it too)."""
         b = self._battery
-        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
-        p = float(self._in.Eval(context)[self._i_power])
+        p = float(powertrain_channels[self._i_power])
         soc_new = b.soc_after(soc, b.operating_point(soc, p).current_A, self._dt)
-        discrete_state.get_mutable_vector(self._soc_group).SetAtIndex(0, soc_new)
-        discrete_state.get_mutable_vector(self._lim_group).SetFromVector(b.power_limits(soc_new))
+        return soc_new, b.power_limits(soc_new)
 
-    def _calc_channels(self, context: Context, output: BasicVector) -> None:
-        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
-        ch = self._in.Eval(context)
+    def channels(self, soc: float, powertrain_channels, limits) -> list[float]:
+        """The ``channels`` entries at state of charge ``soc`` with the powertrain's channels and the limits."""
+        ch = powertrain_channels
         p = float(ch[self._i_power])
         op = self._battery.operating_point(soc, p)
         shaft = sum(float(ch[it]) * float(ch[iw]) * RPM_TO_RADPS for it, iw in self._motors)
-        dis, chg = context.get_discrete_state(self._lim_group).value()
-        output.SetFromVector([op.voltage_V, op.current_A, soc, op.loss_W, p - shaft, dis, chg])
+        dis, chg = limits
+        return [op.voltage_V, op.current_A, soc, op.loss_W, p - shaft, dis, chg]
+
+    def _update(self, context: Context, discrete_state: DiscreteValues) -> None:
+        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
+        soc_new, limits = self.step(soc, self._in.Eval(context))
+        discrete_state.get_mutable_vector(self._soc_group).SetAtIndex(0, soc_new)
+        discrete_state.get_mutable_vector(self._lim_group).SetFromVector(limits)
+
+    def _calc_channels(self, context: Context, output: BasicVector) -> None:
+        soc = context.get_discrete_state(self._soc_group).GetAtIndex(0)
+        limits = context.get_discrete_state(self._lim_group).value()
+        output.SetFromVector(self.channels(soc, self._in.Eval(context), limits))
 
 
 def make_battery_system(powertrain: PowertrainSystem, car) -> BatterySystem | None:

@@ -139,16 +139,20 @@ class WholeCarForces(LeafSystem):
         aero_point_C: where the aero force acts (chassis coordinates; with an aero
             map its x comes from the aero state), to take the force in through an
             ``aero_state`` input (the aero system's ``state``); None: no aero input.
-        battery: True to declare the ``battery_limits_W`` input (the battery's ``limits_W``).
+        battery: the car's :class:`~fst_drake.forces.battery_system.BatterySystem` (for its
+            arithmetic only, not added to the diagram; its state of charge and power limits are
+            this system's state, updated at the same instant as the separate system updates
+            them), or None.
         compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) where
             they apply; False: always the Python tire path.
 
     Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
-    0..1, brake pedal N), and as declared ``aero_state``, ``battery_limits_W``.
+    0..1, brake pedal N), and as declared ``aero_state``.
     Output ports: ``generalized_force`` (nv, to the plant's applied generalized
     force), ``tire_channels``, ``suspension_channels``, ``brake_channels`` (from
     the step's cache entry); with a powertrain ``wheel_torques`` (to the plant's
-    actuation) and ``powertrain_channels`` (state output ports); and
+    actuation) and ``powertrain_channels`` (state output ports); with a battery
+    ``battery_channels`` and ``battery_limits_W``; and
     ``tire_spatial_forces`` (the tire forces as the plant's spatial-force list,
     only for drawing, e.g. the live view).
     """
@@ -159,7 +163,7 @@ class WholeCarForces(LeafSystem):
         tire_set: TireSet,
         powertrain=None,
         aero_point_C=None,
-        battery: bool = False,
+        battery=None,
         compiled_tires: bool = True,
     ):
         super().__init__()
@@ -194,14 +198,19 @@ class WholeCarForces(LeafSystem):
         if aero_point_C is not None:
             self._aero_port = self.DeclareVectorInputPort("aero_state", 9)
             self._aero_point = tuple(float(a) for a in aero_point_C)
-        self._lim_port = self.DeclareVectorInputPort("battery_limits_W", 2) if battery else None
         self._internal = self.DeclareDiscreteState(self._nd + 4)
+        self._no_brake_channels = np.zeros(len(BRAKE_CHANNELS))
         if powertrain is not None:
             n, n_ch = powertrain.state_layout
             self._n_pt = n
             self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
             self._pt_channels = self.DeclareDiscreteState(n_ch)
             self._pt_memory = self.DeclareDiscreteState(1 + n + 2)  # tv integral, tc integrals, ax estimate
+        self._battery = battery
+        if battery is not None:
+            soc0 = battery.battery.initial_soc
+            self._soc = self.DeclareDiscreteState(np.array([soc0]))
+            self._limits = self.DeclareDiscreteState(np.array(battery.battery.power_limits(soc0)))
         self._cache = self.DeclareCacheEntry(
             "the step's forces and channels",
             ValueProducer(allocate=lambda: AbstractValue.Make(()), calc=self._calc_step),
@@ -215,6 +224,11 @@ class WholeCarForces(LeafSystem):
         if powertrain is not None:
             self.DeclareStateOutputPort("wheel_torques", self._torques)
             self.DeclareStateOutputPort("powertrain_channels", self._pt_channels)
+        if battery is not None:
+            self.DeclareStateOutputPort("battery_limits_W", self._limits)
+            self.DeclareVectorOutputPort(
+                "battery_channels", len(battery.channel_names()), self._out_battery, {self.xd_ticket()}
+            )
         self.DeclareAbstractOutputPort(
             "tire_spatial_forces", lambda: AbstractValue.Make([_ExternalForce()]), self._calc_spatial, ticket
         )
@@ -232,6 +246,8 @@ class WholeCarForces(LeafSystem):
             return list(BRAKE_CHANNELS)
         if group == "powertrain":
             return self._pt.channel_names() if self._pt is not None else []
+        if group == "battery":
+            return self._battery.channel_names() if self._battery is not None else []
         raise KeyError(group)
 
     @property
@@ -253,10 +269,12 @@ class WholeCarForces(LeafSystem):
 
     # -- the step ----------------------------------------------------------------------------------
     def _calc_step(self, context, value) -> None:
-        """Everything that acts at this step, from x_n: (force, tire, suspension, brake channels, tire forces, next internal)."""
+        """Everything that acts at this step, from x_n: (force, tire, suspension, brake channels, tire forces,
+        next internal state, the plant state, the controls)."""
         xa = self._x_port.Eval(context)
         x = xa.tolist()
-        pedal = float(self._controls_port.Eval(context)[2])
+        controls = self._controls_port.Eval(context).tolist()
+        pedal = controls[2]
         internal = context.get_discrete_state(self._internal).value()
 
         # Tires: poses from the state, forces onto the uprights' and wheels' DOFs.
@@ -279,16 +297,15 @@ class WholeCarForces(LeafSystem):
 
         susp_ch = self._susp.evaluate(x, tau)
 
-        anchors = internal[self._nd :]
-        if self._brakes is not None:
-            b = self._brakes
-            torques, anchors, pressures = b.step(xa, anchors, pedal)
-            if pedal > 0.0:
-                for dof, t in zip(b.ivdof.tolist(), torques.tolist()):
-                    tau[dof] += t
+        b = self._brakes
+        if b is not None and pedal > 0.0:
+            torques, anchors, pressures = b.step(xa, internal[self._nd :], pedal)
+            for dof, t in zip(b.ivdof.tolist(), torques.tolist()):
+                tau[dof] += t
             brake_ch = np.concatenate((pressures, torques, pressures * b.tpp))
-        else:
-            brake_ch = np.zeros(len(BRAKE_CHANNELS))
+        else:  # off the pedal: no pressure, no torque, the anchors follow the wheels (as BrakeModel.step)
+            anchors = xa[b.iq] if b is not None else internal[self._nd :]
+            brake_ch = self._no_brake_channels
 
         if self._aero_port is not None:
             self._add_aero(x, self._aero_port.Eval(context).tolist(), tau)
@@ -302,6 +319,8 @@ class WholeCarForces(LeafSystem):
                 brake_ch,
                 forces,
                 np.concatenate((deflections, anchors)),
+                xa,
+                controls,
             )
         )
 
@@ -358,12 +377,22 @@ class WholeCarForces(LeafSystem):
         pt = self._pt
         if pt is None:
             return
-        steer, throttle, pedal = self._controls_port.Eval(context).tolist()
-        limits = self._lim_port.Eval(context) if self._lim_port is not None else None
+        step = self._cache.Eval(context)  # the step's plant state and controls, read once
+        steer, throttle, pedal = step[7]
+        limits = None
+        if self._battery is not None and integrate:
+            # The battery's update at this instant: the charge drawn by the torques of the step now
+            # ending (the powertrain channels before this update), the limits at the new charge.
+            soc = context.get_discrete_state(self._soc).GetAtIndex(0)
+            soc_new, limits_new = self._battery.step(soc, context.get_discrete_state(self._pt_channels).value())
+            discrete_state.get_mutable_vector(self._soc).SetAtIndex(0, soc_new)
+            discrete_state.get_mutable_vector(self._limits).SetFromVector(limits_new)
+        if self._battery is not None:
+            limits = context.get_discrete_state(self._limits).value()  # the limits before this update
         mem = context.get_discrete_state(self._pt_memory).value()
         n = self._n_pt
         out, tv_int, tc_int = pt.compute(
-            self._x_port.Eval(context),
+            step[6],
             throttle,
             pedal,
             steer,
@@ -376,6 +405,12 @@ class WholeCarForces(LeafSystem):
         discrete_state.get_mutable_vector(self._torques).SetFromVector(out[:n])
         discrete_state.get_mutable_vector(self._pt_channels).SetFromVector(out[n:])
         discrete_state.get_mutable_vector(self._pt_memory).SetFromVector([tv_int, *tc_int, *pt.last_ax_state])
+
+    def _out_battery(self, context, output) -> None:
+        soc = context.get_discrete_state(self._soc).GetAtIndex(0)
+        pt_channels = context.get_discrete_state(self._pt_channels).value()
+        limits = context.get_discrete_state(self._limits).value()
+        output.SetFromVector(self._battery.channels(soc, pt_channels, limits))
 
     # -- the tire forces as spatial forces, on demand ----------------------------------------------------
     def _calc_spatial(self, context, output) -> None:
