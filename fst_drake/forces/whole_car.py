@@ -48,6 +48,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
+from fst_drake.forces.compiled_suspension import compile_suspension
 from fst_drake.forces.drive_reaction import _rotate as _rotate_unit
 from fst_drake.forces.suspension import SuspensionModel
 from fst_drake.plant.layout import CORNERS
@@ -143,8 +144,9 @@ class WholeCarForces(LeafSystem):
             arithmetic only, not added to the diagram; its state of charge and power limits are
             this system's state, updated at the same instant as the separate system updates
             them), or None.
-        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) where
-            they apply; False: always the Python tire path.
+        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) and
+            suspension (:mod:`fst_drake.forces.compiled_suspension`) where they apply; False:
+            always the Python models.
 
     Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
     0..1, brake pedal N), and as declared ``aero_state``.
@@ -179,6 +181,7 @@ class WholeCarForces(LeafSystem):
         # the Python path, the same numbers (tests/tires/test_compiled_tires.py).
         self._compiled = compile_tires(tire_set, self._wheels) if compiled_tires else None
         self._susp = SuspensionModel(car)
+        self._susp_compiled = compile_suspension(self._susp) if compiled_tires else None
         self._brakes = BrakeModel(lay, v.brakes, spin_inertias(car), car.time_step) if v.brakes is not None else None
         self._pt = powertrain
         self._reaction = []
@@ -198,18 +201,27 @@ class WholeCarForces(LeafSystem):
         if aero_point_C is not None:
             self._aero_port = self.DeclareVectorInputPort("aero_state", 9)
             self._aero_point = tuple(float(a) for a in aero_point_C)
-        self._internal = self.DeclareDiscreteState(self._nd + 4)
+        # One memory group (what no port serves): tire deflections | brake anchors (4) | with a
+        # powertrain its torque-vectoring integral, traction-control integrals and acceleration
+        # estimate | with a battery its state of charge. The groups the ports serve follow it.
         self._no_brake_channels = np.zeros(len(BRAKE_CHANNELS))
+        self._i_pt = self._nd + 4
+        self._i_soc = self._i_pt
+        memory = [0.0] * (self._nd + 4)
         if powertrain is not None:
             n, n_ch = powertrain.state_layout
             self._n_pt = n
-            self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
-            self._pt_channels = self.DeclareDiscreteState(n_ch)
-            self._pt_memory = self.DeclareDiscreteState(1 + n + 2)  # tv integral, tc integrals, ax estimate
+            memory += [0.0] * (1 + n + 2)
+            self._i_soc = self._i_pt + 1 + n + 2
         self._battery = battery
         if battery is not None:
             soc0 = battery.battery.initial_soc
-            self._soc = self.DeclareDiscreteState(np.array([soc0]))
+            memory.append(soc0)
+        self._internal = self.DeclareDiscreteState(np.array(memory))
+        if powertrain is not None:
+            self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
+            self._pt_channels = self.DeclareDiscreteState(n_ch)
+        if battery is not None:
             self._limits = self.DeclareDiscreteState(np.array(battery.battery.power_limits(soc0)))
         self._cache = self.DeclareCacheEntry(
             "the step's forces and channels",
@@ -295,16 +307,20 @@ class WholeCarForces(LeafSystem):
                 if f is not None:
                     wheel.add_wrench(tau, axis, f[0], f[1], f[2])
 
-        susp_ch = self._susp.evaluate(x, tau)
+        if self._susp_compiled is not None and compiled is not None:  # tau is an array: the compiled twin
+            self._susp_compiled.evaluate(xa, tau)
+            susp_ch = self._susp_compiled.channels.copy()
+        else:
+            susp_ch = self._susp.evaluate(x, tau)
 
         b = self._brakes
         if b is not None and pedal > 0.0:
-            torques, anchors, pressures = b.step(xa, internal[self._nd :], pedal)
+            torques, anchors, pressures = b.step(xa, internal[self._nd : self._i_pt], pedal)
             for dof, t in zip(b.ivdof.tolist(), torques.tolist()):
                 tau[dof] += t
             brake_ch = np.concatenate((pressures, torques, pressures * b.tpp))
         else:  # off the pedal: no pressure, no torque, the anchors follow the wheels (as BrakeModel.step)
-            anchors = xa[b.iq] if b is not None else internal[self._nd :]
+            anchors = xa[b.iq] if b is not None else internal[self._nd : self._i_pt]
             brake_ch = self._no_brake_channels
 
         if self._aero_port is not None:
@@ -362,52 +378,58 @@ class WholeCarForces(LeafSystem):
         return calc
 
     def _initialize(self, context, discrete_state) -> None:
-        internal = context.get_discrete_state(self._internal).value().copy()
+        memory = context.get_discrete_state(self._internal).value().copy()
         if self._brakes is not None:  # the brakes start unloaded: anchors at the spin angles
-            internal[self._nd :] = self._x_port.Eval(context)[self._brakes.iq]
-        discrete_state.get_mutable_vector(self._internal).SetFromVector(internal)
-        self._control(context, discrete_state, integrate=False)
+            memory[self._nd : self._i_pt] = self._x_port.Eval(context)[self._brakes.iq]
+        self._control(context, discrete_state, memory, integrate=False)
+        discrete_state.get_mutable_vector(self._internal).SetFromVector(memory)
 
     def _update(self, context, discrete_state) -> None:
-        discrete_state.get_mutable_vector(self._internal).SetFromVector(self._cache.Eval(context)[5])
-        self._control(context, discrete_state, integrate=True)
+        memory = context.get_discrete_state(self._internal).value().copy()
+        memory[: self._i_pt] = self._cache.Eval(context)[5]
+        self._control(context, discrete_state, memory, integrate=True)
+        discrete_state.get_mutable_vector(self._internal).SetFromVector(memory)
 
-    def _control(self, context, discrete_state, integrate: bool) -> None:
-        """The motor controller on x_n: the torques for the next step, its channels and memory."""
+    def _control(self, context, discrete_state, memory: np.ndarray, integrate: bool) -> None:
+        """The motor controller on x_n: the torques for the next step and its channels into their
+        groups, its memory (and the battery's charge) into ``memory``."""
         pt = self._pt
         if pt is None:
             return
         step = self._cache.Eval(context)  # the step's plant state and controls, read once
         steer, throttle, pedal = step[7]
         limits = None
-        if self._battery is not None and integrate:
-            # The battery's update at this instant: the charge drawn by the torques of the step now
-            # ending (the powertrain channels before this update), the limits at the new charge.
-            soc = context.get_discrete_state(self._soc).GetAtIndex(0)
-            soc_new, limits_new = self._battery.step(soc, context.get_discrete_state(self._pt_channels).value())
-            discrete_state.get_mutable_vector(self._soc).SetAtIndex(0, soc_new)
-            discrete_state.get_mutable_vector(self._limits).SetFromVector(limits_new)
         if self._battery is not None:
             limits = context.get_discrete_state(self._limits).value()  # the limits before this update
-        mem = context.get_discrete_state(self._pt_memory).value()
+            if integrate:
+                # The battery's update at this instant: the charge drawn by the torques of the step
+                # now ending (the powertrain channels before this update), the limits at the new charge.
+                soc_new, limits_new = self._battery.step(
+                    memory[self._i_soc], context.get_discrete_state(self._pt_channels).value()
+                )
+                memory[self._i_soc] = soc_new
+                discrete_state.get_mutable_vector(self._limits).SetFromVector(limits_new)
         n = self._n_pt
+        i = self._i_pt
         out, tv_int, tc_int = pt.compute(
             step[6],
             throttle,
             pedal,
             steer,
-            float(mem[0]),
-            tuple(float(v) for v in mem[1 : 1 + n]),
+            float(memory[i]),
+            tuple(memory[i + 1 : i + 1 + n].tolist()),
             self._dt if integrate else 0.0,
-            ax_state=(float(mem[1 + n]), float(mem[2 + n])),
+            ax_state=(float(memory[i + 1 + n]), float(memory[i + 2 + n])),
             power_limits_W=limits,
         )
         discrete_state.get_mutable_vector(self._torques).SetFromVector(out[:n])
         discrete_state.get_mutable_vector(self._pt_channels).SetFromVector(out[n:])
-        discrete_state.get_mutable_vector(self._pt_memory).SetFromVector([tv_int, *tc_int, *pt.last_ax_state])
+        memory[i] = tv_int
+        memory[i + 1 : i + 1 + n] = tc_int
+        memory[i + 1 + n : i + 3 + n] = pt.last_ax_state
 
     def _out_battery(self, context, output) -> None:
-        soc = context.get_discrete_state(self._soc).GetAtIndex(0)
+        soc = float(context.get_discrete_state(self._internal).value()[self._i_soc])
         pt_channels = context.get_discrete_state(self._pt_channels).value()
         limits = context.get_discrete_state(self._limits).value()
         output.SetFromVector(self._battery.channels(soc, pt_channels, limits))

@@ -64,11 +64,13 @@ def test_compiled_tires_equal_the_python_path(car_forces, speed):
         if trial == 4:  # the front-left wheel lifted clear of the road
             x[lay.upright_q["fl"] + 6] += 0.05
         cd.plant.SetPositionsAndVelocities(pctx, x)
+        memory = fctx.get_discrete_state(forces._internal).value().copy()
         defl = np.zeros(20)
         defl[:16] = rng.normal(0.0, 2e-3, 16)
         defl[2:16:4] = rng.normal(0.0, 500.0, 4)  # the last Fx, Fy (they soften the tire through Q_FCX/Q_FCY)
         defl[3:16:4] = rng.normal(0.0, 500.0, 4)
-        fctx.SetDiscreteState(forces._internal, defl)
+        memory[:20] = defl  # the tire deflections and brake anchors lead the force system's memory
+        fctx.SetDiscreteState(forces._internal, memory)
         got, want = _both(forces, fctx)
         tire_ch = dict(zip(forces.channel_names("tire"), want[1]))
         if trial == 4:
