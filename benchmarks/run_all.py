@@ -5,7 +5,7 @@
 
 For every time step the events use, the bare plant (``benchmarks/bare_plant.py``:
 the same plant from the project's builder, every Python force system replaced by
-constant inputs in C++) is run first, in this process; then each event runs
+constant inputs in C++) is run first, in this process, and again after each event (the ratio uses both); then each event runs
 headless on one core and the table gives, per event: the real-time factor
 (simulated seconds per wall second) and its ratio to the bare plant's, the same
 on this process's CPU time (the robust figure on a machine shared with other
@@ -87,6 +87,19 @@ def peak_memory_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def mean_bare(a, b):
+    """One BareResult of two runs of the same bare plant: their times and steps added."""
+    from dataclasses import replace
+
+    return replace(
+        a,
+        sim_time=a.sim_time + b.sim_time,
+        wall_time=a.wall_time + b.wall_time,
+        cpu_time=a.cpu_time + b.cpu_time,
+        steps=a.steps + b.steps,
+    )
+
+
 def main() -> int:
     import pydrake.all  # noqa: F401  every binding loaded before LeafSystem is patched (pybind refuses later)
     import system_timing
@@ -158,7 +171,16 @@ def main() -> int:
         run = simulate(sc, vehicle, collect=True)
         total = time.perf_counter() - t0
         mem = peak_memory_mb()
-        plain, logged = bare[key]
+        # The bare plant again right after the event, and the mean of the two: the machine's
+        # load (another process on the core, its caches) moves both, and less so their ratio
+        # when they are measured back to back.
+        before, logged = bare[key]
+        after = run_bare(vehicle, sc.time_step, args.bare_duration, compliant=sc.compliant_links)
+        plain = mean_bare(before, after)
+        print(
+            f"bare plant around {name}: {before.step_cost_s * 1e3:.3f} ms CPU/step before, "
+            f"{after.step_cost_s * 1e3:.3f} after"
+        )
         steps = max(1, int(round(run.end_time / sc.time_step)))
         cpu = TimedSimulator.cpu
         per_step = cpu / steps
