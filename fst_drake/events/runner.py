@@ -200,7 +200,7 @@ def simulate(
         if collect:
             run.times, run.channels, run.full_states = streamer.load()
             run.full_times = run.times
-            run.tire_channel_names = list(cd.systems["tires"].channel_names())
+            run.tire_channel_names = list(cd.tire_channel_names)
         run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
     elif collect:
         t_collect = time.perf_counter()
@@ -242,7 +242,7 @@ def _collect(run: RunData, context) -> None:
     else:
         times = run.full_times[:1]
     run.times = times
-    run.tire_channel_names = list(cd.systems["tires"].channel_names())
+    run.tire_channel_names = list(cd.tire_channel_names)
     if cd.tire_logger is not None:
         run.full_tire_rows = np.array(cd.tire_logger.FindLog(context).data()).T
     if cd.drive_logger is not None:
@@ -276,7 +276,7 @@ def compute_channels(cd: CarDiagram, times, full_times, full_states, sources, ti
             ch[name] = data[:, j] if len(data) else np.zeros(0)
     if len(states):
         ch.update(wheel_channels(cd.car, states))
-        rows = (tire_rows, list(cd.systems["tires"].channel_names())) if tire_rows is not None else None
+        rows = (tire_rows, list(cd.tire_channel_names)) if tire_rows is not None else None
         ch.update(
             link_channels(
                 cd.car,
