@@ -49,7 +49,9 @@ def test_live_url_renders_the_car_and_the_server_stops(run_folder, tmp_path):
     assert url.startswith("http://localhost:")
     replay = record_replay(meshcat, RunFolder(run_folder))
     try:
-        with delayed_page(url, delay_s=4.0) as page:
+        # The scene's meshes reach the page over the websocket: 4 s was too short with the
+        # suite's other worker busy (the shot caught the car's red before its black parts).
+        with delayed_page(url, delay_s=10.0) as page:
             png = screenshot(page, tmp_path / "live.png", budget_ms=None, timeout_s=40.0)
         assert_shows_the_car(png)
     finally:
