@@ -94,10 +94,16 @@ def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
     data = np.column_stack([np.asarray(columns[k], float)[:n] for k in names]) if names else np.zeros((0, 0))
     with Path(path).open("w", newline="") as f:
         f.write(",".join(names) + "\n")
-        if n:
-            text = np.char.mod("%.9g", data)  # gives inf / -inf for infinities
-            text[np.isnan(data)] = ""
+        # In blocks of rows: the text of a whole long run (a 22 km endurance) would take several
+        # hundred MB at once (fixed-width strings), the table itself a few tens.
+        for k in range(0, n, _ROWS_PER_BLOCK):
+            block = data[k : k + _ROWS_PER_BLOCK]
+            text = np.char.mod("%.9g", block)  # gives inf / -inf for infinities
+            text[np.isnan(block)] = ""
             f.write("\n".join(",".join(row) for row in text) + "\n")
+
+
+_ROWS_PER_BLOCK = 2000
 
 
 def read_columns(path: Path) -> tuple[list[str], np.ndarray]:

@@ -1,8 +1,8 @@
 # FS endurance: flying laps of a closed track to 22 km (the FS rules), the
 # number of laps from the track's length (endurance.laps overrides). Default
 # track: models/tracks/endurance.yaml (the project's own layout, 439 m: 51 laps).
-# A full 22 km is about 1230 s of simulated time (51 laps of ~24 s), about 35 min of one core
-# (0.59 simulated s per CPU s, measured on 3 laps): try --set endurance.laps=2 first.
+# A full 22 km is about 1240 s of simulated time (51 laps of ~24.3 s), about 20-35 min of one core
+# (0.6-1.0 simulated s per CPU s, measured on 3 and 12 laps): try --set endurance.laps=2 first.
 event: endurance
 description: "FS endurance, the project's layout, dry"
 time_step: 0.002
@@ -16,8 +16,13 @@ endurance:
   track: ""            # empty: models/tracks/endurance.yaml
   distance_m: 22000.0
   laps: 0              # 0: enough laps for distance_m
-  lateral_margin: 0.85
-  brake_margin: 0.85
+  # An endurance pace, below the autocross's 0.85: the computed envelope is 9-13 % above what
+  # the multibody car holds in a steady turn, so 0.85 leaves it almost no margin, and over many
+  # laps one corner entry too fast spins it (at 0.85 it spun in lap 4; at 0.80, 12 laps clean,
+  # 24.3 s a lap, 0.415 kWh/km: 22 km would need ~9 kWh of the 6.8 kWh pack, which ends the run
+  # as battery_empty after about 15 km; regeneration is off in powertrain.yaml).
+  lateral_margin: 0.80
+  brake_margin: 0.80
   preview_time_s: 0.15
   run_in_m: 30.0
   traction_control: true  # the motors' (powertrain.yaml's), as the autocross's launch control

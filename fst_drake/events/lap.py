@@ -670,6 +670,10 @@ def lap_stop_condition(scenario, cd):
         end = qss.finish_line_s
     end += st.run_out_m
     limit = st.off_track_m + 0.5 * float(np.max(track.width_left + track.width_right))
+    battery = next((src for src in cd.channel_sources if "battery_soc" in src.names), None)
+    soc_i = battery.names.index("battery_soc") if battery else 0
+    dis_i = battery.names.index("battery_discharge_limit_W") if battery else 0
+    next_check = [0.0]
 
     def stop(t, x, context):
         drv = cd.systems["driver"]
@@ -677,6 +681,21 @@ def lap_stop_condition(scenario, cd):
             return ("ok", "past the finish line")
         if abs(drv._last_cte) > limit:
             return ("off_track", f"{abs(drv._last_cte):.1f} m off the racing line at t = {t:.2f} s")
+        if battery is not None and t >= next_check[0]:
+            # An empty pack ends the run (the car would coast to a stop and sit there until the
+            # duration's cap): no charge left, or less than BATTERY_EMPTY_W it can deliver.
+            next_check[0] = t + 0.5
+            ch = battery.port.Eval(battery.system.GetMyContextFromRoot(context))
+            if ch[soc_i] <= 0.0 or ch[dis_i] < BATTERY_EMPTY_W:
+                return (
+                    "battery_empty",
+                    f"the battery is empty at t = {t:.2f} s, {drv._last_s + s_from:.0f} m along the line "
+                    f"(state of charge {ch[soc_i]:.3f}, {ch[dis_i] / 1000:.1f} kW available)",
+                )
         return None
 
     return stop
+
+
+# Below this the pack cannot drive the car on (about the drag power at 50 km/h): the run ends.
+BATTERY_EMPTY_W = 2000.0

@@ -150,3 +150,35 @@ def test_regeneration_is_limited_and_charges_the_pack(braking_regen):
     assert np.any(charging)
     assert np.all(ch["battery_voltage_V"][charging] > _pack(vehicle)[3](ch["battery_soc"][charging]))
     assert r["stopping_distance_m"] is not None
+
+
+def test_an_empty_battery_ends_an_endurance_and_says_where():
+    """A pack charged to 0.4 % (about 27 Wh: a few seconds at 80 kW) ends the endurance with
+    ``battery_empty``, long before its laps; up to then the energy balance holds: the chemical
+    energy it gave (the OCV table's area between the two states of charge) is what reached the
+    terminals plus the cells' heat, and the pack ends empty (to within two plant steps' charge)."""
+    soc0 = 0.004
+    over = [f"vehicle.powertrain.accumulator.battery.initial_soc={soc0}"]
+    run, vehicle = _run("endurance", ["endurance.laps=1", "output.sample_rate_hz=50"], over)
+    assert run.status == "battery_empty", (run.status, run.reason)
+    assert "the battery is empty" in run.reason
+    ch = run.channels
+    soc = ch["battery_soc"]
+    dis = ch["battery_discharge_limit_W"]
+    from fst_drake.events.lap import BATTERY_EMPTY_W
+
+    # Stopped within the check period (0.5 s) of the pack going flat, not before.
+    flat = np.nonzero((soc <= 0.0) | (dis < BATTERY_EMPTY_W))[0]
+    assert len(flat) and ch["time_s"][-1] - ch["time_s"][flat[0]] <= 0.5 + 0.05
+    assert np.all(dis[ch["time_s"] < ch["time_s"][flat[0]] - 0.05] >= BATTERY_EMPTY_W)
+    t = ch["time_s"]
+    terminal_J = np.trapezoid(ch["battery_power_W"], t)
+    heat_J = np.trapezoid(ch["battery_loss_W"], t)
+    chem_J = _chemical_J(vehicle, soc0, float(soc[-1]))
+    assert terminal_J + heat_J == pytest.approx(chem_J, rel=0.03)
+    # Not more than was in it, but for the last steps' charge: the step that starts above empty
+    # draws its current for the whole step, and the power limits the pack sets act from the next
+    # update on (held in the state), so at most two plant steps at the pack's current limit.
+    b, q_C, _, _ = _pack(vehicle)
+    two_steps = 2 * b.cell_max_discharge_current_A * b.cells_in_parallel * 0.002 / q_C
+    assert -two_steps <= soc[-1] <= 1e-3

@@ -102,6 +102,21 @@ def test_columns_round_trip_with_nan_and_infinity(tmp_path):
     np.testing.assert_array_equal(data[:, 2], cols["sf"])
 
 
+def test_columns_written_in_blocks_are_the_same_file(tmp_path, monkeypatch):
+    """A long run's table is formatted a block of rows at a time: the file is the same as one block."""
+    import fst_drake.output as output
+
+    rng = np.random.default_rng(3)
+    x = rng.normal(size=(7, 3)) * 10.0 ** rng.integers(-8, 8, size=(7, 3))
+    x[2, 1], x[5, 0], x[6, 2] = np.nan, np.inf, -np.inf
+    cols = {f"c{j}_m": x[:, j] for j in range(3)}
+    write_columns(tmp_path / "one.csv", cols)
+    monkeypatch.setattr(output, "_ROWS_PER_BLOCK", 3)
+    write_columns(tmp_path / "blocks.csv", cols)
+    assert (tmp_path / "blocks.csv").read_bytes() == (tmp_path / "one.csv").read_bytes()
+    assert len((tmp_path / "one.csv").read_text().splitlines()) == 8
+
+
 def test_a_step_coarser_than_the_converged_one_is_flagged():
     """--set time_step=0.02 on the step steer gave 119 % overshoot with status ok: it must say so."""
     from fst_drake.events.scenario import CONVERGED_TIME_STEP_S, make_scenario, time_step_warnings
