@@ -90,3 +90,29 @@ def test_any_other_error_is_left_to_dask_retries(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "run_scenario", broken)
     with pytest.raises(ZeroDivisionError):
         _call(tmp_path / "p0003")
+
+
+@pytest.mark.slow
+def test_a_lap_event_point_runs_and_its_row_carries_the_lap_results(tmp_path):
+    """The Dask task on a real autocross point (2 s of it: the lap unfinished, the row still whole)."""
+    from tests.conftest import SCENARIOS
+
+    params = {"autocross.lateral_margin": 0.8}
+    row = run_point(
+        str(SCENARIOS / "autocross.yaml"),
+        None,
+        str(tmp_path / "p0000"),
+        ["duration=2", "autocross.lateral_margin=0.8"],
+        "p0000",
+        params,
+    )
+    assert (tmp_path / "p0000" / "summary.json").is_file()
+    assert row["point"] == "p0000" and row["autocross.lateral_margin"] == 0.8
+    # The point's varied setting is the one its run used (the run folder's copy of its scenario).
+    import yaml
+
+    used = yaml.safe_load((tmp_path / "p0000" / "scenario.yaml").read_text())
+    assert used["autocross"]["lateral_margin"] == 0.8
+    # The lap's own results are columns of the row (none finished in 2 s: the timing says so).
+    assert any(k.endswith("cones_hit") for k in row), sorted(row)
+    assert any(k.endswith("qss_lap_s") for k in row), sorted(row)
