@@ -2,7 +2,8 @@
 # number of laps from the track's length (endurance.laps overrides). Default
 # track: models/tracks/endurance.yaml (the project's own layout, 439 m: 51 laps).
 # A full 22 km is about 1240 s of simulated time (51 laps of ~24.3 s), about 20-35 min of one core
-# (0.6-1.0 simulated s per CPU s, measured on 3 and 12 laps): try --set endurance.laps=2 first.
+# (0.6-1.0 simulated s per CPU s; the built-in car's pack runs out at 14.8 km, 802 s simulated in
+# 24.5 min here): try --set endurance.laps=2 first.
 event: endurance
 description: "FS endurance, the project's layout, dry"
 time_step: 0.002
@@ -19,8 +20,8 @@ endurance:
   # An endurance pace, below the autocross's 0.85: the computed envelope is 9-13 % above what
   # the multibody car holds in a steady turn, so 0.85 leaves it almost no margin, and over many
   # laps one corner entry too fast spins it (at 0.85 it spun in lap 4; at 0.80, 12 laps clean,
-  # 24.3 s a lap, 0.415 kWh/km: 22 km would need ~9 kWh of the 6.8 kWh pack, which ends the run
-  # as battery_empty after about 15 km; regeneration is off in powertrain.yaml).
+  # 24.3 s a lap, 0.415 kWh/km; the whole 22 km: 32 laps clean, then battery_empty at t = 802 s,
+  # 14.8 km, after 5.85 kWh of the 6.8 kWh pack; regeneration is off in powertrain.yaml).
   lateral_margin: 0.80
   brake_margin: 0.80
   preview_time_s: 0.15
