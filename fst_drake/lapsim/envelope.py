@@ -94,20 +94,21 @@ def _mu_table(tire: TireModel, loads: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return np.abs(fx).max(axis=1) / loads, np.abs(fy).max(axis=1) / loads
 
 
-def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> Envelope:
-    """The envelope of ``vehicle`` (see the module's docstring for the method)."""
-    v = np.arange(0.0, 45.01, 0.5) if v_grid is None else np.asarray(v_grid, float)
+def _axle_loads(vehicle, v: np.ndarray) -> tuple:
+    """The point-mass car both the envelope and the steer table stand on: mass ``m``, CG height
+    ``h``, wheelbase ``l``, front and rear tracks, wheel radius, the front axle's share of a force at
+    the CG, and at the speeds ``v`` the drag and the axle loads from weight, downforce and the drag's
+    pitch moment (no longitudinal transfer)."""
     mp = mass_properties(vehicle)
     m = mp.mass
     x_cg, h = float(mp.cg[0]), float(mp.cg[2])
     geo = all_corners(vehicle)
     l = float(geo["fl"].wheel_center[0] - geo["rl"].wheel_center[0])
-    _x_f, x_r = float(geo["fl"].wheel_center[0]), float(geo["rl"].wheel_center[0])
+    x_r = float(geo["rl"].wheel_center[0])
     t_f = 2.0 * abs(float(geo["fl"].wheel_center[1]))
     t_r = 2.0 * abs(float(geo["rl"].wheel_center[1]))
     r_w = float(geo["rl"].wheel_center[2])
     front_share_cg = (x_cg - x_r) / l  # share of a force at the CG carried by the front axle
-
     a = vehicle.aero
     q = 0.5 * (a.air_density_kgpm3 if a else 1.225) * v * v
     drag = q * (a.cda_m2 if a else 0.0)
@@ -115,6 +116,13 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     x_a, z_a = (float(a.reference_point[0]), float(a.reference_point[2])) if a else (x_cg, h)
     fz_f0 = m * G * front_share_cg + lift * (x_a - x_r) / l - drag * z_a / l
     fz_r0 = m * G + lift - fz_f0
+    return m, h, l, t_f, t_r, r_w, front_share_cg, drag, fz_f0, fz_r0
+
+
+def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> Envelope:
+    """The envelope of ``vehicle`` (see the module's docstring for the method)."""
+    v = np.arange(0.0, 45.01, 0.5) if v_grid is None else np.asarray(v_grid, float)
+    m, h, l, t_f, t_r, r_w, front_share_cg, drag, fz_f0, fz_r0 = _axle_loads(vehicle, v)
 
     loads = np.linspace(50.0, 6000.0, 25)
     tires = {ax: TireModel(vehicle.tire_path(ax), friction_scale=friction_scale) for ax in ("front", "rear")}
@@ -243,22 +251,7 @@ def steer_table(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None 
     """
     v = np.arange(0.0, 45.01, 2.5) if v_grid is None else np.asarray(v_grid, float)
     env = car_envelope(vehicle, friction_scale, v)
-    mp = mass_properties(vehicle)
-    m = mp.mass
-    x_cg, h = float(mp.cg[0]), float(mp.cg[2])
-    geo = all_corners(vehicle)
-    l = float(geo["fl"].wheel_center[0] - geo["rl"].wheel_center[0])
-    x_r = float(geo["rl"].wheel_center[0])
-    t_f = 2.0 * abs(float(geo["fl"].wheel_center[1]))
-    t_r = 2.0 * abs(float(geo["rl"].wheel_center[1]))
-    front_share_cg = (x_cg - x_r) / l
-    a = vehicle.aero
-    q = 0.5 * (a.air_density_kgpm3 if a else 1.225) * v * v
-    drag = q * (a.cda_m2 if a else 0.0)
-    lift = q * (a.cla_m2 if a else 0.0)
-    x_a, z_a = (float(a.reference_point[0]), float(a.reference_point[2])) if a else (x_cg, h)
-    fz_f0 = m * G * front_share_cg + lift * (x_a - x_r) / l - drag * z_a / l
-    fz_r0 = m * G + lift - fz_f0
+    m, h, _l, t_f, t_r, _r_w, front_share_cg, _drag, fz_f0, fz_r0 = _axle_loads(vehicle, v)
     chi = roll_stiffness(vehicle).front_share
     tires = {ax: TireModel(vehicle.tire_path(ax), friction_scale=friction_scale) for ax in ("front", "rear")}
     frac = np.linspace(0.0, 1.0, 21)
