@@ -684,7 +684,7 @@ def lap_stop_condition(scenario, cd):
         if battery is not None and t >= next_check[0]:
             # An empty pack ends the run (the car would coast to a stop and sit there until the
             # duration's cap): no charge left, or less than BATTERY_EMPTY_W it can deliver.
-            next_check[0] = t + 0.5
+            next_check[0] = t + BATTERY_CHECK_S
             ch = battery.port.Eval(battery.system.GetMyContextFromRoot(context))
             if ch[soc_i] <= 0.0 or ch[dis_i] < BATTERY_EMPTY_W:
                 return (
@@ -699,3 +699,6 @@ def lap_stop_condition(scenario, cd):
 
 # Below this the pack cannot drive the car on (about the drag power at 50 km/h): the run ends.
 BATTERY_EMPTY_W = 2000.0
+# How often (simulated time) the stop condition reads the pack: often enough to end a run within
+# a few metres of running flat, rarely enough to cost nothing per step.
+BATTERY_CHECK_S = 0.5

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fst_drake.events.lap import BATTERY_CHECK_S, BATTERY_EMPTY_W
 from fst_drake.events.registry import get_event
 from fst_drake.events.runner import simulate
 from fst_drake.events.scenario import load_scenario
@@ -163,15 +164,11 @@ def test_an_empty_battery_ends_an_endurance_and_says_where():
     assert run.status == "battery_empty", (run.status, run.reason)
     assert "the battery is empty" in run.reason
     ch = run.channels
-    soc = ch["battery_soc"]
-    dis = ch["battery_discharge_limit_W"]
-    from fst_drake.events.lap import BATTERY_EMPTY_W
-
-    # Stopped within the check period (0.5 s) of the pack going flat, not before.
+    t, soc, dis = ch["time_s"], ch["battery_soc"], ch["battery_discharge_limit_W"]
+    # Stopped within one check period of the pack going flat, not before.
     flat = np.nonzero((soc <= 0.0) | (dis < BATTERY_EMPTY_W))[0]
-    assert len(flat) and ch["time_s"][-1] - ch["time_s"][flat[0]] <= 0.5 + 0.05
-    assert np.all(dis[ch["time_s"] < ch["time_s"][flat[0]] - 0.05] >= BATTERY_EMPTY_W)
-    t = ch["time_s"]
+    assert len(flat) and t[-1] - t[flat[0]] <= BATTERY_CHECK_S + 0.05
+    assert np.all(dis[t < t[flat[0]] - 0.05] >= BATTERY_EMPTY_W)
     terminal_J = np.trapezoid(ch["battery_power_W"], t)
     heat_J = np.trapezoid(ch["battery_loss_W"], t)
     chem_J = _chemical_J(vehicle, soc0, float(soc[-1]))
@@ -180,5 +177,5 @@ def test_an_empty_battery_ends_an_endurance_and_says_where():
     # draws its current for the whole step, and the power limits the pack sets act from the next
     # update on (held in the state), so at most two plant steps at the pack's current limit.
     b, q_C, _, _ = _pack(vehicle)
-    two_steps = 2 * b.cell_max_discharge_current_A * b.cells_in_parallel * 0.002 / q_C
+    two_steps = 2 * b.cell_max_discharge_current_A * b.cells_in_parallel * run.scenario.time_step / q_C
     assert -two_steps <= soc[-1] <= 1e-3
