@@ -25,6 +25,24 @@ def _rotate(q: np.ndarray, v: np.ndarray) -> tuple[float, float, float]:
     return (vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz), vz + w * tz + (x * ty - y * tx))
 
 
+def add_reaction(tau, x, rows, wheel_torques, chassis_w0: int) -> None:
+    """Add to the generalized forces ``tau`` each driven wheel's torque ``T`` about its spin axis:
+    ``+T`` times the axis (world) on its upright, ``-T`` on the chassis. ``rows``: per driven wheel
+    ``(q0, axis_U, w0)``, the upright's quaternion start in the state ``x``, the spin axis in the
+    upright's frame and the upright's angular-velocity start in ``tau``; ``chassis_w0`` the chassis's.
+    (Free bodies: their generalized velocities start with the angular velocity in world axes.)"""
+    c0 = chassis_w0
+    for (q0, axis_U, w0), T in zip(rows, wheel_torques):
+        mx, my, mz = _rotate(x[q0 : q0 + 4], axis_U)
+        T = float(T)
+        tau[w0] += T * mx
+        tau[w0 + 1] += T * my
+        tau[w0 + 2] += T * mz
+        tau[c0] -= T * mx
+        tau[c0 + 1] -= T * my
+        tau[c0 + 2] -= T * mz
+
+
 def reaction_moments(car, x: np.ndarray, wheel_torques) -> dict:
     """``{corner: M_W}``: the moment this system puts on each driven upright (world axes)
     at state ``x`` for the wheel torques (``car.driven_corners`` order); the chassis
@@ -78,7 +96,7 @@ class DriveshaftReaction(LeafSystem):
             ci = car.corners[c]
             q0 = lay.upright_q[c]
             w0 = ci.upright.floating_velocities_start_in_v()
-            self._rows.append((list(range(q0, q0 + 4)), ci.geometry.R_wheel[:, 1].copy(), w0))
+            self._rows.append((q0, ci.geometry.R_wheel[:, 1].copy(), w0))
         self._chassis_w0 = car.chassis.floating_velocities_start_in_v()
         self._state = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
         self._torques = self.DeclareVectorInputPort("wheel_torques", len(car.driven_corners))
@@ -88,14 +106,5 @@ class DriveshaftReaction(LeafSystem):
         x = self._state.Eval(context)
         torques = self._torques.Eval(context)
         tau = np.zeros(self._nv)
-        c0 = self._chassis_w0
-        for (qi, axis_U, w0), T in zip(self._rows, torques):
-            mx, my, mz = _rotate(x[qi], axis_U)
-            T = float(T)
-            tau[w0] += T * mx
-            tau[w0 + 1] += T * my
-            tau[w0 + 2] += T * mz
-            tau[c0] -= T * mx
-            tau[c0 + 1] -= T * my
-            tau[c0 + 2] -= T * mz
+        add_reaction(tau, x, self._rows, torques, self._chassis_w0)
         output.SetFromVector(tau)

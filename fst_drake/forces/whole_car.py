@@ -49,7 +49,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
 from fst_drake.forces.compiled_suspension import compile_suspension
-from fst_drake.forces.drive_reaction import _rotate as _rotate_unit
+from fst_drake.forces.drive_reaction import add_reaction
 from fst_drake.forces.suspension import SuspensionModel
 from fst_drake.plant.layout import CORNERS
 from fst_drake.tires.compiled import N_FORCE, compile_tires
@@ -326,7 +326,10 @@ class WholeCarForces(LeafSystem):
         if self._aero_port is not None:
             self._add_aero(x, self._aero_port.Eval(context).tolist(), tau)
         if self._reaction:  # the motor torques the plant gets at this step
-            self._add_reaction(x, context.get_discrete_state(self._torques).value().tolist(), tau)
+            # Inboard motors: each wheel's drive torque back onto its upright, off the chassis (as
+            # DriveshaftReaction and the load analysis do it).
+            torques = context.get_discrete_state(self._torques).value().tolist()
+            add_reaction(tau, x, self._reaction, torques, self._chassis_w0)
         value.set_value(
             (
                 np.asarray(tau, dtype=float),
@@ -353,20 +356,6 @@ class WholeCarForces(LeafSystem):
         tau[w0 + 3] += fx
         tau[w0 + 4] += fy
         tau[w0 + 5] += fz
-
-    def _add_reaction(self, x: list[float], wheel_torques: list[float], tau: list[float]) -> None:
-        """Inboard motors: each wheel's drive torque about its spin axis back onto the upright, off the chassis
-        (the axis rotated as :class:`~fst_drake.forces.drive_reaction.DriveshaftReaction` and the load
-        analysis do it)."""
-        c0 = self._chassis_w0
-        for (q0, axis_U, w0), T in zip(self._reaction, wheel_torques):
-            mx, my, mz = _rotate_unit(x[q0 : q0 + 4], axis_U)
-            tau[w0] += T * mx
-            tau[w0 + 1] += T * my
-            tau[w0 + 2] += T * mz
-            tau[c0] -= T * mx
-            tau[c0 + 1] -= T * my
-            tau[c0 + 2] -= T * mz
 
     def _out_force(self, context, output) -> None:
         output.SetFromVector(self._cache.Eval(context)[0])
