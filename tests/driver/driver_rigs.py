@@ -7,24 +7,8 @@ import math
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, DiscreteValues, LeafSystem
 
-from fst_drake.plant.layout import CORNERS, CarLayout
-
 WHEELBASE = 1.55
 STEERING_RATIO = 5.0
-
-
-def car_layout() -> CarLayout:
-    """q = [quat(4), p(3), spin(4)], v = [w(3), v(3), spin(4)]."""
-    nq, nv = 11, 10
-    return CarLayout(
-        nq=nq,
-        nv=nv,
-        chassis_q=list(range(7)),
-        chassis_v=list(range(nq, nq + 6)),
-        wheel_spin_q={c: 7 + i for i, c in enumerate(CORNERS)},
-        wheel_spin_v={c: nq + 6 + i for i, c in enumerate(CORNERS)},
-        wheel_spin_vdof={c: 6 + i for i, c in enumerate(CORNERS)},
-    )
 
 
 def car_state(x_front: float, y_front: float, yaw: float, v: float, yaw_rate: float = 0.0) -> np.ndarray:

@@ -12,7 +12,8 @@ from pydrake.systems.primitives import VectorLogSink
 from fst_drake.driver.config import DriverDef, InputChannelDef, PathFollowDef, SpeedControlDef, SpeedTargetDef, validate
 from fst_drake.driver.path import Path
 from fst_drake.driver.system import DriverSystem
-from tests.driver.driver_rigs import STEERING_RATIO, WHEELBASE, KinematicBicycle, car_layout
+from tests.driver.driver_rigs import STEERING_RATIO, WHEELBASE, KinematicBicycle
+from tests.forces.forces_rigs import car_layout
 
 R_SKIDPAD = 9.125
 
