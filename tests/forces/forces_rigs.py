@@ -14,7 +14,10 @@ from pathlib import Path
 import numpy as np
 from pydrake.systems.framework import BasicVector, Context, LeafSystem
 
+from fst_drake.forces.powertrain import DriveGeometry
 from fst_drake.plant.layout import CORNERS, CarLayout
+from fst_drake.vehicle.powertrain_def import PowertrainDef, validate
+from fst_drake.vehicle.yaml_io import load_typed
 
 MODELS = Path(__file__).resolve().parents[2] / "models" / "fst05e"
 
@@ -83,3 +86,15 @@ class RigStateAdapter(LeafSystem):
             x[lay.wheel_spin_q[c]] = r[iq]
             x[lay.wheel_spin_v[c]] = r[iv]
         output.SetFromVector(x)
+
+
+# The powertrain tests' car: a representative rear axle, rpm to rad/s, and the built-in car's
+# powertrain file (validated as the vehicle loader does).
+RPM = 2.0 * math.pi / 60.0
+GEO = DriveGeometry(wheel_radius_m=0.23, wheelbase_m=1.55, rear_track_m=1.2, steering_ratio=5.0)
+
+
+def powertrain_def() -> PowertrainDef:
+    d = load_typed(MODELS / "powertrain.yaml", PowertrainDef)
+    validate(d, "powertrain.yaml")
+    return d

@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import dataclasses as dc
-import math
 
 import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
 from fst_drake.forces.powertrain import (
-    DriveGeometry,
     PowertrainSystem,
     apply_power_cap,
     electrical_power,
@@ -19,19 +17,13 @@ from fst_drake.forces.powertrain import (
     split_torque,
     wheel_torque,
 )
-from fst_drake.vehicle.powertrain_def import PowertrainDef, validate
-from fst_drake.vehicle.yaml_io import load_typed
-from tests.forces.forces_rigs import MODELS, car_layout, car_state
-
-RPM = 2.0 * math.pi / 60.0
-GEO = DriveGeometry(wheel_radius_m=0.23, wheelbase_m=1.55, rear_track_m=1.2, steering_ratio=5.0)
+from fst_drake.vehicle.powertrain_def import PowertrainDef
+from tests.forces.forces_rigs import GEO, RPM, car_layout, car_state, powertrain_def
 
 
 @pytest.fixture(scope="module")
 def pt() -> PowertrainDef:
-    d = load_typed(MODELS / "powertrain.yaml", PowertrainDef)
-    validate(d, "powertrain.yaml")
-    return d
+    return powertrain_def()
 
 
 def envelope(w_motor: float, d: PowertrainDef) -> float:
