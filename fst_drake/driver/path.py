@@ -18,6 +18,7 @@ of the path's direction.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -37,6 +38,65 @@ class Projection:
 
 def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _nearest_numpy(pts, seg, seg_len2, px, py, i0, i1, n_seg):
+    """The segment of ``i0 .. i1 - 1`` nearest to (px, py): (index, its parameter t clamped to the
+    segment, the point from the segment's start). The first and last segments of the path extend
+    past its ends. Ties go to the first segment."""
+    a = pts[i0:i1]
+    d = seg[i0:i1]
+    rx = px - a[:, 0]
+    ry = py - a[:, 1]
+    t = (rx * d[:, 0] + ry * d[:, 1]) / seg_len2[i0:i1]
+    lo = np.zeros_like(t)
+    hi = np.ones_like(t)
+    if i0 == 0:
+        lo[0] = -np.inf  # extend the first segment backwards
+    if i1 == n_seg:
+        hi[-1] = np.inf  # and the last one forwards
+    t = np.minimum(np.maximum(t, lo), hi)
+    ex = rx - t * d[:, 0]
+    ey = ry - t * d[:, 1]
+    j = int(np.argmin(ex * ex + ey * ey))
+    return i0 + j, float(t[j]), float(rx[j]), float(ry[j])
+
+
+def _nearest_loop(pts, seg, seg_len2, px, py, i0, i1, n_seg):
+    """:func:`_nearest_numpy` as a loop, the same operations in the same order, for numba to compile
+    (a driver update searches ~50 segments: numpy's per-call overhead was half the driver's time)."""
+    best_i, best_t, best_rx, best_ry = i0, 0.0, 0.0, 0.0
+    best = math.inf
+    for i in range(i0, i1):
+        rx = px - pts[i, 0]
+        ry = py - pts[i, 1]
+        t = (rx * seg[i, 0] + ry * seg[i, 1]) / seg_len2[i]
+        lo = -math.inf if (i == 0 and i0 == 0) else 0.0
+        hi = math.inf if (i == i1 - 1 and i1 == n_seg) else 1.0
+        t = min(max(t, lo), hi)
+        ex = rx - t * seg[i, 0]
+        ey = ry - t * seg[i, 1]
+        e2 = ex * ex + ey * ey
+        if e2 < best or i == i0:  # strict: the first of equal distances, as argmin
+            best, best_i, best_t, best_rx, best_ry = e2, i, t, rx, ry
+    return best_i, best_t, best_rx, best_ry
+
+
+_NEAREST = []  # [the compiled _nearest_loop or None], decided on first use
+
+
+def _nearest_compiled():
+    """The compiled nearest-segment search, or None without numba (``FST_DRAKE_NUMBA=0``)."""
+    if not _NEAREST:
+        from fst_drake.tires.compiled import numba_available
+
+        if numba_available():
+            from numba import njit
+
+            _NEAREST.append(njit(cache=True)(_nearest_loop))
+        else:
+            _NEAREST.append(None)
+    return _NEAREST[0]
 
 
 class Path:
@@ -65,6 +125,7 @@ class Path:
         self._seg_len = np.hypot(self._seg[:, 0], self._seg[:, 1])
         self._seg_len2 = self._seg_len**2
         self._s = np.concatenate(([0.0], np.cumsum(self._seg_len)))
+        self._s_list = self._s.tolist()  # for bisect: a tenth of np.searchsorted's cost per call, the same index
         self._seg_heading = np.arctan2(self._seg[:, 1], self._seg[:, 0])
         self._kappa = kappa if kappa is not None else self._estimate_curvature()
 
@@ -182,7 +243,7 @@ class Path:
         return self._s.copy()
 
     def _segment(self, s: float) -> int:
-        i = int(np.searchsorted(self._s, s, side="right")) - 1
+        i = bisect.bisect_right(self._s_list, s) - 1
         return min(max(i, 0), len(self._seg_len) - 1)
 
     def point_at(self, s: float) -> tuple[float, float]:
@@ -215,30 +276,19 @@ class Path:
         if s_hint is None:
             i0, i1 = 0, n_seg
         else:
-            i0 = max(0, int(np.searchsorted(self._s, s_hint - behind_m, side="right")) - 1)
-            i1 = min(n_seg, int(np.searchsorted(self._s, s_hint + ahead_m, side="left")) + 1)
+            i0 = max(0, bisect.bisect_right(self._s_list, s_hint - behind_m) - 1)
+            i1 = min(n_seg, bisect.bisect_left(self._s_list, s_hint + ahead_m) + 1)
             i1 = max(i1, i0 + 1)
         px, py = float(point[0]), float(point[1])
-        a = self._pts[i0:i1]
-        d = self._seg[i0:i1]
-        rx = px - a[:, 0]
-        ry = py - a[:, 1]
-        t = (rx * d[:, 0] + ry * d[:, 1]) / self._seg_len2[i0:i1]
-        lo = np.zeros_like(t)
-        hi = np.ones_like(t)
-        if i0 == 0:
-            lo[0] = -np.inf  # extend the first segment backwards
-        if i1 == n_seg:
-            hi[-1] = np.inf  # and the last one forwards
-        t = np.minimum(np.maximum(t, lo), hi)
-        ex = rx - t * d[:, 0]
-        ey = ry - t * d[:, 1]
-        j = int(np.argmin(ex * ex + ey * ey))
-        i = i0 + j
+        nearest = _nearest_compiled()
+        if nearest is not None:
+            i, t_i, rx_i, ry_i = nearest(self._pts, self._seg, self._seg_len2, px, py, i0, i1, n_seg)
+        else:
+            i, t_i, rx_i, ry_i = _nearest_numpy(self._pts, self._seg, self._seg_len2, px, py, i0, i1, n_seg)
         length = self._seg_len[i]
-        lateral = (d[j, 0] * ry[j] - d[j, 1] * rx[j]) / length
+        lateral = (self._seg[i, 0] * ry_i - self._seg[i, 1] * rx_i) / length
         return Projection(
-            s=float(self._s[i] + t[j] * length), lateral=float(lateral), heading=float(self._seg_heading[i]), index=i
+            s=float(self._s[i] + t_i * length), lateral=float(lateral), heading=float(self._seg_heading[i]), index=i
         )
 
     # -- internals ----------------------------------------------------------

@@ -49,6 +49,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
 from fst_drake.forces.compiled_suspension import compile_suspension
+from fst_drake.forces.compiled_wrenches import compiled_aero, compiled_reaction
 from fst_drake.forces.drive_reaction import add_reaction
 from fst_drake.forces.suspension import SuspensionModel
 from fst_drake.plant.layout import CORNERS
@@ -192,6 +193,16 @@ class WholeCarForces(LeafSystem):
                 self._reaction.append((lay.upright_q[c], axis, ci.upright.floating_velocities_start_in_v()))
         self._chassis_q = lay.chassis_q[0]
         self._chassis_w0 = lay.chassis_v[0] - lay.nq
+        # The aero and reaction sums compiled too, with the compiled tires (the same numbers).
+        self._aero_kernel = compiled_aero() if self._compiled is not None else None
+        self._reaction_kernel = compiled_reaction() if self._compiled is not None and self._reaction else None
+        if self._reaction_kernel is not None:
+            self._reaction_arrays = (
+                np.array([r[0] for r in self._reaction], dtype=np.int64),
+                np.array([r[1] for r in self._reaction], dtype=float),
+                np.array([r[2] for r in self._reaction], dtype=np.int64),
+                int(self._chassis_w0),
+            )
 
         # Internal state: tire deflections | brake anchors (4).
         self._nd = DEFLECTIONS_PER_WHEEL * len(CORNERS)
@@ -284,13 +295,13 @@ class WholeCarForces(LeafSystem):
         """Everything that acts at this step, from x_n: (force, tire, suspension, brake channels, tire forces,
         next internal state, the plant state, the controls)."""
         xa = self._x_port.Eval(context)
-        x = xa.tolist()
         controls = self._controls_port.Eval(context).tolist()
         pedal = controls[2]
         internal = context.get_discrete_state(self._internal).value()
+        compiled = self._compiled
+        x = None if compiled is not None else xa.tolist()  # plain floats for the Python models
 
         # Tires: poses from the state, forces onto the uprights' and wheels' DOFs.
-        compiled = self._compiled
         if compiled is not None:
             tau = np.zeros(self._nv)
             compiled.evaluate(xa, internal, tau)
@@ -311,7 +322,7 @@ class WholeCarForces(LeafSystem):
             self._susp_compiled.evaluate(xa, tau)
             susp_ch = self._susp_compiled.channels.copy()
         else:
-            susp_ch = self._susp.evaluate(x, tau)
+            susp_ch = self._susp.evaluate(x if x is not None else xa.tolist(), tau)
 
         b = self._brakes
         if b is not None and pedal > 0.0:
@@ -324,12 +335,20 @@ class WholeCarForces(LeafSystem):
             brake_ch = self._no_brake_channels
 
         if self._aero_port is not None:
-            self._add_aero(x, self._aero_port.Eval(context).tolist(), tau)
+            aero = self._aero_port.Eval(context)
+            if self._aero_kernel is not None:
+                p = self._aero_point
+                self._aero_kernel(xa, aero, tau, self._chassis_q, self._chassis_w0, p[1], p[2])
+            else:
+                self._add_aero(x, aero.tolist(), tau)
         if self._reaction:  # the motor torques the plant gets at this step
             # Inboard motors: each wheel's drive torque back onto its upright, off the chassis (as
             # DriveshaftReaction and the load analysis do it).
-            torques = context.get_discrete_state(self._torques).value().tolist()
-            add_reaction(tau, x, self._reaction, torques, self._chassis_w0)
+            torques = context.get_discrete_state(self._torques).value()
+            if self._reaction_kernel is not None:
+                self._reaction_kernel(xa, torques, tau, *self._reaction_arrays)
+            else:
+                add_reaction(tau, x, self._reaction, torques.tolist(), self._chassis_w0)
         value.set_value(
             (
                 np.asarray(tau, dtype=float),
