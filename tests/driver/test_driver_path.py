@@ -80,3 +80,25 @@ def test_bad_paths_are_refused():
         Path.arc((0.0, 0.0), 0.0, -1.0, 1.0)
     with pytest.raises(ValueError):
         Path.from_segments((0.0, 0.0), 0.0, [("spiral", 1.0)])
+
+
+def test_compiled_nearest_segment_equals_numpy():
+    """The compiled nearest-segment loop the projection uses gives numpy's answer bit for bit:
+    random polylines, points and search windows, whole paths (extended ends) included."""
+    pytest.importorskip("numba")
+    from fst_drake.driver import path as path_module
+
+    compiled = path_module._nearest_compiled()
+    assert compiled is not None
+    rng = np.random.default_rng(11)
+    p = Path(np.cumsum(rng.normal(size=(200, 2)), axis=0))
+    n = len(p._seg_len)
+    lo, hi = p._pts.min(axis=0) - 5.0, p._pts.max(axis=0) + 5.0
+    for k in range(3000):
+        q = rng.uniform(lo, hi)
+        i0 = int(rng.integers(0, n))
+        i1 = int(rng.integers(i0 + 1, n + 1))
+        if k % 4 == 0:
+            i0, i1 = 0, n
+        args = (p._pts, p._seg, p._seg_len2, float(q[0]), float(q[1]), i0, i1, n)
+        assert tuple(compiled(*args)) == path_module._nearest_numpy(*args)
