@@ -16,7 +16,7 @@ import dataclasses as dc
 from fst_drake.errors import InputError
 from fst_drake.events import lap
 from fst_drake.events.base import Event
-from fst_drake.vehicle.yaml_io import optional, positive
+from fst_drake.vehicle.yaml_io import nonnegative, optional, positive
 
 
 @dc.dataclass
@@ -38,6 +38,10 @@ class EnduranceDef:
     # The motors' traction control (powertrain.yaml's, as the autocross's launch control turns it on): the
     # lap driver asks for the power out of every corner, and the rear tires' slip is the controller's.
     traction_control: bool = optional(True)
+    # The team's energy strategy: the accumulator's power limit for this event (0, or a figure above
+    # the car's own powertrain.yaml limit, 80 kW by the FS rules: the car's own). The driver's plan knows it
+    # (the envelope is made from the car as adjusted). scenarios/endurance.yaml says why it is set.
+    power_limit_W: float = nonnegative(0.0, unit="W", optional=True, doc="accumulator power limit; 0: the car's")
 
 
 def check_settings(st: EnduranceDef, file: str) -> None:
@@ -49,12 +53,16 @@ def check_settings(st: EnduranceDef, file: str) -> None:
 
 
 def adjust_vehicle(scenario, vehicle):
-    """Traction control on (or off) as the settings say."""
+    """Traction control on (or off) and the event's power limit, as the settings say."""
     if vehicle.powertrain is None:
         return vehicle
+    st = scenario.endurance
     v = copy.copy(vehicle)
     v.powertrain = copy.deepcopy(vehicle.powertrain)
-    v.powertrain.traction_control.enabled = bool(scenario.endurance.traction_control)
+    v.powertrain.traction_control.enabled = bool(st.traction_control)
+    acc = v.powertrain.accumulator
+    if 0.0 < st.power_limit_W < acc.power_limit_W:
+        acc.power_limit_W = float(st.power_limit_W)
     return v
 
 

@@ -16,6 +16,7 @@ from fst_drake.events import lap
 from fst_drake.events.registry import get_event
 from fst_drake.events.scenario import load_scenario
 from fst_drake.tracks.readers import read_track
+from fst_drake.vehicle.vehicle import load_vehicle
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -118,6 +119,31 @@ def test_energy_keys_none_without_a_battery():
 
     e = lap.energy(Run())
     assert e == {"energy_used_kWh": None, "energy_regen_kWh": None, "max_battery_power_kW": None, "final_soc": None}
+
+
+def test_the_endurance_power_limit_is_the_cars_and_the_plans():
+    """``endurance.power_limit_W`` (a team's energy strategy) lowers the accumulator's limit of the car
+    the event runs, and so of the plan made from it: at a speed where both are power-limited the
+    motors' acceleration (drag added back) scales with the power at the battery (the same drivetrain
+    efficiency chain: within a few per cent, the efficiency map moves with torque). Above the car's
+    own limit, or 0, the car's own stays."""
+    from fst_drake.lapsim.envelope import car_envelope
+
+    ev = get_event("endurance")
+    vehicle = load_vehicle()
+    own = vehicle.powertrain.accumulator.power_limit_W
+    sc = load_scenario(REPO / "scenarios" / "endurance.yaml", ["endurance.power_limit_W=30000"])
+    capped = ev.adjust_vehicle(sc, vehicle)
+    assert capped.powertrain.accumulator.power_limit_W == 30000.0
+    assert vehicle.powertrain.accumulator.power_limit_W == own  # the loaded car untouched
+    for value in ("0", "90000"):
+        sc_own = load_scenario(REPO / "scenarios" / "endurance.yaml", [f"endurance.power_limit_W={value}"])
+        assert ev.adjust_vehicle(sc_own, vehicle).powertrain.accumulator.power_limit_W == own
+    full, low = car_envelope(ev.adjust_vehicle(sc_own, vehicle)), car_envelope(capped)
+    v = 25.0  # m/s: power-limited at 30 kW and at 80 kW (base speed ~ 5000 rpm is ~14 m/s)
+    motor_full = float(np.interp(v, full.v, full._motor))
+    motor_low = float(np.interp(v, low.v, low._motor))
+    assert motor_low / motor_full == pytest.approx(30000.0 / own, rel=0.05)
 
 
 @pytest.mark.slow
