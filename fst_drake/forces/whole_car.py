@@ -336,7 +336,7 @@ class WholeCarForces(LeafSystem):
 
         if self._aero_port is not None:
             aero = self._aero_port.Eval(context)
-            if self._aero_kernel is not None:
+            if self._aero_kernel is not None and compiled is not None:  # tau an array
                 p = self._aero_point
                 self._aero_kernel(xa, aero, tau, self._chassis_q, self._chassis_w0, p[1], p[2])
             else:
@@ -345,7 +345,7 @@ class WholeCarForces(LeafSystem):
             # Inboard motors: each wheel's drive torque back onto its upright, off the chassis (as
             # DriveshaftReaction and the load analysis do it).
             torques = context.get_discrete_state(self._torques).value()
-            if self._reaction_kernel is not None:
+            if self._reaction_kernel is not None and compiled is not None:  # tau an array
                 self._reaction_kernel(xa, torques, tau, *self._reaction_arrays)
             else:
                 add_reaction(tau, x, self._reaction, torques.tolist(), self._chassis_w0)
