@@ -21,14 +21,13 @@ from __future__ import annotations
 import bisect
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 
-@dataclass(frozen=True)
-class Projection:
-    """The closest point of a path to a query point."""
+class Projection(NamedTuple):
+    """The closest point of a path to a query point (a tuple: the driver makes one every update)."""
 
     s: float  # arc length of the closest point, m (may extend past the ends)
     lateral: float  # signed distance, m, positive = query point left of the path
@@ -126,6 +125,9 @@ class Path:
         self._seg_len2 = self._seg_len**2
         self._s = np.concatenate(([0.0], np.cumsum(self._seg_len)))
         self._s_list = self._s.tolist()  # for bisect: a tenth of np.searchsorted's cost per call, the same index
+        self._pts_list = self._pts.tolist()  # plain floats for point_at, called every driver update
+        self._seg_list = self._seg.tolist()
+        self._seg_len_list = self._seg_len.tolist()
         self._seg_heading = np.arctan2(self._seg[:, 1], self._seg[:, 0])
         self._kappa = kappa if kappa is not None else self._estimate_curvature()
 
@@ -249,9 +251,9 @@ class Path:
     def point_at(self, s: float) -> tuple[float, float]:
         """The point at arc length ``s``; beyond the ends the end segments are extended."""
         i = self._segment(s)
-        t = (s - self._s[i]) / self._seg_len[i]
-        p = self._pts[i] + t * self._seg[i]
-        return float(p[0]), float(p[1])
+        t = (s - self._s_list[i]) / self._seg_len_list[i]
+        (px, py), (dx, dy) = self._pts_list[i], self._seg_list[i]
+        return px + t * dx, py + t * dy
 
     def heading_at(self, s: float) -> float:
         """Direction of the path at arc length ``s``, rad (that of the segment there)."""

@@ -197,22 +197,23 @@ class DriverSystem(LeafSystem):
         dt = 0.0 if first else self._period
         ch = read_chassis(x, self._chassis)
         v = ch.forward_speed
-        new = np.array(old, dtype=float)
-        distance = float(old[3]) + ch.ground_speed * dt
+        old = old.tolist() if isinstance(old, np.ndarray) else list(old)  # plain floats: numpy scalars cost
+        new = list(old)
+        distance = old[3] + ch.ground_speed * dt
         new[3] = distance
 
         # Path: where the rear axle is relative to it.
         s_path, cte = 0.0, 0.0
         if self._path is not None:
             rx, ry, _ = ch.point_in_world((self._x_rear, 0.0, 0.0))
-            proj = self._path.project((rx, ry), s_hint=None if first else float(old[4]))
+            proj = self._path.project((rx, ry), s_hint=None if first else old[4])
             s_path, cte = proj.s, proj.lateral
         new[4], new[5] = s_path, cte
 
         # Steering.
         if d.steering.mode == "closed_loop":
             pf = d.path_follow
-            cte_int = float(old[_I_CTE_INT])
+            cte_int = old[_I_CTE_INT]
             if abs(cte) < pf.cross_track_integral_band_m:
                 cte_int += cte * dt
             if pf.ki_cross_track_rad_per_m_s > 0.0:
@@ -231,7 +232,7 @@ class DriverSystem(LeafSystem):
         if first:
             sw = max(-d.max_steering_wheel_rad, min(d.max_steering_wheel_rad, desired))
         else:
-            sw = rate_limit(float(old[0]), desired, d.max_steering_wheel_rate_radps, dt, d.max_steering_wheel_rad)
+            sw = rate_limit(old[0], desired, d.max_steering_wheel_rate_radps, dt, d.max_steering_wheel_rad)
         new[0] = sw
 
         # Throttle and brake.
@@ -254,7 +255,7 @@ class DriverSystem(LeafSystem):
             else:
                 u, new[_I_SPEED_INT] = speed_pi(
                     target - v,
-                    float(old[_I_SPEED_INT]),
+                    old[_I_SPEED_INT],
                     dt,
                     sc.kp_per_mps,
                     sc.ki_per_m,
@@ -270,4 +271,4 @@ class DriverSystem(LeafSystem):
         else:
             new[2] = self._brake(t, distance)
         new[6], new[7] = target, v
-        return new
+        return np.array(new)

@@ -178,7 +178,7 @@ class SkidpadDriver(DriverSystem):
         laps = (s - self._sp.entry_length_m) / self._lap
         return min(4, int(laps)), laps - int(laps)
 
-    def _search(self, t: float, off: float, s_path: float, st: np.ndarray) -> float:
+    def _search(self, t: float, off: float, s_path: float, st: list[float]) -> float:
         """One step of the limit search: updates the search state ``st`` in place, returns the target speed."""
         sp = self._sp
         dt = max(0.0, t - st[_S["last_t_s"]])
@@ -192,7 +192,7 @@ class SkidpadDriver(DriverSystem):
                 # The left circle starts a little under the right one's limit
                 # (or where the right one's search ended).
                 right = st[_S["limit_right_mps"]]
-                start = right if np.isfinite(right) else st[_S["v_mps"]] + sp.limit_margin_mps
+                start = right if math.isfinite(right) else st[_S["v_mps"]] + sp.limit_margin_mps
                 st[_S["v_mps"]] = st[_S["v_good_mps"]] = start - sp.limit_margin_mps
         limit = sp.max_offset_target_m
         found, settled = _S[f"found_{side}"], _S[f"settled_{side}"]
@@ -215,7 +215,7 @@ class SkidpadDriver(DriverSystem):
         elif phase in (1, 3) and off < 0.5 * limit:
             # Back on the line after a lift: return to the speed the search found.
             found_v = st[_S[f"limit_{side}_mps"]]
-            found_v = found_v if np.isfinite(found_v) else st[_S["v_good_mps"]] + sp.limit_margin_mps
+            found_v = found_v if math.isfinite(found_v) else st[_S["v_good_mps"]] + sp.limit_margin_mps
             hold = found_v - sp.limit_margin_mps
             if st[_S["v_mps"]] < hold:
                 st[_S["v_mps"]] = min(hold, st[_S["v_mps"]] + sp.speed_gain_mps_per_s * dt)
@@ -229,7 +229,7 @@ class SkidpadDriver(DriverSystem):
 
     def compute(self, x, t, old, first=False, target_mps=None):
         # The search reads the previous update's offset and path position.
-        st = np.array(old[N_BASE_STATE:], float)
+        st = old[N_BASE_STATE:].tolist()  # plain floats (numpy scalars cost more than the search)
         target = self._search(t, abs(float(old[I_CROSS_TRACK])), float(old[I_PATH_S]), st)
         new = super().compute(x, t, old, first, target_mps=target)
         new[N_BASE_STATE:] = st
