@@ -17,9 +17,11 @@ runs them as one computation at the plant's step:
   both in W: Drake's quaternion floating joint takes exactly those) and on the
   spin DOF (the moment's component about the spin axis); the aero force likewise
   on the chassis's six;
-- the motor torques and the powertrain's channels are discrete state, sent to
-  the plant, the battery and the loggers by state output ports, which Drake
-  serves without calling back into Python.
+- what it must remember from step to step (tire deflections, brake anchors, the
+  motor controller's integrals, the state of charge, the torques for the next
+  step) it hands to a zero-order hold beside it, which gives it back at the next
+  step; a demultiplexer hands the parts of its one output to the plant, the hold
+  and the loggers. Both are Drake's, in C++.
 
 The physics stays in its own modules (:class:`~fst_drake.tires.tire_system.TireSet`,
 :class:`~fst_drake.forces.suspension.SuspensionModel`,
@@ -29,13 +31,16 @@ gathers the state for them and scatters their forces.
 
 Timing: the same as the separate systems, step for step (the car's plant has
 live output ports). At step n the plant pulls ``generalized_force``, computed
-from x_n in one cache entry (tires, suspension, brakes about their anchors, the
-driveshaft reaction of the motor torques in the state, the aero force held in
-the aero system's state); the periodic update at the same instant reads that
-cache entry (no second computation) to advance the tire deflections and brake
-anchors, and runs the motor controller on x_n, whose torques the plant gets at
-the next step (an inverter's one-period lag, as before). So one plant step is
-two calls into Python: the force output and the update.
+from x_n and the held memory in one call (tires, suspension, brakes about their
+anchors, the driveshaft reaction of the motor torques held, the aero force held
+in the aero system's state); at the same instant the hold samples the next
+memory from the same output (no second computation): the tire deflections and
+brake anchors advanced, the battery's charge after this step's torques, and the
+motor controller run on x_n, whose torques the plant gets at the next step (an
+inverter's one-period lag, as before). So one plant step is one call into
+Python. In a fresh context the hold's flag is 0 and the memory is the car's
+initial one (no deflection, brakes unloaded, the battery file's charge, the
+controller's answer to the first state), as a Drake initialization event would set it.
 """
 
 from __future__ import annotations
@@ -44,7 +49,8 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
-from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
+from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import Demultiplexer, ZeroOrderHold
 
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
@@ -130,45 +136,16 @@ class _WheelPath:
         tau[self.spin_dof] += axis[0] * mx + axis[1] * my + axis[2] * mz
 
 
-class WholeCarForces(LeafSystem):
-    """Tires, suspension, brakes, motors and drive reaction (and the held aero force) of the car, as one system.
+class _WholeCarCore(LeafSystem):
+    """The computation of :class:`WholeCarForces`: one output ``step``, no state of its own.
 
-    Parameters:
-        car: the built car (:class:`fst_drake.plant.builder.CarModel`).
-        tire_set: the four wheels' tires and the road (:class:`TireSet`, corners in ``CORNERS`` order).
-        powertrain: the car's :class:`~fst_drake.forces.powertrain.PowertrainSystem` (used
-            for its controller arithmetic only, not added to the diagram), or None.
-        aero_point_C: where the aero force acts (chassis coordinates; with an aero
-            map its x comes from the aero state), to take the force in through an
-            ``aero_state`` input (the aero system's ``state``); None: no aero input.
-        battery: the car's :class:`~fst_drake.forces.battery_system.BatterySystem` (for its
-            arithmetic only, not added to the diagram; its state of charge and power limits are
-            this system's state, updated at the same instant as the separate system updates
-            them), or None.
-        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) and
-            suspension (:mod:`fst_drake.forces.compiled_suspension`) where they apply; False:
-            always the Python models.
-
-    Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
-    0..1, brake pedal N), and as declared ``aero_state``.
-    Output ports: ``generalized_force`` (nv, to the plant's applied generalized
-    force), ``tire_channels``, ``suspension_channels``, ``brake_channels`` (from
-    the step's cache entry); with a powertrain ``wheel_torques`` (to the plant's
-    actuation) and ``powertrain_channels`` (state output ports); with a battery
-    ``battery_channels`` and ``battery_limits_W``; and
-    ``tire_spatial_forces`` (the tire forces as the plant's spatial-force list,
-    only for drawing, e.g. the live view).
+    Input ports: ``plant_state``, ``controls``, as declared ``aero_state``, and
+    ``held`` (the memory the zero-order hold beside it keeps, :attr:`memory_size`).
+    Output ports: ``step`` (the step vector, :meth:`parts` says where each part is)
+    and ``tire_spatial_forces`` (for drawing), ``battery_channels`` with a battery.
     """
 
-    def __init__(
-        self,
-        car,
-        tire_set: TireSet,
-        powertrain=None,
-        aero_point_C=None,
-        battery=None,
-        compiled_tires: bool = True,
-    ):
+    def __init__(self, car, tire_set, powertrain, aero_point_C, battery, compiled_tires):
         super().__init__()
         lay = car.layout
         v = car.vehicle
@@ -203,101 +180,92 @@ class WholeCarForces(LeafSystem):
                 np.array([r[2] for r in self._reaction], dtype=np.int64),
                 int(self._chassis_w0),
             )
+        self._no_brake_channels = np.zeros(len(BRAKE_CHANNELS))
+        self._battery = battery
 
-        # Internal state: tire deflections | brake anchors (4).
+        # The memory (without the hold's flag): tire deflections | brake anchors (4) | with a
+        # powertrain its torque-vectoring integral, traction-control integrals and acceleration
+        # estimate | with a battery its state of charge || with a powertrain the wheel torques the
+        # plant gets and its channels | with a battery its power limits.
         self._nd = DEFLECTIONS_PER_WHEEL * len(CORNERS)
+        self._i_pt = self._nd + 4
+        self._i_soc = self._i_pt
+        memory = [0.0] * (self._nd + 4)
+        n = n_ch = 0
+        if powertrain is not None:
+            n, n_ch = powertrain.state_layout
+            memory += [0.0] * (1 + n + 2)
+            self._i_soc = self._i_pt + 1 + n + 2
+        self._n_pt = n
+        if battery is not None:
+            soc0 = battery.battery.initial_soc
+            memory.append(soc0)
+        self._n_internal = len(memory)
+        self._s_torques = slice(len(memory), len(memory) + n)
+        memory += [0.0] * n
+        self._s_pt_ch = slice(len(memory), len(memory) + n_ch)
+        memory += [0.0] * n_ch
+        limits0 = list(battery.battery.power_limits(soc0)) if battery is not None else []
+        self._s_limits = slice(len(memory), len(memory) + len(limits0))
+        memory += limits0
+        self._default = np.array(memory)  # the memory a fresh context starts from
+        self.memory_size = 1 + len(memory)  # the hold's: a flag (0 in a fresh context, then 1) first
+
+        # The step vector's parts, in order: (name, size).
+        n_tire_ch = len(tire_set.channel_names())
+        self._parts = [
+            ("generalized_force", lay.nv),
+            ("next_memory", self.memory_size),
+            ("internal", self._n_internal),
+            ("wheel_torques", n),
+            ("powertrain_channels", n_ch),
+            ("battery_limits_W", len(limits0)),
+            ("tire_channels", n_tire_ch),
+            ("suspension_channels", len(self._susp.channel_names())),
+            ("brake_channels", len(BRAKE_CHANNELS)),
+            ("tire_forces", N_FORCE * len(CORNERS)),
+        ]
+        starts = np.cumsum([0] + [size for _, size in self._parts])
+        self._at = {name: (int(a), int(a) + size) for (name, size), a in zip(self._parts, starts)}
+        self._n_step = int(starts[-1])
+
         self._x_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
         self._controls_port = self.DeclareVectorInputPort("controls", len(CONTROLS))
         self._aero_port = None
         if aero_point_C is not None:
             self._aero_port = self.DeclareVectorInputPort("aero_state", 9)
             self._aero_point = tuple(float(a) for a in aero_point_C)
-        # One memory group (what no port serves): tire deflections | brake anchors (4) | with a
-        # powertrain its torque-vectoring integral, traction-control integrals and acceleration
-        # estimate | with a battery its state of charge. The groups the ports serve follow it.
-        self._no_brake_channels = np.zeros(len(BRAKE_CHANNELS))
-        self._i_pt = self._nd + 4
-        self._i_soc = self._i_pt
-        memory = [0.0] * (self._nd + 4)
-        if powertrain is not None:
-            n, n_ch = powertrain.state_layout
-            self._n_pt = n
-            memory += [0.0] * (1 + n + 2)
-            self._i_soc = self._i_pt + 1 + n + 2
-        self._battery = battery
+        self._held_port = self.DeclareVectorInputPort("held", self.memory_size)
+        self._step_port = self.DeclareVectorOutputPort("step", self._n_step, self._calc_step)
         if battery is not None:
-            soc0 = battery.battery.initial_soc
-            memory.append(soc0)
-        self._internal = self.DeclareDiscreteState(np.array(memory))
-        if powertrain is not None:
-            self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
-            self._pt_channels = self.DeclareDiscreteState(n_ch)
-        if battery is not None:
-            self._limits = self.DeclareDiscreteState(np.array(battery.battery.power_limits(soc0)))
-        self._cache = self.DeclareCacheEntry(
-            "the step's forces and channels",
-            ValueProducer(allocate=lambda: AbstractValue.Make(()), calc=self._calc_step),
-            {self.all_input_ports_ticket(), self.xd_ticket()},
-        )
-        ticket = {self._cache.ticket()}
-        self.DeclareVectorOutputPort("generalized_force", lay.nv, self._out_force, ticket)
-        sizes = (len(tire_set.channel_names()), len(self._susp.channel_names()), len(BRAKE_CHANNELS))
-        for i, (name, size) in enumerate(zip(("tire_channels", "suspension_channels", "brake_channels"), sizes)):
-            self.DeclareVectorOutputPort(name, BasicVector(size), self._out_channels(i + 1), ticket)
-        if powertrain is not None:
-            self.DeclareStateOutputPort("wheel_torques", self._torques)
-            self.DeclareStateOutputPort("powertrain_channels", self._pt_channels)
-        if battery is not None:
-            self.DeclareStateOutputPort("battery_limits_W", self._limits)
             self.DeclareVectorOutputPort(
-                "battery_channels", len(battery.channel_names()), self._out_battery, {self.xd_ticket()}
+                "battery_channels",
+                len(battery.channel_names()),
+                self._out_battery,
+                {self.all_input_ports_ticket()},
             )
         self.DeclareAbstractOutputPort(
-            "tire_spatial_forces", lambda: AbstractValue.Make([_ExternalForce()]), self._calc_spatial, ticket
+            "tire_spatial_forces",
+            lambda: AbstractValue.Make([_ExternalForce()]),
+            self._calc_spatial,
+            {self.all_input_ports_ticket()},
         )
-        self.DeclareInitializationDiscreteUpdateEvent(self._initialize)
-        self.DeclarePeriodicDiscreteUpdateEvent(self._dt, 0.0, self._update)
 
-    # -- names -------------------------------------------------------------------------------------
-    def channel_names(self, group: str) -> list[str]:
-        """The names of one channel output (``tire``, ``suspension``, ``brake``, ``powertrain``)."""
-        if group == "tire":
-            return self._tires.channel_names()
-        if group == "suspension":
-            return self._susp.channel_names()
-        if group == "brake":
-            return list(BRAKE_CHANNELS)
-        if group == "powertrain":
-            return self._pt.channel_names() if self._pt is not None else []
-        if group == "battery":
-            return self._battery.channel_names() if self._battery is not None else []
-        raise KeyError(group)
-
-    @property
-    def has_brakes(self) -> bool:
-        return self._brakes is not None
-
-    @property
-    def has_powertrain(self) -> bool:
-        return self._pt is not None
-
-    @property
-    def has_reaction(self) -> bool:
-        """True when the motors sit in the chassis (their reaction goes through the driveshafts)."""
-        return bool(self._reaction)
-
-    @property
-    def tire_set(self) -> TireSet:
-        return self._tires
+    def parts(self) -> list[tuple[str, int]]:
+        """The step vector's parts, in order: (name, size); size 0: not on this car."""
+        return list(self._parts)
 
     # -- the step ----------------------------------------------------------------------------------
-    def _calc_step(self, context, value) -> None:
-        """Everything that acts at this step, from x_n: (force, tire, suspension, brake channels, tire forces,
-        next internal state, the plant state, the controls)."""
+    def _calc_step(self, context, output) -> None:
+        """Everything at this step from x_n and the held memory: the generalized forces, the next
+        memory (for the hold), the memory in force now, the channels and the drawn tire forces."""
         xa = self._x_port.Eval(context)
         controls = self._controls_port.Eval(context).tolist()
+        held = self._held_port.Eval(context)
+        # A fresh context (the flag 0): the memory at the first step, as a car standing ready.
+        memory = held[1:] if held[0] != 0.0 else self._initial_memory(xa, controls)
+        internal = memory[: self._n_internal]
         pedal = controls[2]
-        internal = context.get_discrete_state(self._internal).value()
         compiled = self._compiled
         x = None if compiled is not None else xa.tolist()  # plain floats for the Python models
 
@@ -305,22 +273,25 @@ class WholeCarForces(LeafSystem):
         if compiled is not None:
             tau = np.zeros(self._nv)
             compiled.evaluate(xa, internal, tau)
-            tire_ch = compiled.channels.copy()
-            deflections = compiled.next_deflections.copy()
-            forces = compiled.forces.copy()
+            tire_ch = compiled.channels
+            deflections = compiled.next_deflections
+            forces = compiled.forces
         else:
             tau = [0.0] * self._nv
             kin = [w.kinematics(x) for w in self._wheels]
-            forces, tire_ch, deflections = self._tires.evaluate(
+            rows, tire_ch, deflections = self._tires.evaluate(
                 [(X, V) for X, V, _ in kin], internal[: self._nd].tolist(), context.get_time()
             )
-            for wheel, (_, _, axis), f in zip(self._wheels, kin, forces):
+            for wheel, (_, _, axis), f in zip(self._wheels, kin, rows):
                 if f is not None:
                     wheel.add_wrench(tau, axis, f[0], f[1], f[2])
+            forces = np.concatenate(
+                [np.full(N_FORCE, np.nan) if f is None else np.concatenate([np.ravel(a) for a in f]) for f in rows]
+            )
 
         if self._susp_compiled is not None and compiled is not None:  # tau is an array: the compiled twin
             self._susp_compiled.evaluate(xa, tau)
-            susp_ch = self._susp_compiled.channels.copy()
+            susp_ch = self._susp_compiled.channels
         else:
             susp_ch = self._susp.evaluate(x if x is not None else xa.tolist(), tau)
 
@@ -336,7 +307,7 @@ class WholeCarForces(LeafSystem):
 
         if self._aero_port is not None:
             aero = self._aero_port.Eval(context)
-            if self._aero_kernel is not None:
+            if self._aero_kernel is not None and compiled is not None:  # tau an array
                 p = self._aero_point
                 self._aero_kernel(xa, aero, tau, self._chassis_q, self._chassis_w0, p[1], p[2])
             else:
@@ -344,21 +315,16 @@ class WholeCarForces(LeafSystem):
         if self._reaction:  # the motor torques the plant gets at this step
             # Inboard motors: each wheel's drive torque back onto its upright, off the chassis (as
             # DriveshaftReaction and the load analysis do it).
-            torques = context.get_discrete_state(self._torques).value()
-            if self._reaction_kernel is not None:
+            torques = memory[self._s_torques]
+            if self._reaction_kernel is not None and compiled is not None:  # tau an array
                 self._reaction_kernel(xa, torques, tau, *self._reaction_arrays)
             else:
                 add_reaction(tau, x, self._reaction, torques.tolist(), self._chassis_w0)
-        value.set_value(
-            (
-                np.asarray(tau, dtype=float),
-                np.asarray(tire_ch, dtype=float),
-                np.array(susp_ch),
-                brake_ch,
-                forces,
-                np.concatenate((deflections, anchors)),
-                xa,
-                controls,
+
+        nxt = self._next_memory(xa, controls, memory, deflections, anchors)
+        output.SetFromVector(
+            np.concatenate(
+                (tau, nxt, memory, np.asarray(tire_ch, dtype=float), susp_ch, brake_ch, np.asarray(forces, float))
             )
         )
 
@@ -376,88 +342,193 @@ class WholeCarForces(LeafSystem):
         tau[w0 + 4] += fy
         tau[w0 + 5] += fz
 
-    def _out_force(self, context, output) -> None:
-        output.SetFromVector(self._cache.Eval(context)[0])
+    def _initial_memory(self, xa: np.ndarray, controls: list[float]) -> np.ndarray:
+        """The memory at the first step: no tire deflection, the brakes unloaded (anchors at the spin
+        angles), the state of charge and limits of the battery file, the motor controller's answer
+        to the first state (nothing integrated)."""
+        memory = self._default.copy()
+        if self._brakes is not None:
+            memory[self._nd : self._i_pt] = xa[self._brakes.iq]
+        if self._pt is not None:
+            self._control(xa, controls, memory, memory, memory[self._s_limits], 0.0)
+        return memory
 
-    def _out_channels(self, i: int):
-        def calc(context, output) -> None:
-            output.SetFromVector(self._cache.Eval(context)[i])
-
-        return calc
-
-    def _initialize(self, context, discrete_state) -> None:
-        memory = context.get_discrete_state(self._internal).value().copy()
-        if self._brakes is not None:  # the brakes start unloaded: anchors at the spin angles
-            memory[self._nd : self._i_pt] = self._x_port.Eval(context)[self._brakes.iq]
-        self._control(context, discrete_state, memory, integrate=False)
-        discrete_state.get_mutable_vector(self._internal).SetFromVector(memory)
-
-    def _update(self, context, discrete_state) -> None:
-        memory = context.get_discrete_state(self._internal).value().copy()
-        memory[: self._i_pt] = self._cache.Eval(context)[5]
-        self._control(context, discrete_state, memory, integrate=True)
-        discrete_state.get_mutable_vector(self._internal).SetFromVector(memory)
-
-    def _control(self, context, discrete_state, memory: np.ndarray, integrate: bool) -> None:
-        """The motor controller on x_n: the torques for the next step and its channels into their
-        groups, its memory (and the battery's charge) into ``memory``."""
-        pt = self._pt
-        if pt is None:
-            return
-        step = self._cache.Eval(context)  # the step's plant state and controls, read once
-        steer, throttle, pedal = step[7]
-        limits = None
+    def _next_memory(self, xa, controls, memory, deflections, anchors) -> np.ndarray:
+        """The memory for the next step: the tire deflections and brake anchors advanced, the
+        battery's charge after the torques of this step, the motor controller on x_n (its torques
+        act from the next step: an inverter's one-period lag)."""
+        nxt = np.empty(self.memory_size)
+        nxt[0] = 1.0
+        new = nxt[1:]
+        new[:] = memory
+        new[: self._nd] = deflections
+        new[self._nd : self._i_pt] = anchors
+        if self._pt is None:
+            return nxt
+        limits = memory[self._s_limits]  # the limits before this step's charge: the controller's
         if self._battery is not None:
-            limits = context.get_discrete_state(self._limits).value()  # the limits before this update
-            if integrate:
-                # The battery's update at this instant: the charge drawn by the torques of the step
-                # now ending (the powertrain channels before this update), the limits at the new charge.
-                soc_new, limits_new = self._battery.step(
-                    memory[self._i_soc], context.get_discrete_state(self._pt_channels).value()
-                )
-                memory[self._i_soc] = soc_new
-                discrete_state.get_mutable_vector(self._limits).SetFromVector(limits_new)
+            soc_new, limits_new = self._battery.step(memory[self._i_soc], memory[self._s_pt_ch])
+            new[self._i_soc] = soc_new
+            new[self._s_limits] = limits_new
+        self._control(xa, controls, memory, new, limits, self._dt)
+        return nxt
+
+    def _control(self, xa, controls, memory, new, limits, dt: float) -> None:
+        """The motor controller on x_n with the controller memory in ``memory``: its torques, channels
+        and new memory into ``new`` (``dt`` 0: nothing integrated)."""
+        pt = self._pt
+        steer, throttle, pedal = controls
         n = self._n_pt
         i = self._i_pt
         out, tv_int, tc_int = pt.compute(
-            step[6],
+            xa,
             throttle,
             pedal,
             steer,
             float(memory[i]),
             tuple(memory[i + 1 : i + 1 + n].tolist()),
-            self._dt if integrate else 0.0,
+            dt,
             ax_state=(float(memory[i + 1 + n]), float(memory[i + 2 + n])),
-            power_limits_W=limits,
+            power_limits_W=limits if self._battery is not None else None,
         )
-        discrete_state.get_mutable_vector(self._torques).SetFromVector(out[:n])
-        discrete_state.get_mutable_vector(self._pt_channels).SetFromVector(out[n:])
-        memory[i] = tv_int
-        memory[i + 1 : i + 1 + n] = tc_int
-        memory[i + 1 + n : i + 3 + n] = pt.last_ax_state
+        new[self._s_torques] = out[:n]
+        new[self._s_pt_ch] = out[n:]
+        new[i] = tv_int
+        new[i + 1 : i + 1 + n] = tc_int
+        new[i + 1 + n : i + 3 + n] = pt.last_ax_state
+
+    def _memory_now(self, context) -> np.ndarray:
+        a, b = self._at["internal"][0], self._at["battery_limits_W"][1]
+        return self._step_port.Eval(context)[a:b]
 
     def _out_battery(self, context, output) -> None:
-        soc = float(context.get_discrete_state(self._internal).value()[self._i_soc])
-        pt_channels = context.get_discrete_state(self._pt_channels).value()
-        limits = context.get_discrete_state(self._limits).value()
-        output.SetFromVector(self._battery.channels(soc, pt_channels, limits))
+        memory = self._memory_now(context)
+        output.SetFromVector(
+            self._battery.channels(float(memory[self._i_soc]), memory[self._s_pt_ch], memory[self._s_limits])
+        )
 
     # -- the tire forces as spatial forces, on demand ----------------------------------------------------
     def _calc_spatial(self, context, output) -> None:
         """The tire forces as ExternallyAppliedSpatialForce at the contact points (for drawing, not for the plant)."""
         x = self._x_port.Eval(context)
+        a, b = self._at["tire_forces"]
+        forces = self._step_port.Eval(context)[a:b]
         out = []
-        forces = self._cache.Eval(context)[4]
-        if isinstance(forces, np.ndarray):  # the compiled tires' rows: NaN off the ground
-            rows = [forces[N_FORCE * k : N_FORCE * (k + 1)] for k in range(len(self._wheels))]
-            forces = [None if np.isnan(r[0]) else (r[0:3], r[3:6], r[6:9]) for r in rows]
-        for wheel, f in zip(self._wheels, forces):
-            if f is None:
+        for k, wheel in enumerate(self._wheels):
+            r = forces[N_FORCE * k : N_FORCE * (k + 1)]
+            if np.isnan(r[0]):  # off the ground
                 continue
-            m, fw, r = f
             ext = _ExternalForce()
             ext.body_index = wheel.body_index
-            ext.p_BoBq_B = wheel.rotation(x).T @ np.asarray(r)
-            ext.F_Bq_W = SpatialForce(np.asarray(m), np.asarray(fw))
+            ext.p_BoBq_B = wheel.rotation(x).T @ np.asarray(r[6:9])
+            ext.F_Bq_W = SpatialForce(np.asarray(r[0:3]), np.asarray(r[3:6]))
             out.append(ext)
         output.set_value(out)
+
+
+class WholeCarForces(Diagram):
+    """Tires, suspension, brakes, motors and drive reaction (and the held aero force) of the car, as one system.
+
+    Parameters:
+        car: the built car (:class:`fst_drake.plant.builder.CarModel`).
+        tire_set: the four wheels' tires and the road (:class:`TireSet`, corners in ``CORNERS`` order).
+        powertrain: the car's :class:`~fst_drake.forces.powertrain.PowertrainSystem` (used
+            for its controller arithmetic only, not added to the diagram), or None.
+        aero_point_C: where the aero force acts (chassis coordinates; with an aero
+            map its x comes from the aero state), to take the force in through an
+            ``aero_state`` input (the aero system's ``state``); None: no aero input.
+        battery: the car's :class:`~fst_drake.forces.battery_system.BatterySystem` (for its
+            arithmetic only, not added to the diagram; its state of charge and power limits are
+            in this system's memory, updated at the same instant as the separate system updates
+            them), or None.
+        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) and
+            suspension (:mod:`fst_drake.forces.compiled_suspension`) where they apply; False:
+            always the Python models.
+
+    Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
+    0..1, brake pedal N), and as declared ``aero_state``.
+    Output ports: ``generalized_force`` (nv, to the plant's applied generalized
+    force), ``tire_channels``, ``suspension_channels``, ``brake_channels``; with a
+    powertrain ``wheel_torques`` (to the plant's actuation) and
+    ``powertrain_channels``; with a battery ``battery_channels`` and
+    ``battery_limits_W``; and ``tire_spatial_forces`` (the tire forces as the
+    plant's spatial-force list, only for drawing, e.g. the live view).
+
+    Inside: the computation (:class:`_WholeCarCore`, one Python call a step: its
+    ``step`` output), a demultiplexer that hands the step vector's parts to the
+    ports above, and a zero-order hold at the plant's step that keeps the memory
+    (tire deflections, brake anchors, the controller's integrals, the state of
+    charge, the torques for the next step) and feeds it back: both in C++.
+    """
+
+    def __init__(
+        self,
+        car,
+        tire_set: TireSet,
+        powertrain=None,
+        aero_point_C=None,
+        battery=None,
+        compiled_tires: bool = True,
+    ):
+        super().__init__()
+        core = _WholeCarCore(car, tire_set, powertrain, aero_point_C, battery, compiled_tires)
+        core.set_name("car_forces_step")
+        builder = DiagramBuilder()
+        builder.AddSystem(core)
+        # The step vector's parts to the ports (a part of size 0 is not on this car: no port).
+        present = [(name, size) for name, size in core.parts() if size > 0]
+        split = builder.AddSystem(Demultiplexer([size for _, size in present]))
+        split.set_name("car_forces_parts")
+        builder.Connect(core.GetOutputPort("step"), split.get_input_port())
+        port = {name: split.get_output_port(i) for i, (name, _) in enumerate(present)}
+        hold = builder.AddSystem(ZeroOrderHold(float(car.time_step), core.memory_size))
+        hold.set_name("car_forces_memory")
+        builder.Connect(port["next_memory"], hold.get_input_port())
+        builder.Connect(hold.get_output_port(), core.GetInputPort("held"))
+        for name in ("plant_state", "controls", "aero_state"):
+            if core.HasInputPort(name):
+                builder.ExportInput(core.GetInputPort(name), name)
+        for name in ("generalized_force", "tire_channels", "suspension_channels", "brake_channels"):
+            builder.ExportOutput(port[name], name)
+        if powertrain is not None:
+            builder.ExportOutput(port["wheel_torques"], "wheel_torques")
+            builder.ExportOutput(port["powertrain_channels"], "powertrain_channels")
+        if battery is not None:
+            builder.ExportOutput(port["battery_limits_W"], "battery_limits_W")
+            builder.ExportOutput(core.GetOutputPort("battery_channels"), "battery_channels")
+        builder.ExportOutput(core.GetOutputPort("tire_spatial_forces"), "tire_spatial_forces")
+        builder.BuildInto(self)
+        self.core = core
+
+    # -- names -------------------------------------------------------------------------------------
+    def channel_names(self, group: str) -> list[str]:
+        """The names of one channel output (``tire``, ``suspension``, ``brake``, ``powertrain``, ``battery``)."""
+        c = self.core
+        if group == "tire":
+            return c._tires.channel_names()
+        if group == "suspension":
+            return c._susp.channel_names()
+        if group == "brake":
+            return list(BRAKE_CHANNELS)
+        if group == "powertrain":
+            return c._pt.channel_names() if c._pt is not None else []
+        if group == "battery":
+            return c._battery.channel_names() if c._battery is not None else []
+        raise KeyError(group)
+
+    @property
+    def has_brakes(self) -> bool:
+        return self.core._brakes is not None
+
+    @property
+    def has_powertrain(self) -> bool:
+        return self.core._pt is not None
+
+    @property
+    def has_reaction(self) -> bool:
+        """True when the motors sit in the chassis (their reaction goes through the driveshafts)."""
+        return bool(self.core._reaction)
+
+    @property
+    def tire_set(self) -> TireSet:
+        return self.core._tires

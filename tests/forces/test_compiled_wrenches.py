@@ -1,6 +1,6 @@
 """The compiled aero and driveshaft-reaction sums give the Python versions' numbers, bit for bit.
 
-Independent reference: ``WholeCarForces._add_aero`` and
+Independent reference: ``_WholeCarCore._add_aero`` and
 :func:`fst_drake.forces.drive_reaction.add_reaction` (Python floats), themselves
 held to the separate Drake systems by ``tests/forces/test_whole_car.py``; here on
 random, not normalised quaternions (the plant keeps them only nearly unit) and
@@ -17,7 +17,7 @@ pytest.importorskip("numba")
 
 from fst_drake.forces.compiled_wrenches import compiled_aero, compiled_reaction  # noqa: E402
 from fst_drake.forces.drive_reaction import add_reaction  # noqa: E402
-from fst_drake.forces.whole_car import WholeCarForces  # noqa: E402
+from fst_drake.forces.whole_car import _WholeCarCore  # noqa: E402
 
 
 def test_compiled_aero_equals_python():
@@ -35,7 +35,7 @@ def test_compiled_aero_equals_python():
         class _Point:  # the two attributes _add_aero reads
             _chassis_q, _chassis_w0, _aero_point = q, w0, (0.0, float(py), float(pz))
 
-        WholeCarForces._add_aero(_Point, x.tolist(), aero.tolist(), tau_py)
+        _WholeCarCore._add_aero(_Point, x.tolist(), aero.tolist(), tau_py)
         kernel(x, aero, tau_nb, q, w0, float(py), float(pz))
         assert tau_nb.tolist() == tau_py
 
