@@ -50,7 +50,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.math import SpatialForce
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Demultiplexer, ZeroOrderHold
+from pydrake.systems.primitives import Demultiplexer, Multiplexer, ZeroOrderHold
 
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
@@ -139,8 +139,9 @@ class _WheelPath:
 class _WholeCarCore(LeafSystem):
     """The computation of :class:`WholeCarForces`: one output ``step``, no state of its own.
 
-    Input ports: ``plant_state``, ``controls``, as declared ``aero_state``, and
-    ``held`` (the memory the zero-order hold beside it keeps, :attr:`memory_size`).
+    Input port: ``inputs``, the parts of :attr:`input_parts` joined: ``plant_state``,
+    ``controls``, as declared ``aero_state``, and ``held`` (the memory the zero-order
+    hold beside it keeps, :attr:`memory_size`).
     Output ports: ``step`` (the step vector, :meth:`parts` says where each part is)
     and ``tire_spatial_forces`` (for drawing), ``battery_channels`` with a battery.
     """
@@ -229,13 +230,18 @@ class _WholeCarCore(LeafSystem):
         self._at = {name: (int(a), int(a) + size) for (name, size), a in zip(self._parts, starts)}
         self._n_step = int(starts[-1])
 
-        self._x_port = self.DeclareVectorInputPort("plant_state", lay.nq + lay.nv)
-        self._controls_port = self.DeclareVectorInputPort("controls", len(CONTROLS))
-        self._aero_port = None
-        if aero_point_C is not None:
-            self._aero_port = self.DeclareVectorInputPort("aero_state", 9)
+        # One input, its parts in this order (a multiplexer beside it joins them in C++: one read a
+        # step instead of four): the plant state, the controls, as declared the aero state, the memory.
+        nx = lay.nq + lay.nv
+        self._has_aero = aero_point_C is not None
+        if self._has_aero:
             self._aero_point = tuple(float(a) for a in aero_point_C)
-        self._held_port = self.DeclareVectorInputPort("held", self.memory_size)
+        self.input_parts = [("plant_state", nx), ("controls", len(CONTROLS))]
+        self.input_parts += [("aero_state", 9)] if self._has_aero else []
+        self.input_parts += [("held", self.memory_size)]
+        ends = np.cumsum([size for _, size in self.input_parts]).tolist()
+        self._in = {name: (end - size, end) for (name, size), end in zip(self.input_parts, ends)}
+        self._inputs_port = self.DeclareVectorInputPort("inputs", int(ends[-1]))
         self._step_port = self.DeclareVectorOutputPort("step", self._n_step, self._calc_step)
         if battery is not None:
             self.DeclareVectorOutputPort(
@@ -259,9 +265,11 @@ class _WholeCarCore(LeafSystem):
     def _calc_step(self, context, output) -> None:
         """Everything at this step from x_n and the held memory: the generalized forces, the next
         memory (for the hold), the memory in force now, the channels and the drawn tire forces."""
-        xa = self._x_port.Eval(context)
-        controls = self._controls_port.Eval(context).tolist()
-        held = self._held_port.Eval(context)
+        inputs = self._inputs_port.Eval(context)
+        at = self._in
+        xa = inputs[at["plant_state"][0] : at["plant_state"][1]]
+        controls = inputs[at["controls"][0] : at["controls"][1]].tolist()
+        held = inputs[at["held"][0] : at["held"][1]]
         # A fresh context (the flag 0): the memory at the first step, as a car standing ready.
         memory = held[1:] if held[0] != 0.0 else self._initial_memory(xa, controls)
         internal = memory[: self._n_internal]
@@ -305,8 +313,8 @@ class _WholeCarCore(LeafSystem):
             anchors = xa[b.iq] if b is not None else internal[self._nd : self._i_pt]
             brake_ch = self._no_brake_channels
 
-        if self._aero_port is not None:
-            aero = self._aero_port.Eval(context)
+        if self._has_aero:
+            aero = inputs[at["aero_state"][0] : at["aero_state"][1]]
             if self._aero_kernel is not None and compiled is not None:  # tau an array
                 p = self._aero_point
                 self._aero_kernel(xa, aero, tau, self._chassis_q, self._chassis_w0, p[1], p[2])
@@ -410,7 +418,7 @@ class _WholeCarCore(LeafSystem):
     # -- the tire forces as spatial forces, on demand ----------------------------------------------------
     def _calc_spatial(self, context, output) -> None:
         """The tire forces as ExternallyAppliedSpatialForce at the contact points (for drawing, not for the plant)."""
-        x = self._x_port.Eval(context)
+        x = self._inputs_port.Eval(context)[: self._in["plant_state"][1]]
         a, b = self._at["tire_forces"]
         forces = self._step_port.Eval(context)[a:b]
         out = []
@@ -455,7 +463,7 @@ class WholeCarForces(Diagram):
     plant's spatial-force list, only for drawing, e.g. the live view).
 
     Inside: the computation (:class:`_WholeCarCore`, one Python call a step: its
-    ``step`` output), a demultiplexer that hands the step vector's parts to the
+    ``step`` output), a multiplexer that joins its inputs, a demultiplexer that hands the step vector's parts to the
     ports above, and a zero-order hold at the plant's step that keeps the memory
     (tire deflections, brake anchors, the controller's integrals, the state of
     charge, the torques for the next step) and feeds it back: both in C++.
@@ -484,10 +492,14 @@ class WholeCarForces(Diagram):
         hold = builder.AddSystem(ZeroOrderHold(float(car.time_step), core.memory_size))
         hold.set_name("car_forces_memory")
         builder.Connect(port["next_memory"], hold.get_input_port())
-        builder.Connect(hold.get_output_port(), core.GetInputPort("held"))
-        for name in ("plant_state", "controls", "aero_state"):
-            if core.HasInputPort(name):
-                builder.ExportInput(core.GetInputPort(name), name)
+        join = builder.AddSystem(Multiplexer([size for _, size in core.input_parts]))
+        join.set_name("car_forces_inputs")
+        builder.Connect(join.get_output_port(), core.GetInputPort("inputs"))
+        for i, (name, _) in enumerate(core.input_parts):
+            if name == "held":
+                builder.Connect(hold.get_output_port(), join.get_input_port(i))
+            else:
+                builder.ExportInput(join.get_input_port(i), name)
         for name in ("generalized_force", "tire_channels", "suspension_channels", "brake_channels"):
             builder.ExportOutput(port[name], name)
         if powertrain is not None:
