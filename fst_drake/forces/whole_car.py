@@ -48,6 +48,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
+from fst_drake.forces.compiled_powertrain import compile_powertrain
 from fst_drake.forces.compiled_suspension import compile_suspension
 from fst_drake.forces.drive_reaction import add_reaction
 from fst_drake.forces.suspension import SuspensionModel
@@ -144,8 +145,9 @@ class WholeCarForces(LeafSystem):
             arithmetic only, not added to the diagram; its state of charge and power limits are
             this system's state, updated at the same instant as the separate system updates
             them), or None.
-        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) and
-            suspension (:mod:`fst_drake.forces.compiled_suspension`) where they apply; False:
+        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`),
+            suspension (:mod:`fst_drake.forces.compiled_suspension`) and motor controller with
+            the battery (:mod:`fst_drake.forces.compiled_powertrain`) where they apply; False:
             always the Python models.
 
     Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
@@ -217,12 +219,26 @@ class WholeCarForces(LeafSystem):
         if battery is not None:
             soc0 = battery.battery.initial_soc
             memory.append(soc0)
+        # The controller and battery compiled (numba installed), else None: the Python path, the same
+        # numbers (tests/forces/test_compiled_powertrain.py).
+        self._pt_compiled = None
+        if powertrain is not None and compiled_tires:
+            self._pt_compiled = compile_powertrain(powertrain, battery)
+        self._no_limits = np.zeros(2)  # the compiled step's limits without a battery (never read)
+        self._no_head = np.zeros(0)
         self._internal = self.DeclareDiscreteState(np.array(memory))
         if powertrain is not None:
             self._torques = self.DeclareDiscreteState(n)  # torque at each driven wheel, N m, sent next step
             self._pt_channels = self.DeclareDiscreteState(n_ch)
         if battery is not None:
             self._limits = self.DeclareDiscreteState(np.array(battery.battery.power_limits(soc0)))
+        if self._pt_compiled is not None:  # the groups the compiled update writes, as plain ints (the fastest)
+            self._pt_groups = (
+                int(self._internal),
+                int(self._torques),
+                int(self._pt_channels),
+                int(self._limits) if battery is not None else -1,
+            )
         self._cache = self.DeclareCacheEntry(
             "the step's forces and channels",
             ValueProducer(allocate=lambda: AbstractValue.Make(()), calc=self._calc_step),
@@ -374,6 +390,31 @@ class WholeCarForces(LeafSystem):
         discrete_state.get_mutable_vector(self._internal).SetFromVector(memory)
 
     def _update(self, context, discrete_state) -> None:
+        cpt = self._pt_compiled
+        if cpt is not None:  # the whole update in one compiled call, on the state in place
+            step = self._cache.Eval(context)
+            steer, throttle, pedal = step[7]
+            dv = discrete_state
+            g = self._pt_groups
+            cpt.kernel(
+                step[6],
+                steer,
+                throttle,
+                pedal,
+                step[5],
+                dv.get_mutable_value(g[0]),
+                dv.get_mutable_value(g[1]),
+                dv.get_mutable_value(g[2]),
+                self._no_limits if g[3] < 0 else dv.get_mutable_value(g[3]),
+                self._dt,
+                True,
+                self._i_pt,
+                self._i_soc,
+                cpt.P,
+                cpt.T,
+                cpt.I,
+            )
+            return
         memory = context.get_discrete_state(self._internal).value().copy()
         memory[: self._i_pt] = self._cache.Eval(context)[5]
         self._control(context, discrete_state, memory, integrate=True)
@@ -387,6 +428,27 @@ class WholeCarForces(LeafSystem):
             return
         step = self._cache.Eval(context)  # the step's plant state and controls, read once
         steer, throttle, pedal = step[7]
+        cpt = self._pt_compiled
+        if cpt is not None:
+            # Drake presets discrete_state to the state before the update; the compiled step reads
+            # the old channels and limits there and writes the new ones (the memory is ``memory``).
+            g = self._pt_groups
+            cpt.step(
+                step[6],
+                steer,
+                throttle,
+                pedal,
+                self._no_head,
+                memory,
+                discrete_state.get_mutable_value(g[1]),
+                discrete_state.get_mutable_value(g[2]),
+                self._no_limits if g[3] < 0 else discrete_state.get_mutable_value(g[3]),
+                self._dt,
+                integrate,
+                self._i_pt,
+                self._i_soc,
+            )
+            return
         limits = None
         if self._battery is not None:
             limits = context.get_discrete_state(self._limits).value()  # the limits before this update
@@ -421,6 +483,9 @@ class WholeCarForces(LeafSystem):
         soc = float(context.get_discrete_state(self._internal).value()[self._i_soc])
         pt_channels = context.get_discrete_state(self._pt_channels).value()
         limits = context.get_discrete_state(self._limits).value()
+        if self._pt_compiled is not None:
+            self._pt_compiled.battery_channels(soc, pt_channels, limits, output.get_mutable_value())
+            return
         output.SetFromVector(self._battery.channels(soc, pt_channels, limits))
 
     # -- the tire forces as spatial forces, on demand ----------------------------------------------------
