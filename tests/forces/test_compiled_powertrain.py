@@ -13,6 +13,7 @@ counts that the branch it is meant to reach was reached.
 from __future__ import annotations
 
 import dataclasses as dc
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -27,10 +28,12 @@ from fst_drake.forces.battery_system import BatterySystem, make_battery_system  
 from fst_drake.forces.compiled_powertrain import compile_powertrain  # noqa: E402
 from fst_drake.forces.powertrain import PowertrainSystem, make_powertrain_system  # noqa: E402
 from fst_drake.plant.builder import build_car  # noqa: E402
+from fst_drake.tires.compiled import numba_available  # noqa: E402
 from fst_drake.vehicle.battery_def import BatteryDef  # noqa: E402
 from fst_drake.vehicle.motor_map_def import EfficiencyMapDef  # noqa: E402
 from fst_drake.vehicle.vehicle import load_vehicle  # noqa: E402
 
+pytestmark = pytest.mark.skipif(not numba_available(), reason="FST_DRAKE_NUMBA=0: no compiled path to compare")
 REPO = Path(__file__).resolve().parents[2]
 DT = 0.002
 # A map of the usual shape (poor at low torque and speed), spanning both cars' motors.
@@ -251,3 +254,24 @@ def test_whole_car_update_compiled_equals_python(diagram):
             finally:
                 forces._pt_compiled = compiled
             np.testing.assert_array_equal(got, want)
+
+
+def test_compiled_sum_is_pythons_sum():
+    """The kernels' float sum is the running Python's ``sum`` (plain left to right before 3.12,
+    compensated from 3.12), signed zeros included, on sums that lose digits."""
+    import fst_drake.forces.compiled_powertrain as cp
+
+    cp._compiled()
+    rng = np.random.default_rng(2)
+    neumaier = int(sys.version_info >= (3, 12))
+    for _ in range(5000):
+        n = int(rng.integers(1, 5))
+        values = np.array(
+            [
+                rng.choice([0.0, -0.0, rng.uniform(-1e5, 1e5), rng.normal() * 10.0 ** rng.integers(-20, 20)])
+                for _ in range(n)
+            ]
+        )
+        want = sum(values.tolist())
+        got = cp._fsum(values, n, neumaier)
+        assert got == want and np.copysign(1.0, got) == np.copysign(1.0, want)
