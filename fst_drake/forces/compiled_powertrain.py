@@ -838,6 +838,8 @@ def compile_powertrain(powertrain, battery=None) -> CompiledPowertrain | None:
         x = np.zeros(1 + int(max(I[_I_CHASSIS:_I_MOTORS].max(), max(powertrain._iv))))
         x[int(I[_I_CHASSIS])] = 1.0
         compiled.compute(x, 0.5, 0.0, 0.0, 0.0, (0.0,) * n, 0.0, (0.0, 0.0), (1.0, 1.0) if battery else None)
+        mem = np.zeros(4 + n)  # the whole-car update: no head, the memory [tv, tc (n), ax (2), soc]
+        compiled.step(x, 0.0, 0.5, 0.0, np.zeros(0), mem, np.zeros(n), np.zeros(n_ch), np.ones(2), 1e-3, True, 0, 3 + n)
         if battery is not None:
             compiled.battery_step(battery.battery.initial_soc, 0.0)
             compiled.battery_channels(battery.battery.initial_soc, np.zeros(n_ch), np.zeros(2))
