@@ -54,6 +54,7 @@ from pydrake.systems.primitives import Demultiplexer, Multiplexer, ZeroOrderHold
 
 from fst_drake.forces.brakes import CHANNELS as BRAKE_CHANNELS
 from fst_drake.forces.brakes import BrakeModel, spin_inertias
+from fst_drake.forces.compiled_powertrain import compile_powertrain
 from fst_drake.forces.compiled_suspension import compile_suspension
 from fst_drake.forces.compiled_wrenches import compiled_aero, compiled_reaction
 from fst_drake.forces.drive_reaction import add_reaction
@@ -183,6 +184,13 @@ class _WholeCarCore(LeafSystem):
             )
         self._no_brake_channels = np.zeros(len(BRAKE_CHANNELS))
         self._battery = battery
+        # The motor controller and battery compiled (numba installed), else None: the Python path, the
+        # same numbers (tests/forces/test_compiled_powertrain.py).
+        self._pt_compiled = None
+        if powertrain is not None and compiled_tires:
+            self._pt_compiled = compile_powertrain(powertrain, battery)
+        self._no_limits = np.zeros(2)  # the compiled step's limits without a battery (never read)
+        self._no_head = np.zeros(0)  # the compiled step's head: the deflections and anchors are set already
 
         # The memory (without the hold's flag): tire deflections | brake anchors (4) | with a
         # powertrain its torque-vectoring integral, traction-control integrals and acceleration
@@ -357,7 +365,9 @@ class _WholeCarCore(LeafSystem):
         memory = self._default.copy()
         if self._brakes is not None:
             memory[self._nd : self._i_pt] = xa[self._brakes.iq]
-        if self._pt is not None:
+        if self._pt_compiled is not None:
+            self._compiled_control(xa, controls, memory, integrate=False)
+        elif self._pt is not None:
             self._control(xa, controls, memory, memory, memory[self._s_limits], 0.0)
         return memory
 
@@ -371,6 +381,9 @@ class _WholeCarCore(LeafSystem):
         new[:] = memory
         new[: self._nd] = deflections
         new[self._nd : self._i_pt] = anchors
+        if self._pt_compiled is not None:
+            self._compiled_control(xa, controls, new, integrate=True)
+            return nxt
         if self._pt is None:
             return nxt
         limits = memory[self._s_limits]  # the limits before this step's charge: the controller's
@@ -380,6 +393,27 @@ class _WholeCarCore(LeafSystem):
             new[self._s_limits] = limits_new
         self._control(xa, controls, memory, new, limits, self._dt)
         return nxt
+
+    def _compiled_control(self, xa, controls, new: np.ndarray, integrate: bool) -> None:
+        """The battery step (when ``integrate``) and the motor controller compiled, on ``new`` in
+        place: it holds the memory before the step and is given the memory after it."""
+        steer, throttle, pedal = controls
+        limits = new[self._s_limits] if self._battery is not None else self._no_limits
+        self._pt_compiled.step(
+            xa,
+            steer,
+            throttle,
+            pedal,
+            self._no_head,
+            new[: self._n_internal],
+            new[self._s_torques],
+            new[self._s_pt_ch],
+            limits,
+            self._dt,
+            integrate,
+            self._i_pt,
+            self._i_soc,
+        )
 
     def _control(self, xa, controls, memory, new, limits, dt: float) -> None:
         """The motor controller on x_n with the controller memory in ``memory``: its torques, channels
@@ -411,6 +445,11 @@ class _WholeCarCore(LeafSystem):
 
     def _out_battery(self, context, output) -> None:
         memory = self._memory_now(context)
+        if self._pt_compiled is not None:
+            self._pt_compiled.battery_channels(
+                float(memory[self._i_soc]), memory[self._s_pt_ch], memory[self._s_limits], output.get_mutable_value()
+            )
+            return
         output.SetFromVector(
             self._battery.channels(float(memory[self._i_soc]), memory[self._s_pt_ch], memory[self._s_limits])
         )
