@@ -1,9 +1,8 @@
 # FS endurance: flying laps of a closed track to 22 km (the FS rules), the
 # number of laps from the track's length (endurance.laps overrides). Default
 # track: models/tracks/endurance.yaml (the project's own layout, 439 m: 51 laps).
-# A full 22 km is about 1240 s of simulated time (51 laps of ~24.3 s), about 20-35 min of one core
-# (0.6-1.0 simulated s per CPU s; the built-in car's pack runs out at 14.8 km, 802 s simulated in
-# 24.5 min here): try --set endurance.laps=2 first.
+# A full 22 km is about 1340 s of simulated time (51 laps of 26.3 s at the 25 kW below), about
+# 10-20 min of one core (2.4 simulated s per CPU s on an AMD EPYC core): try --set endurance.laps=2 first.
 event: endurance
 description: "FS endurance, the project's layout, dry"
 time_step: 0.002
@@ -27,3 +26,9 @@ endurance:
   preview_time_s: 0.15
   run_in_m: 30.0
   traction_control: true  # the motors' (powertrain.yaml's), as the autocross's launch control
+  # The energy strategy: 25 kW at the accumulator, not the car's 80 kW. At 80 kW (0.415 kWh/km)
+  # the representative 6.8 kWh pack is empty at 14.8 km (regeneration is off in powertrain.yaml);
+  # 3 laps measured: 40 kW 25.2 s a lap, 0.316 kWh/km; 30 kW 25.8 s, 0.271 kWh/km (22 km would
+  # need 5.97 kWh, near the ~5.9 kWh the pack gives before it cannot supply 2 kW). At 25 kW the
+  # whole 22.4 km: 51 laps of 26.30 s, 5.42 kWh, final SOC 0.19. 0: the car's own limit.
+  power_limit_W: 25000.0
