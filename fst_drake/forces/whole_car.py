@@ -361,10 +361,7 @@ class _WholeCarCore(LeafSystem):
     def _initial_memory(self, xa: np.ndarray, controls: list[float]) -> np.ndarray:
         """The memory at the first step: no tire deflection, the brakes unloaded (anchors at the spin
         angles), the state of charge and limits of the battery file, the motor controller's answer
-        to the first state with the pedals and the wheel at rest (nothing integrated): the torques
-        of the first step, as when this memory was set by an initialization event, which saw the
-        driver's state before the driver's own initialization answered (``controls`` is not used)."""
-        controls = [0.0] * len(CONTROLS)
+        to the first state (nothing integrated)."""
         memory = self._default.copy()
         if self._brakes is not None:
             memory[self._nd : self._i_pt] = xa[self._brakes.iq]
