@@ -361,7 +361,9 @@ class _WholeCarCore(LeafSystem):
     def _initial_memory(self, xa: np.ndarray, controls: list[float]) -> np.ndarray:
         """The memory at the first step: no tire deflection, the brakes unloaded (anchors at the spin
         angles), the state of charge and limits of the battery file, the motor controller's answer
-        to the first state (nothing integrated)."""
+        to the first state and the driver's first command (nothing integrated). (An initialization
+        event, as this memory once was, saw the driver's state before the driver's own first answer:
+        zero torque at the first step of a lap event; a difference of 2e-5 in the autocross's lap.)"""
         memory = self._default.copy()
         if self._brakes is not None:
             memory[self._nd : self._i_pt] = xa[self._brakes.iq]
