@@ -14,9 +14,11 @@ aero reference point (``0.5 rho CxA v^2``):
   peak, :meth:`~fst_drake.tires.magic_formula.TireModel.peak_friction`,
   times the road's friction scale);
 - driving limit ``a_x,drive(v)``: the least of the rear tires' traction
-  (peak ``mu_x`` at the rear loads with the transfer) and the motors' wheel
-  force (peak torque, peak power, the battery power limit through the motor
-  and gearbox efficiencies, zero torque at the motors' top speed), less drag;
+  (peak ``mu_x`` at the rear loads with the transfer) and the motors' drive
+  (:mod:`fst_drake.lapsim.drive`: peak torque, peak power and the battery's
+  power limit through the motor/inverter and gearbox efficiencies, then what
+  the driven tires' slip, the rolling resistance and the wheels' and rotors'
+  spin-up take), less drag;
 - braking limit ``a_x,brake(v)``: the deceleration at which the first axle
   reaches its tires' peak ``mu_x`` with the brakes' fixed front/rear balance,
   plus drag;
@@ -34,11 +36,11 @@ import math
 import numpy as np
 
 from fst_drake.constants import G
+from fst_drake.lapsim.drive import motor_drive
 from fst_drake.mechanics.roll_stiffness import roll_stiffness
 from fst_drake.mechanics.weight_transfer import brake_front_share, mass_properties
 from fst_drake.plant.geometry import all_corners
 from fst_drake.tires.magic_formula import TireModel
-from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS
 
 SOURCE = (
     "computed from the vehicle files: tire peak friction at the axle loads with load transfer, aero, "
@@ -152,24 +154,17 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     ay_max = lo
 
-    # Motors: wheel force of both driven wheels.
+    # Motors: the drive from the battery's limit to the road (motor_drive: the motors' torque and
+    # power, the motor/inverter and gearbox efficiencies, the driven tires' slip and rolling
+    # resistance, the spin-up of every wheel and rotor), as an acceleration with the drag added
+    # back (ax_drive subtracts it).
     pt = vehicle.powertrain
     motor = np.full_like(v, np.inf)
     v_max = math.inf
     if pt is not None:
-        mo, gb = pt.motor, pt.gearbox
-        w_m = v / r_w * gb.ratio
-        torque = np.full_like(v, mo.peak_torque_Nm)
-        torque = np.minimum(torque, mo.peak_power_W / np.maximum(w_m, 1e-6))
-        w_max = mo.max_speed_rpm * RPM_TO_RADPS
-        w_fade = (mo.max_speed_rpm - mo.speed_limit_fade_rpm) * RPM_TO_RADPS
-        torque = torque * np.clip((w_max - w_m) / max(w_max - w_fade, 1e-9), 0.0, 1.0)
-        f_wheels = 2.0 * torque * gb.ratio * gb.efficiency / r_w
-        battery = getattr(getattr(pt, "accumulator", None), "power_limit_W", math.inf)
-        # The battery's limit at the wheels: through the motor/inverter and the gearbox.
-        f_batt = battery * mo.efficiency * gb.efficiency / np.maximum(v, 1e-6)
-        motor = np.minimum(f_wheels, f_batt) / m
-        v_max = w_max * r_w / gb.ratio
+        md = motor_drive(vehicle, tires, v, m, h, l, fz_f0, fz_r0, drag)
+        motor = md.ax_mps2 + drag / m
+        v_max = md.v_max_mps
 
     # Traction of the rear (driven) axle with the longitudinal transfer: fixed point in a_x.
     ax_t = np.zeros_like(v)

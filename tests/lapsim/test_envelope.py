@@ -37,18 +37,64 @@ def test_downforce_adds_grip_and_drag_takes_acceleration(car):
     assert env.ax_drive(env.v_max + 0.5) <= 0.0
 
 
-def test_power_limit(car):
+def _bisect(f, lo, hi, n=80):
+    """The root of f between lo and hi (f(lo) and f(hi) of opposite signs)."""
+    f_lo = f(lo)
+    for _ in range(n):
+        mid = 0.5 * (lo + hi)
+        if (f(mid) > 0.0) == (f_lo > 0.0):
+            lo, f_lo = mid, f(mid)
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def test_power_limit_against_a_hand_balance(car):
+    """At 30 m/s the car is power-limited: the battery's 80 kW through the motor/inverter (0.92) and the
+    gearbox (0.95) reach the rear hubs; there each wheel's torque balance is T = F_x r_l + |M_y| + I a /
+    R_e at the spin w = v (1 + kappa) / R_e its slip asks for, the front wheels only roll and spin up, and
+    m a = sum F_x - D. Solved here point by point with the .tir file's curves and radii (nested
+    bisections), not with the envelope's tables and fixed point."""
+    from fst_drake.lapsim.envelope import _axle_loads
+    from fst_drake.tires.vertical import VerticalModel
+
     vehicle, env = car
-    m = mass_properties(vehicle).mass
     pt = vehicle.powertrain
     v = 30.0
-    a = vehicle.aero
-    drag = 0.5 * a.air_density_kgpm3 * v * v * a.cda_m2
-    p_wheels = (
-        min(pt.accumulator.power_limit_W * pt.motor.efficiency, 2 * pt.motor.peak_power_W) * pt.gearbox.efficiency
-    )
-    # Power-limited at 30 m/s on this car (the tires could give more).
-    assert env.ax_drive(v) == pytest.approx((p_wheels / v - drag) / m, rel=0.02)
+    m, h, l, *_rest, drag, fz_f0, fz_r0 = _axle_loads(vehicle, __import__("numpy").array([v]))
+    drag, fz_f0, fz_r0 = float(drag[0]), float(fz_f0[0]), float(fz_r0[0])
+    p_hub = pt.accumulator.power_limit_W * pt.motor.efficiency * pt.gearbox.efficiency
+    assert p_hub < 2 * pt.motor.peak_power_W * pt.gearbox.efficiency  # the battery's limit, not the motors'
+    tire = {ax: TireModel(vehicle.tire_path(ax)) for ax in ("front", "rear")}
+    vert = {ax: VerticalModel(t.c, t.tir) for ax, t in tire.items()}
+    spin = {
+        "front": vehicle.front.unsprung.wheel_inertia[1],
+        "rear": vehicle.rear.unsprung.wheel_inertia[1] + pt.motor.rotor_inertia_kgm2 * pt.gearbox.ratio**2,
+    }
+
+    def wheel_fx(ax, fz, a, torque_of_spin):
+        r0 = tire[ax].c.R0
+        re, rl = vert[ax].effective_radius(fz, v / r0), vert[ax].loaded_radius(fz, v / r0)
+
+        def residual(kappa):
+            r = tire[ax].evaluate(fz, kappa, 0.0, 0.0, Vx=v)
+            w = v * (1.0 + kappa) / re
+            return float(r.Fx) - (torque_of_spin(w) - abs(float(r.My)) - spin[ax] * a / re) / rl
+
+        kappa = _bisect(residual, -0.05, 0.15)
+        return float(tire[ax].evaluate(fz, kappa, 0.0, 0.0, Vx=v).Fx), kappa
+
+    def excess(a):
+        fz_f = 0.5 * (fz_f0 - m * a * h / l)
+        fz_r = 0.5 * (fz_r0 + m * a * h / l)
+        fx_r, _ = wheel_fx("rear", fz_r, a, lambda w: 0.5 * p_hub / w)
+        fx_f, _ = wheel_fx("front", fz_f, a, lambda w: 0.0)
+        return 2.0 * fx_r + 2.0 * fx_f - drag - m * a
+
+    a_hand = _bisect(excess, 0.0, 15.0)
+    assert float(env.ax_drive(v)) == pytest.approx(a_hand, rel=0.003)
+    # The chain's losses matter: the hub power over the speed, less drag, is more than 5 % above it.
+    assert (p_hub / v - drag) / m > 1.05 * a_hand
 
 
 def test_steer_table_starts_with_the_linear_bicycles_understeer_gradient():
