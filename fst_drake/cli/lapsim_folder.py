@@ -75,6 +75,7 @@ def write_lapsim_folder(
         "method": {
             "racing_line": plan.line.method,
             "envelope": plan.envelope.source,
+            "envelope_lateral_limit": plan.envelope.lateral,
             "solver": "quasi-steady-state point mass, forward/backward passes",
         },
         "time_split_s": timings or {},

@@ -28,6 +28,7 @@ _COMMANDS = [
     "fst_drake.cli.kc_cmd",
     "fst_drake.cli.sweep_cmd",
     "fst_drake.cli.lapsim_cmd",
+    "fst_drake.cli.measure_limit_cmd",
     "fst_drake.cli.check_cmd",
     "fst_drake.cli.new_car_cmd",
     "fst_drake.cli.import_hardpoints_cmd",

@@ -87,6 +87,7 @@ def plans(settings, vehicle, friction_scale: float, standing_start: bool):
     key = (
         settings.track,
         repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain, vehicle.brakes)),
+        repr(getattr(vehicle, "lateral_limit", None)),
         friction_scale,
         standing_start,
         settings.lateral_margin,
@@ -455,6 +456,7 @@ def lap_results(run, settings, track, qss, lines: list[float], closed: bool) -> 
         "lap_vs_qss": (min(laps) / qss.lap_time_s) if laps else None,
         "max_abs_track_offset_m": float(np.max(np.abs(d))) if len(d) else None,
         "envelope": qss.envelope.source,
+        "envelope_lateral_limit": qss.envelope.lateral,
         "racing_line": qss.line.method,
     }
     out.update(energy(run))

@@ -58,6 +58,9 @@ class Envelope:
     ax_brake_max: np.ndarray  # deceleration, positive, drag included
     v_max: float  # the motors' top speed on the road, m/s
     source: str = SOURCE
+    # Where the lateral limit came from: "computed" (the tires' peaks) or "measured" (the car's own
+    # lateral_limit event at a few radii: lap_envelope).
+    lateral: str = "computed"
 
     def ay(self, v):
         return np.interp(v, self.v, self.ay_max)
@@ -189,6 +192,46 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     env = Envelope(v=v, ay_max=ay_max, ax_drive_max=ax_drive, ax_brake_max=ax_brake, v_max=float(v_max))
     env._drag = drag / m
     env._motor = np.where(np.isfinite(motor), motor, 1e9)
+    return env
+
+
+def lap_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> Envelope:
+    """The envelope the lap events and ``fst-drake lapsim`` plan on: :func:`car_envelope` with its lateral
+    limit scaled to the one the multibody car measured on its own (``vehicle.lateral_limit``, the
+    vehicle folder's ``lateral_limit.yaml`` that ``fst-drake measure-limit`` writes).
+
+    The scale ``k(v) = measured / computed`` at each measured speed, interpolated in speed and held
+    beyond the measured speeds, multiplies ``a_y,max(v)`` (so the friction ellipse too); the
+    longitudinal limits stay computed. Without the file, or with one measured on another version of the
+    car (its hash, :func:`fst_drake.vehicle.lateral_limit_def.vehicle_hash`, differs), the computed
+    envelope, its ``source`` saying why. A friction scale other than the measurement's 1 scales the
+    computed limit the measured ratio multiplies (an approximation: the ratio measured in the dry)."""
+    from fst_drake.vehicle.lateral_limit_def import vehicle_hash
+
+    env = car_envelope(vehicle, friction_scale, v_grid)
+    ll = getattr(vehicle, "lateral_limit", None)
+    if ll is None:
+        env.source = (
+            SOURCE + "; lateral limit computed (the car has no measured lateral limit: fst-drake measure-limit)"
+        )
+        return env
+    if ll.vehicle_hash != vehicle_hash(vehicle):
+        env.source = (
+            SOURCE + f"; lateral limit computed ({ll.file} was measured on another version of this car: "
+            "measure again with fst-drake measure-limit)"
+        )
+        return env
+    sp = np.array([p.speed_mps for p in ll.points])
+    k = np.array([p.ratio for p in ll.points])
+    env.ay_max = env.ay_max * np.interp(env.v, sp, k)
+    env.lateral = "measured"
+    pts = ", ".join(f"{p.ratio:.3f} at {p.speed_mps:.1f} m/s (R {p.radius_m:g} m)" for p in ll.points)
+    env.source = (
+        "lateral limit measured by the car's own lateral_limit event (ISO 4138 steady-state circle to the "
+        f"limit; {ll.file}): measured / computed {pts}, interpolated in speed; longitudinal limits computed "
+        "from the vehicle files: tire peak friction at the axle loads with load transfer, aero, the power "
+        "chain from the battery to the road, brake balance"
+    )
     return env
 
 

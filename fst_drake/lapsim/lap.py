@@ -10,7 +10,7 @@ import dataclasses as dc
 
 import numpy as np
 
-from fst_drake.lapsim.envelope import Envelope, car_envelope
+from fst_drake.lapsim.envelope import Envelope, lap_envelope
 from fst_drake.lapsim.qss import Profile, solve
 from fst_drake.tracks.racing_line import RacingLine, minimum_curvature
 from fst_drake.tracks.track import Track
@@ -61,13 +61,14 @@ def plan_lap(
     envelope: Envelope | None = None,
 ) -> LapPlan:
     """The racing line (minimum curvature, half the car's width plus EDGE_CLEARANCE_M inside each edge),
-    the car's envelope and the QSS lap. ``standing_start`` defaults to an open track's."""
+    the car's envelope (:func:`~fst_drake.lapsim.envelope.lap_envelope`: its measured lateral limit
+    where it has one) and the QSS lap. ``standing_start`` defaults to an open track's."""
     if standing_start is None:
         standing_start = not track.closed
     if margin_m is None:
         margin_m = 0.5 * car_width(vehicle) + EDGE_CLEARANCE_M
     line = minimum_curvature(track, margin_m)
-    env = envelope if envelope is not None else car_envelope(vehicle, friction_scale)
+    env = envelope if envelope is not None else lap_envelope(vehicle, friction_scale)
     return plan_on_line(track, line, env, standing_start, staging_m)
 
 

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from fst_drake.errors import InputError
-from fst_drake.vehicle import aero_def, brakes_def, powertrain_def
+from fst_drake.vehicle import aero_def, brakes_def, lateral_limit_def, powertrain_def
 from fst_drake.vehicle.chassis_def import ChassisDef, MaterialDef, SteeringDef
 from fst_drake.vehicle.suspension_def import LINK_ENDS, AxleDef, Hardpoints
 from fst_drake.vehicle.yaml_io import apply_overrides, load_typed, optional, read_yaml
@@ -69,6 +69,8 @@ class Vehicle:
     aero: Any = None
     powertrain: Any = None
     brakes: Any = None
+    # The lateral limit measured by the car's own events (lateral_limit_def: a file a command writes).
+    lateral_limit: Any = None
 
     def axle(self, corner: str) -> AxleDef:
         return self.front if corner[0] == "f" else self.rear
@@ -202,6 +204,7 @@ def load_vehicle(folder: "Path | str | None" = None, overrides: "list[str] | Non
             float(front.hardpoints.wheel_center[0]),
             float(rear.hardpoints.wheel_center[0]),
         )
+    vehicle.lateral_limit = lateral_limit_def.read(folder)
     return vehicle
 
 
@@ -483,3 +486,6 @@ def write_resolved_vehicle(vehicle: Vehicle, folder: Path) -> None:
     for name, obj in parts.items():
         if obj is not None:
             (folder / getattr(vehicle.files, name)).write_text(yaml_dump_typed(obj))
+    measured = vehicle.folder / lateral_limit_def.FILE_NAME
+    if measured.is_file():  # as measured: its hash says whether it is of this car (after any --set)
+        shutil.copyfile(measured, folder / lateral_limit_def.FILE_NAME)
