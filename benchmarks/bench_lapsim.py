@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fst_drake.lapsim.envelope import car_envelope
+from fst_drake.lapsim.envelope import lap_envelope
 from fst_drake.lapsim.qss import solve
 from fst_drake.tracks.racing_line import minimum_curvature
 from fst_drake.tracks.readers import read_track
@@ -48,7 +48,7 @@ def main() -> None:
         closed=False,
     )
     vehicle = load_vehicle(DEFAULT_VEHICLE_DIR)
-    env, t_env = _best(lambda: car_envelope(vehicle), 1)
+    env, t_env = _best(lambda: lap_envelope(vehicle), 1)
     print(f"machine: {platform.machine()} {platform.processor() or ''} python {platform.python_version()}")
     print(f"envelope from the car: {t_env * 1e3:.0f} ms (once per car)")
     for name, tr, closed in (("loop", loop, True), ("1 km line", twice, False)):

@@ -17,12 +17,14 @@ endurance:
   track: ""            # empty: models/tracks/endurance.yaml
   distance_m: 22000.0
   laps: 0              # 0: enough laps for distance_m
-  # An endurance pace, below the autocross's 0.85: the computed envelope is 9-13 % above what
-  # the multibody car holds in a steady turn, so 0.85 leaves it almost no margin, and over many
-  # laps one corner entry too fast spins it (at 0.85 it spun in lap 4; at 0.80, 12 laps clean,
-  # 24.3 s a lap, 0.415 kWh/km; the whole 22 km: 32 laps clean, then battery_empty at t = 802 s,
-  # 14.8 km, after 5.85 kWh of the 6.8 kWh pack; regeneration is off in powertrain.yaml).
-  lateral_margin: 0.80
+  # An endurance pace, below the autocross's 0.90, of the envelope with the car's measured lateral
+  # limit (models/fst05e/lateral_limit.yaml): over many laps one corner entry too fast spins it.
+  # On the computed envelope (before the measured one) 0.85 spun in lap 4 and 0.80 (about 0.87 of
+  # the measured limit) ran 12 laps clean, 24.3 s a lap, 0.415 kWh/km; the whole 22 km: 32 laps
+  # clean, then battery_empty at t = 802 s, 14.8 km, after 5.85 kWh of the 6.8 kWh pack
+  # (regeneration is off in powertrain.yaml). At 0.87 of the measured limit: 3 laps clean,
+  # 24.13, 24.08, 24.09 s.
+  lateral_margin: 0.87
   brake_margin: 0.80
   preview_time_s: 0.15
   run_in_m: 30.0

@@ -26,7 +26,10 @@ class AutocrossDef:
     # Relative paths: against the scenario file's folder, then the working folder, then the repository.
     track: str = optional("")
     # The driver's share of the car's envelope: the lateral limit and the braking limit it plans with.
-    lateral_margin: float = positive(0.85, optional=True, doc="fraction of the envelope's lateral limit")
+    # Fractions of the envelope with the car's measured lateral limit (fst-drake measure-limit): the
+    # multibody car at 0.94 of its steady-state limit spun in the project autocross's slalom (transients
+    # a steady turn has not); 0.90-0.93 drove it clean within 0.4 % of one another.
+    lateral_margin: float = positive(0.90, optional=True, doc="fraction of the envelope's lateral limit")
     brake_margin: float = positive(0.85, optional=True, doc="fraction of the envelope's braking limit")
     preview_time_s: float = positive(0.15, unit="s", optional=True, doc="the speed target is looked up this far ahead")
     staging_m: float = positive(3.0, unit="m", optional=True, doc="CG behind the start line at rest")

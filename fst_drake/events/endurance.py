@@ -27,8 +27,9 @@ class EnduranceDef:
     track: str = optional("")
     distance_m: float = positive(22000.0, unit="m", optional=True, doc="FS endurance: 22 km")
     laps: int = dc.field(default=0, metadata={"optional": True, "doc": "laps to drive; 0: from distance_m"})
-    # An endurance pace, below the autocross's 0.85 (scenarios/endurance.yaml says why).
-    lateral_margin: float = positive(0.80, optional=True, doc="fraction of the envelope's lateral limit")
+    # An endurance pace, below the autocross's 0.90 (scenarios/endurance.yaml says why). Fractions of the
+    # envelope the laps plan on: with the car's measured lateral limit (fst-drake measure-limit).
+    lateral_margin: float = positive(0.87, optional=True, doc="fraction of the envelope's lateral limit")
     brake_margin: float = positive(0.80, optional=True, doc="fraction of the envelope's braking limit")
     preview_time_s: float = positive(0.15, unit="s", optional=True, doc="the speed target is looked up this far ahead")
     run_in_m: float = positive(30.0, unit="m", optional=True, doc="the flying start: this far before the line")

@@ -3,9 +3,10 @@
 The driver follows the racing line (minimum curvature, half the car's width
 plus 0.5 m inside each edge) with the path follower, and a speed target
 against distance along the line: the QSS profile of the car's own envelope
-(:mod:`fst_drake.lapsim.envelope`, computed from its tires, aero,
-powertrain and brakes) with the lateral and braking limits scaled by the
-driver's margins (``lateral_margin``, ``brake_margin``), looked up
+(:func:`fst_drake.lapsim.envelope.lap_envelope`: computed from its tires, aero,
+powertrain and brakes, with the lateral limit the multibody car measured on
+its own where the vehicle folder has it) with the lateral and braking limits
+scaled by the driver's margins (``lateral_margin``, ``brake_margin``), looked up
 ``preview_time_s`` ahead of the car. So the driver brakes before a corner
 as late as the car's braking allows, keeps braking into it while the lateral
 demand grows (trail braking: the target falls along the entry, and the friction
@@ -423,6 +424,13 @@ def energy(run) -> dict:
 
 def lap_results(run, settings, track, qss, lines: list[float], closed: bool) -> dict:
     """The lap events' results, and the channels track_distance_m / track_offset_m added to the run."""
+    if qss.envelope.lateral != "measured":
+        # The margins' defaults are fractions of the measured limit; the computed one is 7-10 % above
+        # what the FST 05e holds.
+        run.warnings.append(
+            "the lap was planned on the computed envelope (no measured lateral limit of this car: "
+            "fst-drake measure-limit); the driver's margins are meant for the measured one"
+        )
     t = ch_at(run, "time_s")
     x, y = cg_xy(run)
     s, d = centre_projection(track, np.column_stack([x, y]), closed)
@@ -620,6 +628,11 @@ def make_lap_driver(scenario, vehicle, car):
         lap_length=L if track.closed else None,
         preview_time_s=st.preview_time_s,
         envelope=drive.envelope,
+        # The pedals' friction-ellipse cap: the envelope the plan is on (the car's measured lateral
+        # limit). On the tires' (computed) peaks instead the project autocross was 28.42 s with 3 cones
+        # against 28.14 s with none; FSG 2023 23.12 s, 1 cone, against 23.24 s, 2 cones, one excursion.
+        # A floor on the brakes' cap at the plan's own lateral limit (a car over its plan in a corner
+        # braking as the plan would there) took FSG 2023 to 23.11 s clean but the autocross to 28.48 s.
         limits=qss.envelope,
         steer=steer_of(vehicle, scenario.road.friction_scale),
         brake_mps2_per_N=per_N,

@@ -143,24 +143,21 @@ def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
     assert inside.all()
     # No faster than the QSS lap of the car's own envelope (a point mass at the limit everywhere).
     assert r["best_lap_s"] > r["qss_lap_s"]
-    # Within 5 % of the QSS lap of the envelope the driver plans with (the car's own, its lateral and
-    # braking limits scaled by the driver's margins), made here from the lap-time simulator's parts and
-    # the lap timed here from the CG's own crossings of the start and finish lines: the transient car
-    # drives the point mass's lap at the same limits within 5 %.
-    import copy
-
-    from fst_drake.lapsim.envelope import car_envelope
+    # Within 5 % of the QSS lap of the car's own envelope (issue 14): the envelope with the lateral
+    # limit the multibody car measured on its own (the vehicle folder's lateral_limit.yaml, of this
+    # car) and the power chain it has, no driver's margins; made here from the lap-time simulator's
+    # parts, and the lap timed here from the CG's own crossings of the start and finish lines.
+    from fst_drake.lapsim.envelope import lap_envelope
     from fst_drake.lapsim.lap import car_width, plan_on_line
     from fst_drake.mechanics.weight_transfer import mass_properties
     from fst_drake.tracks.racing_line import minimum_curvature
 
     st = run.scenario.autocross
-    env = car_envelope(run.vehicle, run.scenario.road.friction_scale)
-    scaled = copy.deepcopy(env)
-    scaled.ay_max = env.ay_max * st.lateral_margin
-    scaled.ax_brake_max = (env.ax_brake_max - env._drag) * st.brake_margin + env._drag
+    env = lap_envelope(run.vehicle, run.scenario.road.friction_scale)
+    assert env.lateral == "measured" and r["envelope_lateral_limit"] == "measured"
     line = minimum_curvature(tr, 0.5 * car_width(run.vehicle) + 0.5)
-    qss_driver = plan_on_line(tr, line, scaled, True, st.staging_m).lap_time_s
+    qss = plan_on_line(tr, line, env, True, st.staging_m).lap_time_s
+    assert qss == pytest.approx(r["qss_lap_s"], rel=1e-6)
     x_cg = float(mass_properties(run.vehicle).cg[0])
     ch = run.channels
     cg = np.column_stack([ch["x_m"] + x_cg * np.cos(ch["yaw_rad"]), ch["y_m"] + x_cg * np.sin(ch["yaw_rad"])])
@@ -170,6 +167,6 @@ def test_autocross_driver_holds_the_car_inside_the_edges(tmp_path):
     t = ch["time_s"]
     lap_s = t[np.argmax(along >= tr.finish)] - t[np.argmax(along >= tr.start_s)]
     assert abs(lap_s - r["best_lap_s"]) < 0.05
-    assert lap_s < 1.05 * qss_driver, (lap_s, qss_driver)
+    assert lap_s < 1.05 * qss, (lap_s, qss)
     # Streamed to the run folder as it went; the complete folder holds the usual files only.
     assert not list(folder.glob("stream*"))

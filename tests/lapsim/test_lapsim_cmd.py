@@ -33,6 +33,8 @@ def test_lapsim_writes_its_folder(tmp_path, capsys):
     for p in ("track_speed.png", "speed_distance.png", "gg_envelope.png"):
         assert (out / "plots" / p).is_file()
     assert "computed from the vehicle files" in s["method"]["envelope"]
+    # The built-in car has its measured lateral limit (models/fst05e/lateral_limit.yaml).
+    assert s["method"]["envelope_lateral_limit"] == "measured" and "measured by the car" in s["method"]["envelope"]
     # Never overwritten.
     assert main(["lapsim", str(REPO / "models" / "tracks" / "endurance.yaml"), "--out", str(out)]) == 2
 
