@@ -15,7 +15,7 @@ lateral_limit:
   radius_m: 15.0
   start_fraction: 0.7       # v^2/R at the start, of the computed envelope's limit on this radius
   end_fraction: 1.05        # ... at the end of the ramp (the car leaves the circle before it)
-  ay_rate_mps2_per_s: 0.2   # quasi-steady rise of v^2/R
+  ay_rate_mps2_per_s: 0.2   # quasi-steady rise of v^2/R; at half the rate the 15 m limit is 0.5 % lower (14.60 against 14.67 m/s^2)
   settle_s: 3.0
   window_s: 1.0
   hold_m: 0.5

@@ -12,7 +12,8 @@ the circle and keeps the most it held:
   that radius (:func:`fst_drake.lapsim.envelope.car_envelope`) and rises so that
   ``v^2 / R`` grows by ``ay_rate_mps2_per_s`` (quasi-steady: 0.2 m/s^2 a second,
   so the tires' relaxation and the car's yaw response, tenths of a second,
-  follow it) up to ``end_fraction`` of it;
+  follow it; at half the rate the FST 05e's limit on 15 m is 0.5 % lower) up to ``end_fraction``
+  of it;
 - the run ends when the CG is ``run_wide_m`` off its circle (the car ran wide or
   spun: the limit is behind it);
 - **the limit**, ``lateral_limit_mps2``: the largest mean over ``window_s`` of

@@ -50,18 +50,23 @@ class LateralLimit:
 
 def vehicle_hash(vehicle) -> str:
     """SHA-256 of the car's content: every part's dataclass (by ``repr``, exact for floats) and its
-    tire files' bytes. Not the simulator's code (a measurement is kept across code changes), and not
-    the traction control's settings: the events that launch from rest switch it on themselves
-    (autocross, acceleration), and it only cuts the drive of a wheel spinning up, which a steady turn
-    at the limit does not have."""
+    tire files' bytes. Not the simulator's code (a measurement is kept across code changes), nor two
+    settings the events set themselves: the traction control (the events that launch from rest switch
+    it on; it only cuts the drive of a wheel spinning up, which a steady turn at the limit does not
+    have) and the accumulator's power limit (an endurance's energy strategy: the grip is the same; the
+    FST 05e drew 9-38 kW at its limits on 8-50 m, so under a lower limit the fast radii's speeds are
+    the power's, which the point mass does not model in a turn)."""
     import copy
 
     h = hashlib.sha256()
     parts = [getattr(vehicle, p) for p in _PARTS]
     pt = vehicle.powertrain
-    if pt is not None and getattr(pt, "traction_control", None) is not None:
+    if pt is not None:
         pt = copy.copy(pt)
         pt.traction_control = None
+        if getattr(pt, "accumulator", None) is not None:
+            pt.accumulator = copy.copy(pt.accumulator)
+            pt.accumulator.power_limit_W = None
         parts[_PARTS.index("powertrain")] = pt
     h.update(repr(parts).encode())
     for axle in ("front", "rear"):

@@ -31,6 +31,14 @@ def test_the_hash_sees_a_changed_part_and_not_the_copy_a_run_folder_keeps(car, t
     assert ld.vehicle_hash(load_vehicle(DEFAULT_VEHICLE_DIR, ["vehicle.powertrain.gearbox.ratio=4.2"])) != h
     # The launch events switch traction control on: the same car for its lateral limit.
     assert ld.vehicle_hash(load_vehicle(DEFAULT_VEHICLE_DIR, ["vehicle.powertrain.traction_control.enabled=true"])) == h
+    # ... and an endurance's energy strategy sets the accumulator's limit: the same grip.
+    assert (
+        ld.vehicle_hash(load_vehicle(DEFAULT_VEHICLE_DIR, ["vehicle.powertrain.accumulator.power_limit_W=25000"])) == h
+    )
+    assert (
+        ld.vehicle_hash(load_vehicle(DEFAULT_VEHICLE_DIR, ["vehicle.powertrain.accumulator.regen_power_limit_W=1000"]))
+        != h
+    )
     write_resolved_vehicle(car, tmp_path / "vehicle")
     copy = load_vehicle(tmp_path / "vehicle")
     assert ld.vehicle_hash(copy) == h
