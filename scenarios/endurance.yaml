@@ -21,8 +21,8 @@ endurance:
   # On the computed envelope (before the measured one) 0.85 spun in lap 4 and 0.80 (about 0.87 of
   # the measured limit) ran 12 laps clean, 24.3 s a lap, 0.415 kWh/km; the whole 22 km: 32 laps
   # clean, then battery_empty at t = 802 s, 14.8 km, after 5.85 kWh of the 6.8 kWh pack
-  # (regeneration is off in powertrain.yaml). At 0.87 of the measured limit: 3 laps clean,
-  # 24.13, 24.08, 24.09 s.
+  # (regeneration is off in powertrain.yaml). At 0.87 of the measured limit, 3 laps clean: at the
+  # 25 kW below 26.41, 26.43, 26.43 s (QSS 25.25 s), 0.242 kWh/km; at 80 kW 24.13, 24.08, 24.09 s.
   lateral_margin: 0.87
   brake_margin: 0.80
   preview_time_s: 0.15
