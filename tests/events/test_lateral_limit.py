@@ -84,3 +84,35 @@ def test_the_envelopes_drive_is_the_acceleration_runs(acceleration):
     drag = _axle_loads(acceleration.vehicle, v[sel])[7]
     lossless = (80e3 * pt.motor.efficiency * pt.gearbox.efficiency / v[sel] - drag) / m
     assert np.all(lossless > 1.05 * ax[sel])
+
+
+@pytest.mark.slow
+def test_measure_limit_writes_the_file_the_laps_then_plan_on(tmp_path):
+    """``fst-drake measure-limit`` on one radius of a copy of the car: the file it writes holds what the
+    run found, and ``fst-drake lapsim`` on that car then says its lateral limit is measured."""
+    import json
+    import shutil
+
+    from fst_drake.cli.main import main
+    from fst_drake.vehicle import lateral_limit_def as ld
+    from fst_drake.vehicle.vehicle import DEFAULT_VEHICLE_DIR, load_vehicle
+
+    car = tmp_path / "car"
+    shutil.copytree(DEFAULT_VEHICLE_DIR, car)
+    (car / ld.FILE_NAME).unlink()
+    assert main(["measure-limit", "--vehicle", str(car), "--radii", "15", "--out", str(tmp_path / "runs")]) == 0
+    ll = ld.read(car)
+    assert ll.vehicle_hash == ld.vehicle_hash(load_vehicle(car))
+    (p,) = ll.points
+    res = json.loads((tmp_path / "runs" / "radius_15m" / "summary.json").read_text())["results"]
+    assert p.radius_m == 15.0
+    assert p.lateral_limit_mps2 == pytest.approx(res["lateral_limit_mps2"], rel=1e-5)
+    assert p.speed_mps == pytest.approx(res["speed_at_limit_mps"], rel=1e-5)
+    from tests.conftest import SCENARIOS
+
+    track = str(SCENARIOS.parent / "models" / "tracks" / "autocross.yaml")
+    assert main(["lapsim", track, "--vehicle", str(car), "--no-plots", "--out", str(tmp_path / "l1")]) == 0
+    s = json.loads((tmp_path / "l1" / "summary.json").read_text())
+    assert s["method"]["envelope_lateral_limit"] == "measured"
+    # Bad radii: one line, exit 2.
+    assert main(["measure-limit", "--vehicle", str(car), "--radii", "15,x"]) == 2
