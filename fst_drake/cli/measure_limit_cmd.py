@@ -29,6 +29,14 @@ def register(sub) -> None:
         help="folder for the runs, one per radius (default: runs/measure-limit-<time>); never overwritten",
     )
     p.add_argument(
+        "--set",
+        dest="overrides",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a setting of scenarios/lateral_limit.yaml for every radius, e.g. lateral_limit.settle_s=6",
+    )
+    p.add_argument(
         "--write",
         type=Path,
         default=None,
@@ -53,7 +61,9 @@ def _run(args) -> int:
         if not radii or any(not r > 0 for r in radii):
             raise InputError(None, "--radii", f"expected positive radii, got {args.radii!r}")
     vdir = args.vehicle or DEFAULT_VEHICLE_DIR
-    ll, _folders = measure(vdir, radii, args.out)
+    if any(o.startswith("vehicle.") for o in args.overrides):
+        raise InputError(None, "--set", "expected scenario settings: the car measured is the vehicle folder's as it is")
+    ll, _folders = measure(vdir, radii, args.out, overrides=args.overrides)
     target = args.write or Path(vdir) / FILE_NAME
     header = (
         "The car's lateral limit measured by its own multibody simulation: written by\n"

@@ -14,8 +14,8 @@ the circle and keeps the most it held:
   so the tires' relaxation and the car's yaw response, tenths of a second,
   follow it; at half the rate the FST 05e's limit on 15 m is 0.5 % lower) up to ``end_fraction``
   of it;
-- the run ends when the CG is ``run_wide_m`` off its circle (the car ran wide or
-  spun: the limit is behind it);
+- the run ends when the CG is ``run_wide_m`` off its circle after the ``settle_s``
+  at the start speed (the car ran wide or spun: the limit is behind it);
 - **the limit**, ``lateral_limit_mps2``: the largest mean over ``window_s`` of
   the CG's centripetal acceleration ``v^2 / r`` (``v`` the CG's speed over the
   ground, ``r`` its distance from the circle's centre, from the CG's track: the
@@ -118,7 +118,9 @@ def make_stop_condition(scenario, cd):
         yaw = math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
         px = x[lay.chassis_q[4]] + x_cg * math.cos(yaw)
         py = x[lay.chassis_q[5]] + x_cg * math.sin(yaw)
-        if abs(math.hypot(px, py - st.radius_m) - r_start) > st.run_wide_m:
+        # Not while it settles onto the circle from its straight start (a big radius's start speed is a
+        # step steer at 1.2 g and more).
+        if t > st.settle_s and abs(math.hypot(px, py - st.radius_m) - r_start) > st.run_wide_m:
             return ("ok", f"left the circle at t = {t:.2f} s (past the limit)")
         return None
 
