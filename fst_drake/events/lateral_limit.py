@@ -258,7 +258,13 @@ def measure(vehicle_dir, radii_m=DEFAULT_RADII_M, out=None, scenario_path=None, 
         if not res.get("lateral_limit_mps2") or not res.get("limit_reached"):
             from fst_drake.errors import InputError
 
-            raise InputError(folder, "results", f"the car did not reach its limit on the {r:g} m radius ({run.reason})")
+            raise InputError(
+                folder,
+                "results",
+                f"the car did not reach its limit on the {r:g} m radius ({run.reason}); for a car that does not "
+                "settle onto a big radius from its straight start: --set lateral_limit.settle_s=6 "
+                "--set lateral_limit.start_fraction=0.5",
+            )
         points.append(
             LimitPoint(
                 radius_m=float(r),
