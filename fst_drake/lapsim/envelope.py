@@ -14,9 +14,11 @@ aero reference point (``0.5 rho CxA v^2``):
   peak, :meth:`~fst_drake.tires.magic_formula.TireModel.peak_friction`,
   times the road's friction scale);
 - driving limit ``a_x,drive(v)``: the least of the rear tires' traction
-  (peak ``mu_x`` at the rear loads with the transfer) and the motors' wheel
-  force (peak torque, peak power, the battery power limit through the motor
-  and gearbox efficiencies, zero torque at the motors' top speed), less drag;
+  (peak ``mu_x`` at the rear loads with the transfer) and the motors' drive
+  (:mod:`fst_drake.lapsim.drive`: peak torque, peak power and the battery's
+  power limit through the motor/inverter and gearbox efficiencies, then what
+  the driven tires' slip, the rolling resistance and the wheels' and rotors'
+  spin-up take), less drag;
 - braking limit ``a_x,brake(v)``: the deceleration at which the first axle
   reaches its tires' peak ``mu_x`` with the brakes' fixed front/rear balance,
   plus drag;
@@ -34,11 +36,11 @@ import math
 import numpy as np
 
 from fst_drake.constants import G
+from fst_drake.lapsim.drive import motor_drive
 from fst_drake.mechanics.roll_stiffness import roll_stiffness
 from fst_drake.mechanics.weight_transfer import brake_front_share, mass_properties
 from fst_drake.plant.geometry import all_corners
 from fst_drake.tires.magic_formula import TireModel
-from fst_drake.vehicle.powertrain_def import RPM_TO_RADPS
 
 SOURCE = (
     "computed from the vehicle files: tire peak friction at the axle loads with load transfer, aero, "
@@ -56,6 +58,9 @@ class Envelope:
     ax_brake_max: np.ndarray  # deceleration, positive, drag included
     v_max: float  # the motors' top speed on the road, m/s
     source: str = SOURCE
+    # Where the lateral limit came from: "computed" (the tires' peaks) or "measured" (the car's own
+    # lateral_limit event at a few radii: lap_envelope).
+    lateral: str = "computed"
 
     def ay(self, v):
         return np.interp(v, self.v, self.ay_max)
@@ -152,24 +157,17 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     ay_max = lo
 
-    # Motors: wheel force of both driven wheels.
+    # Motors: the drive from the battery's limit to the road (motor_drive: the motors' torque and
+    # power, the motor/inverter and gearbox efficiencies, the driven tires' slip and rolling
+    # resistance, the spin-up of every wheel and rotor), as an acceleration with the drag added
+    # back (ax_drive subtracts it).
     pt = vehicle.powertrain
     motor = np.full_like(v, np.inf)
     v_max = math.inf
     if pt is not None:
-        mo, gb = pt.motor, pt.gearbox
-        w_m = v / r_w * gb.ratio
-        torque = np.full_like(v, mo.peak_torque_Nm)
-        torque = np.minimum(torque, mo.peak_power_W / np.maximum(w_m, 1e-6))
-        w_max = mo.max_speed_rpm * RPM_TO_RADPS
-        w_fade = (mo.max_speed_rpm - mo.speed_limit_fade_rpm) * RPM_TO_RADPS
-        torque = torque * np.clip((w_max - w_m) / max(w_max - w_fade, 1e-9), 0.0, 1.0)
-        f_wheels = 2.0 * torque * gb.ratio * gb.efficiency / r_w
-        battery = getattr(getattr(pt, "accumulator", None), "power_limit_W", math.inf)
-        # The battery's limit at the wheels: through the motor/inverter and the gearbox.
-        f_batt = battery * mo.efficiency * gb.efficiency / np.maximum(v, 1e-6)
-        motor = np.minimum(f_wheels, f_batt) / m
-        v_max = w_max * r_w / gb.ratio
+        md = motor_drive(vehicle, tires, v, m, h, l, fz_f0, fz_r0, drag)
+        motor = md.ax_mps2 + drag / m
+        v_max = md.v_max_mps
 
     # Traction of the rear (driven) axle with the longitudinal transfer: fixed point in a_x.
     ax_t = np.zeros_like(v)
@@ -194,6 +192,46 @@ def car_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None
     env = Envelope(v=v, ay_max=ay_max, ax_drive_max=ax_drive, ax_brake_max=ax_brake, v_max=float(v_max))
     env._drag = drag / m
     env._motor = np.where(np.isfinite(motor), motor, 1e9)
+    return env
+
+
+def lap_envelope(vehicle, friction_scale: float = 1.0, v_grid: np.ndarray | None = None) -> Envelope:
+    """The envelope the lap events and ``fst-drake lapsim`` plan on: :func:`car_envelope` with its lateral
+    limit scaled to the one the multibody car measured on its own (``vehicle.lateral_limit``, the
+    vehicle folder's ``lateral_limit.yaml`` that ``fst-drake measure-limit`` writes).
+
+    The scale ``k(v) = measured / computed`` at each measured speed, interpolated in speed and held
+    beyond the measured speeds, multiplies ``a_y,max(v)`` (so the friction ellipse too); the
+    longitudinal limits stay computed. Without the file, or with one measured on another version of the
+    car (its hash, :func:`fst_drake.vehicle.lateral_limit_def.vehicle_hash`, differs), the computed
+    envelope, its ``source`` saying why. A friction scale other than the measurement's 1 scales the
+    computed limit the measured ratio multiplies (an approximation: the ratio measured in the dry)."""
+    from fst_drake.vehicle.lateral_limit_def import vehicle_hash
+
+    env = car_envelope(vehicle, friction_scale, v_grid)
+    ll = getattr(vehicle, "lateral_limit", None)
+    if ll is None:
+        env.source = (
+            SOURCE + "; lateral limit computed (the car has no measured lateral limit: fst-drake measure-limit)"
+        )
+        return env
+    if ll.vehicle_hash != vehicle_hash(vehicle):
+        env.source = (
+            SOURCE + f"; lateral limit computed ({ll.file} was measured on another version of this car: "
+            "measure again with fst-drake measure-limit)"
+        )
+        return env
+    sp = np.array([p.speed_mps for p in ll.points])
+    k = np.array([p.ratio for p in ll.points])
+    env.ay_max = env.ay_max * np.interp(env.v, sp, k)
+    env.lateral = "measured"
+    pts = ", ".join(f"{p.ratio:.3f} at {p.speed_mps:.1f} m/s (R {p.radius_m:g} m)" for p in ll.points)
+    env.source = (
+        "lateral limit measured by the car's own lateral_limit event (ISO 4138 steady-state circle to the "
+        f"limit; {ll.file}): measured / computed {pts}, interpolated in speed; longitudinal limits computed "
+        "from the vehicle files: tire peak friction at the axle loads with load transfer, aero, the power "
+        "chain from the battery to the road, brake balance"
+    )
     return env
 
 
