@@ -73,7 +73,6 @@ class Autocross(Event):
     name = "autocross"
     title = "autocross"
     settings = AutocrossDef
-    streams = True
     check_settings = staticmethod(check_settings)
     adjust_vehicle = staticmethod(adjust_vehicle)
     make_driver = staticmethod(lap.make_lap_driver)

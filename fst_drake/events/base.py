@@ -31,6 +31,9 @@ What an event provides, in the order the runner asks for it:
 8. :meth:`Event.layout`: what is drawn on the ground (lines, cones, the pad),
    used by the plots and by the Meshcat viewer alike.
 
+An event that is not ``multibody`` (the QSS lap, ``lapsim``) replaces 2-5 by
+:meth:`Event.compute`, its channels computed without the car's diagram.
+
 Every method has a default but ``results``; an event overrides what it needs.
 """
 
@@ -118,9 +121,25 @@ class Event:
     name: ClassVar[str] = ""
     title: ClassVar[str] = ""
     settings: ClassVar[type] = NoSettings
-    # Stream the channels to the run folder in chunks while simulating (fst_drake.events.stream): for
-    # long runs whose results need only the sample-rate data (not every plant step's state).
-    streams: ClassVar[bool] = False
+    # Stream the channels to the run folder in chunks while simulating (fst_drake.events.stream): the
+    # loggers hold a chunk at a time, so memory is bounded whatever the simulated time. The results
+    # then see the sample-rate data only (and full_rate_channels' series): an event whose results need
+    # every plant step's whole state sets this False.
+    streams: ClassVar[bool] = True
+    # False: an event computed without the multibody car (the QSS lap, fst_drake/events/lapsim.py). The
+    # runner builds no diagram: compute() gives the channels, then results and plots as for any event.
+    multibody: ClassVar[bool] = True
+
+    def compute(self, scenario: Scenario, vehicle: Vehicle) -> dict[str, np.ndarray]:
+        """The channels (``time_s`` first) of an event that is not ``multibody``."""
+        raise NotImplementedError(f"event {self.name!r} is simulated (multibody), not computed")
+
+    def full_rate_channels(self, scenario: Scenario, vehicle: Vehicle, layout) -> Any:
+        """A function ``states (n, nq + nv) -> {name: (n,) array}`` for series the results need at every
+        plant step (the ride's sprung-mass vertical velocity, for its acceleration), row by row; the
+        runner keeps them in ``run.full_rate`` with ``time_s`` (a few numbers a step, not the state).
+        Default None: none."""
+        return None
 
     def check_settings(self, settings: Any, file: str) -> None:
         """Refuse settings that are inconsistent together (an InputError naming ``file`` and the key)."""

@@ -63,13 +63,49 @@ def _floating_pose(states: np.ndarray, q0: int) -> tuple[np.ndarray, np.ndarray]
     return quaternion_matrices(states[:, q0 : q0 + 4]), states[:, q0 + 4 : q0 + 7]
 
 
+class YawUnwrap:
+    """``np.unwrap`` of the yaw, fed in pieces (a run collected in chunks, :mod:`fst_drake.events.stream`):
+    the same numbers, bit for bit, as ``np.unwrap`` of the whole.
+
+    numpy's unwrap adds to each angle the running sum of the per-step corrections (``mod`` of the
+    step into [-pi, pi) less the step, zero for a step under pi); the sum is sequential, so carrying
+    the last raw angle and the sum so far continues it exactly.
+    """
+
+    def __init__(self) -> None:
+        self._last: float | None = None
+        self._sum = 0.0
+
+    def __call__(self, p: np.ndarray) -> np.ndarray:
+        p = np.asarray(p, float)
+        if not len(p):
+            return p.copy()
+        first = self._last is None
+        dd = np.diff(p) if first else np.diff(np.concatenate([[self._last], p]))
+        ddmod = np.mod(dd + np.pi, 2.0 * np.pi) - np.pi
+        np.copyto(ddmod, np.pi, where=(ddmod == -np.pi) & (dd > 0))
+        correct = ddmod - dd
+        np.copyto(correct, 0.0, where=np.abs(dd) < np.pi)
+        total = np.concatenate([[self._sum], correct]).cumsum()
+        up = p.copy()
+        if first:
+            up[1:] = p[1:] + total[1:]
+        else:
+            up = p + total[1:]
+        self._last = float(p[-1])
+        self._sum = float(total[-1])
+        return up
+
+
 def chassis_channels(
-    states: np.ndarray, times: np.ndarray, layout, full_states: np.ndarray, full_times: np.ndarray
+    states: np.ndarray, times: np.ndarray, layout, full_states: np.ndarray, full_times: np.ndarray, unwrap=None
 ) -> dict[str, np.ndarray]:
     """Chassis channels at the sample instants ``times`` (rows of ``states``).
 
     Accelerations come from the full-rate state log by a central difference of
     the world-frame velocity, then rotated into vehicle axes. Every sample at once.
+    ``unwrap``: the yaw's unwrapping (a :class:`YawUnwrap` carried across the chunks of a
+    streamed run); default ``np.unwrap`` of these samples.
     """
     vq = layout.chassis_v
     # Acceleration in world at full rate, then sampled.
@@ -107,7 +143,7 @@ def chassis_channels(
     ]
     out = {k: np.array(c, float) for k, c in zip(CHASSIS_CHANNELS, cols)}
     # Yaw unwrapped so a skid pad's laps read as a continuous angle.
-    out["yaw_rad"] = np.unwrap(out["yaw_rad"])
+    out["yaw_rad"] = (unwrap or np.unwrap)(out["yaw_rad"])
     return out
 
 

@@ -85,7 +85,6 @@ class Endurance(Event):
     name = "endurance"
     title = "endurance"
     settings = EnduranceDef
-    streams = True
     check_settings = staticmethod(check_settings)
     adjust_vehicle = staticmethod(adjust_vehicle)
     make_driver = staticmethod(lap.make_lap_driver)

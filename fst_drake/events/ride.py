@@ -78,20 +78,31 @@ def sprung_cg(vehicle) -> np.ndarray:
     return (s.mass * np.asarray(s.cg, float) + d.mass * np.asarray(d.cg, float)) / (s.mass + d.mass)
 
 
-def cg_vertical_acceleration(run) -> tuple[np.ndarray, np.ndarray]:
-    """(t, a_z) of the sprung CG in world z at every plant step, m/s^2 (no gravity)."""
+def sprung_vertical_velocity(states: np.ndarray, lay, r: np.ndarray) -> np.ndarray:
+    """The world-z velocity of the point ``r`` (chassis coordinates) of the chassis, each row of ``states``, m/s."""
     from fst_drake.events.channels import chassis_rotation
 
-    lay = run.cd.car.layout
-    r = sprung_cg(run.vehicle)
-    X = run.full_states
-    t = run.full_times
-    vz = np.empty(len(X))
-    for i, x in enumerate(X):
+    vz = np.empty(len(states))
+    for i, x in enumerate(states):
         R = chassis_rotation(x, lay).matrix()
         w = x[lay.chassis_v[0:3]]
         v = x[lay.chassis_v[3:6]]
         vz[i] = v[2] + np.cross(w, R @ r)[2]
+    return vz
+
+
+def full_rate_channels(scenario, vehicle, layout):
+    """The sprung CG's vertical velocity at every plant step (its acceleration is the result)."""
+    r = sprung_cg(vehicle)
+    return lambda states: {"sprung_vz_mps": sprung_vertical_velocity(states, layout, r)}
+
+
+def cg_vertical_acceleration(run) -> tuple[np.ndarray, np.ndarray]:
+    """(t, a_z) of the sprung CG in world z at every plant step, m/s^2 (no gravity)."""
+    if "sprung_vz_mps" in run.full_rate:  # kept at every step by the runner (streamed or not)
+        t, vz = run.full_rate["time_s"], run.full_rate["sprung_vz_mps"]
+    else:
+        t, vz = run.full_times, sprung_vertical_velocity(run.full_states, run.cd.car.layout, sprung_cg(run.vehicle))
     return t, np.gradient(vz, t)
 
 
@@ -195,6 +206,7 @@ class Ride(Event):
     check_settings = staticmethod(check_settings)
     make_driver = staticmethod(make_driver)
     initialize = staticmethod(initialize)
+    full_rate_channels = staticmethod(full_rate_channels)
     results = staticmethod(results)
     plots = staticmethod(plots)
     layout = staticmethod(layout)

@@ -45,7 +45,7 @@ class RunData:
 
     scenario: Scenario
     vehicle: Vehicle
-    cd: CarDiagram
+    cd: CarDiagram | None  # None for an event computed without the car (Event.multibody False)
     status: str = "ok"
     reason: str = ""
     end_time: float = 0.0
@@ -69,6 +69,13 @@ class RunData:
     settle: Any = None
     command_time: float | None = None
     stream: Any = None  # the ChannelStream of a streamed run (fst_drake.events.stream)
+    # s of wall time from simulate()'s call to the first simulated step: the diagram's build, the
+    # settle (or its cache) and the initial state (benchmarks/run_all.py's "build + initialize").
+    setup_time: float = 0.0
+    # The perf_counter() reading at the first simulated step (summary.json's time_to_first_step_s).
+    first_step_at: float | None = None
+    # The event's per-step series (Event.full_rate_channels): time_s and its names, every plant step.
+    full_rate: dict[str, np.ndarray] = field(default_factory=dict)
 
     def sample_states(self) -> np.ndarray:
         """The plant state at each sample instant (``times``), (n, nq + nv)."""
@@ -115,13 +122,17 @@ def simulate(
     ``meshcat`` and ``extra`` (more systems for the diagram, e.g. the live
     viewer's overlays: ``extra(builder, car, spatial) -> [ChannelSource]``)
     come from the caller; ``collect=False`` skips building the channels.
-    ``stream_folder``: for an event that ``streams`` (and a run that does not keep the full-rate loads),
-    the channels are built in chunks of ``stream_chunk_s`` simulated seconds while the car runs and
-    appended to files there (:mod:`fst_drake.events.stream`); ``run.full_states`` then holds the
-    states at the samples only, and ``run.stream`` the stream.
+    ``stream_folder``: for an event that ``streams`` (every event by default; not a run that keeps the
+    full-rate loads), the channels are built in chunks of ``stream_chunk_s`` simulated seconds while
+    the car runs and appended to files there (:mod:`fst_drake.events.stream`), so the loggers never
+    hold more than a chunk; ``run.full_states`` then holds the states at the samples only, and
+    ``run.stream`` the stream. Without it the loggers keep the whole run (what tests of every
+    plant step need).
     """
     t_enter = time.perf_counter()
     ev = get_event(scenario.event)
+    if not ev.multibody:
+        return _compute(ev, scenario, vehicle, t_enter)
     vehicle = ev.adjust_vehicle(scenario, vehicle)
     sample_period = 1.0 / scenario.output.sample_rate_hz
     cd = build_car_diagram(
@@ -156,9 +167,13 @@ def simulate(
     if stream_folder is not None and ev.streams and not scenario.output.full_rate_loads:
         from fst_drake.events.stream import CHUNK_S, ChannelStream
 
-        streamer = ChannelStream(cd, stream_folder, stream_chunk_s or CHUNK_S)
+        streamer = ChannelStream(
+            cd, stream_folder, stream_chunk_s or CHUNK_S, full_rate=ev.full_rate_channels(scenario, vehicle, lay)
+        )
     run.stream = streamer
     wall0 = time.perf_counter()
+    run.setup_time = wall0 - t_enter
+    run.first_step_at = wall0
     cpu0 = time.process_time()
     t = 0.0
     try:
@@ -201,11 +216,27 @@ def simulate(
             run.times, run.channels, run.full_states = streamer.load()
             run.full_times = run.times
             run.tire_channel_names = list(cd.tire_channel_names)
+            run.full_rate = streamer.full_rate()
         run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
     elif collect:
         t_collect = time.perf_counter()
         _collect(run, context)
         run.timings["channels_and_link_forces"] = time.perf_counter() - t_collect
+    return run
+
+
+def _compute(ev, scenario: Scenario, vehicle: Vehicle, t_enter: float) -> RunData:
+    """The run of an event computed without the multibody car (``Event.multibody`` False): its channels."""
+    run = RunData(scenario=scenario, vehicle=vehicle, cd=None, warnings=[])
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    run.setup_time, run.first_step_at = t0 - t_enter, t0
+    run.channels = ev.compute(scenario, vehicle)
+    run.times = np.asarray(run.channels["time_s"], float)
+    run.end_time = float(run.times[-1]) if len(run.times) else 0.0
+    run.wall_time = time.perf_counter() - t0
+    run.timings.update(setup=run.setup_time, settle=0.0, simulation=run.wall_time)
+    run.timings["simulation_cpu"] = time.process_time() - c0
     return run
 
 
@@ -257,19 +288,25 @@ def _collect(run: RunData, context) -> None:
         run.full_tire_rows if cd.tire_logger is not None else None,
         run.full_drive_torques,
     )
+    per_step = get_event(run.scenario.event).full_rate_channels(run.scenario, run.vehicle, cd.car.layout)
+    if per_step is not None and len(run.full_states):
+        run.full_rate = {"time_s": run.full_times, **per_step(run.full_states)}
 
 
-def compute_channels(cd: CarDiagram, times, full_times, full_states, sources, tire_rows, drive_torques) -> dict:
+def compute_channels(
+    cd: CarDiagram, times, full_times, full_states, sources, tire_rows, drive_torques, unwrap=None
+) -> dict:
     """The channels at the sample instants ``times`` from the full-rate state (and tire and drive-torque
     rows, when logged) and the channel sources' logged rows (one array per source, a row per sample).
     Row by row: a sample's channels need only its own full-rate rows and their neighbours, so a run can
-    be collected in pieces (:mod:`fst_drake.events.stream`) to the same numbers."""
+    be collected in pieces (:mod:`fst_drake.events.stream`) to the same numbers (``unwrap``: the yaw's
+    unwrapping carried across the pieces, :class:`~fst_drake.events.channels.YawUnwrap`)."""
     n = len(times)
     idx = np.clip(np.searchsorted(full_times, times - 1e-9), 0, max(len(full_times) - 1, 0))
     states = full_states[idx] if len(full_states) else np.zeros((0, 0))
     ch: dict[str, np.ndarray] = {"time_s": times}
     if len(states):
-        ch.update(chassis_channels(states, times, cd.car.layout, full_states, full_times))
+        ch.update(chassis_channels(states, times, cd.car.layout, full_states, full_times, unwrap))
     for src, data in zip(cd.channel_sources, sources):
         data = data[:n]
         for j, name in enumerate(src.names):
@@ -322,7 +359,7 @@ def run_scenario(
     out = Path(out) if out is not None else run_folder.default_folder(scenario_path)
     partial = run_folder.begin(out)
     worker = None
-    if plot_helper and meshcat is None:
+    if plot_helper and meshcat is None and scenario.output.plots:
         from fst_drake.events.plot_worker import PlotWorker
 
         worker = PlotWorker.start()  # imports matplotlib while the car is built and simulated
@@ -355,7 +392,7 @@ def _simulate_and_write(
     t_plots = time.perf_counter()
     run.timings["channels_and_link_forces"] = run.timings.get("channels_and_link_forces", 0.0) + t_plots - t_results
     wait_plots = None
-    if run.status != "interrupted":  # the user asked to stop: no time for figures
+    if run.status != "interrupted" and scenario.output.plots:  # the user asked to stop: no time for figures
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
         if worker is not None:  # drawn while the rest is written; waited for before the summary
@@ -365,16 +402,11 @@ def _simulate_and_write(
             ev.plots(run, plots)
     run.timings["plots"] = time.perf_counter() - t_plots
     t_write = time.perf_counter()
-    run_folder.write_data(
-        partial,
-        run.scenario,
-        run.vehicle,
-        run.times,
-        run.channels,
-        run.sample_states(),
-        run.cd.car.layout.nq,
-        run.cd.car.layout.nv,
-    )
+    if run.cd is not None:
+        states, nq, nv = run.sample_states(), run.cd.car.layout.nq, run.cd.car.layout.nv
+    else:  # no plant: a state of no numbers at each sample
+        states, nq, nv = np.zeros((len(run.times), 0)), 0, 0
+    run_folder.write_data(partial, run.scenario, run.vehicle, run.times, run.channels, states, nq, nv)
     if wait_plots is not None:
         t_wait = time.perf_counter()
         wait_plots()
@@ -383,15 +415,16 @@ def _simulate_and_write(
         t_write += waited
     if run.stream is not None:
         run.stream.remove_files()  # timeseries.csv and states.npz hold it all now
-    road_setup.write_profile(partial, run)  # road_profile.csv for a non-flat road
+    if run.cd is not None:
+        road_setup.write_profile(partial, run)  # road_profile.csv for a non-flat road
     now = time.perf_counter()
     run.timings["writing"] = now - t_write
     run.command_time = now - started_at
-    run_folder.write_summary(partial, _summary(run, scenario_path, overrides))
+    run_folder.write_summary(partial, _summary(run, scenario_path, overrides, started_at))
     return run_folder.finish(partial, out, run.status), run
 
 
-def _summary(run: RunData, scenario_path: Path, overrides: list[str]) -> dict[str, Any]:
+def _summary(run: RunData, scenario_path: Path, overrides: list[str], started_at: float) -> dict[str, Any]:
     sc, v = run.scenario, run.vehicle
     return {
         "status": run.status,
@@ -407,6 +440,8 @@ def _summary(run: RunData, scenario_path: Path, overrides: list[str]) -> dict[st
         "real_time_factor": run.end_time / run.wall_time if run.wall_time > 0 else None,
         "command_time_s": run.command_time,
         "time_split_s": {k: run.timings.get(k, 0.0) for k in TIME_SPLIT},
+        # The wait from the command's start to the first simulated step (imports, build, settle, start).
+        "time_to_first_step_s": run.first_step_at - started_at if run.first_step_at is not None else None,
         # CPU seconds of the command's own process (the plot helper runs beside it), and of
         # the simulation: on a shared machine these are the figures the load does not inflate.
         "command_cpu_s": time.process_time(),

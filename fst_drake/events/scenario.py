@@ -79,6 +79,8 @@ class OutputDef:
     # (RunData.full_tire_rows, full_drive_torques) for free-body checks; always
     # on for a rigid-link run, whose link loads need them.
     full_rate_loads: bool = optional(False)
+    # Draw the event's figures into plots/ (false: a quicker run, e.g. the points of a sweep).
+    plots: bool = optional(True)
 
 
 @dc.dataclass

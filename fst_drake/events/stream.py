@@ -11,7 +11,11 @@ states at those samples, as raw float64 rows to two files in the ``.partial``
 folder. Each sample's channels need the full-rate rows around it (the
 accelerations' central difference, the link forces' previous step): the last
 rows and the samples not yet built are carried to the next chunk. The yaw is
-unwrapped across chunks.
+unwrapped across chunks (:class:`fst_drake.events.channels.YawUnwrap`, bit for bit
+``np.unwrap`` of the whole). An event's per-step series
+(:meth:`fst_drake.events.base.Event.full_rate_channels`, e.g. the ride's sprung-mass
+vertical velocity) is taken from each chunk's new rows and kept: a few numbers a step
+rather than the whole state.
 
 At the end :meth:`ChannelStream.load` reads the two files back (the sample-rate
 data only) for the results and the plots, and the run folder is written as
@@ -37,8 +41,14 @@ CHUNK_S = 2.0
 class ChannelStream:
     """Collects a run's channels in chunks into ``folder`` (see the module docstring)."""
 
-    def __init__(self, cd, folder: Path, chunk_s: float = CHUNK_S):
+    def __init__(self, cd, folder: Path, chunk_s: float = CHUNK_S, full_rate=None):
+        from fst_drake.events.channels import YawUnwrap
+
         self.cd = cd
+        self._unwrap = YawUnwrap()
+        # full_rate: states (n, nx) -> {name: (n,)} at every plant step (Event.full_rate_channels), or None.
+        self._full_rate = full_rate
+        self._full_rate_parts: list[dict[str, np.ndarray]] = []
         self.folder = Path(folder)
         self.chunk_s = float(chunk_s)
         self.names: list[str] | None = None
@@ -46,7 +56,6 @@ class ChannelStream:
         self.rows = 0
         self.max_logged = 0  # the most full-rate rows the state logger held at a flush
         self._last_flush = 0.0
-        self._yaw_last: float | None = None
         self._carry_t = np.zeros(0)
         self._carry_x: np.ndarray | None = None
         self._carry_tire: np.ndarray | None = None
@@ -70,6 +79,10 @@ class ChannelStream:
         ft = np.concatenate([self._carry_t, np.array(log.sample_times())])
         new_x = np.array(log.data()).T
         fx = new_x if self._carry_x is None else np.vstack([self._carry_x, new_x])
+        if self._full_rate is not None and len(new_x):
+            part = {"time_s": np.array(log.sample_times())}
+            part.update(self._full_rate(new_x))
+            self._full_rate_parts.append(part)
         log.Clear()
         tire = drive = None
         if cd.tire_logger is not None:
@@ -99,7 +112,7 @@ class ChannelStream:
         if n:
             from fst_drake.events.runner import compute_channels
 
-            ch = compute_channels(cd, times[:n], ft, fx, [s[:n] for s in src], tire, drive)
+            ch = compute_channels(cd, times[:n], ft, fx, [s[:n] for s in src], tire, drive, unwrap=self._unwrap)
             self._write(ch, fx[np.clip(idx[:n], 0, len(ft) - 1)])
         # Carry: the rows from the one before the first sample not built (its difference's left
         # neighbour, and the link forces' previous step), and those samples.
@@ -114,13 +127,6 @@ class ChannelStream:
         self._pend_src = [s[n:] for s in src]
 
     def _write(self, ch: dict[str, np.ndarray], states: np.ndarray) -> None:
-        if "yaw_rad" in ch and len(ch["yaw_rad"]):
-            yaw = ch["yaw_rad"]
-            if self._yaw_last is not None:
-                # The chunk's yaw unwrapped on from the last chunk's last sample.
-                yaw = np.unwrap(np.concatenate([[self._yaw_last], yaw]))[1:]
-                ch["yaw_rad"] = yaw
-            self._yaw_last = float(yaw[-1])
         if self.names is None:
             self.names = list(ch)
             self.nx = states.shape[1]
@@ -144,6 +150,12 @@ class ChannelStream:
         states = np.fromfile(self.folder / STATES_FILE, "<f8").reshape(-1, self.nx)
         ch = {k: data[:, j].copy() for j, k in enumerate(self.names)}
         return ch["time_s"], ch, states
+
+    def full_rate(self) -> dict[str, np.ndarray]:
+        """The event's per-step series over the whole run (``time_s`` and its names), or {}."""
+        if not self._full_rate_parts:
+            return {}
+        return {k: np.concatenate([p[k] for p in self._full_rate_parts]) for k in self._full_rate_parts[0]}
 
     def remove_files(self) -> None:
         for f in (CHANNELS_FILE, STATES_FILE, INDEX_FILE):

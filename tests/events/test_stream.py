@@ -15,23 +15,64 @@ from tests.conftest import SCENARIOS
 
 
 def _autocross(duration: float):
-    # The autocross streams (Event.streams); a short stretch of its standing start is a cheap run.
-    return load_scenario(SCENARIOS / "autocross.yaml", [f"duration={duration}"]), load_vehicle(DEFAULT_VEHICLE_DIR)
+    # A short stretch of the autocross's standing start is a cheap run.
+    return _event("autocross", duration)
+
+
+def _event(event: str, duration: float, *overrides: str):
+    sc = load_scenario(SCENARIOS / f"{event}.yaml", [f"duration={duration}", *overrides])
+    return sc, load_vehicle(DEFAULT_VEHICLE_DIR)
+
+
+def test_every_event_streams_but_those_that_say_why_not():
+    # Streaming is the default (Event.streams): a run's memory is bounded whatever its length.
+    # The ride's results need every plant step, and get it as a series of a number a step.
+    from fst_drake.events.registry import event_names, get_event
+
+    assert all(get_event(n).streams for n in event_names())
+    car = load_vehicle(DEFAULT_VEHICLE_DIR)
+    assert get_event("skidpad").full_rate_channels(None, car, None) is None
+    assert callable(get_event("ride").full_rate_channels(None, car, None))
+
+
+def test_the_yaw_unwrapped_in_pieces_is_np_unwrap_of_the_whole_bit_for_bit():
+    from fst_drake.events.channels import YawUnwrap
+
+    rng = np.random.default_rng(3)
+    # 40 s of a car circling at ~1.6 rad/s at 200 Hz: hundreds of wraps, and steps that are not.
+    yaw = np.cumsum(rng.normal(0.008, 0.02, 8000))
+    yaw[4000] += 3.5  # a step of more than pi: corrected like any wrap
+    raw = np.arctan2(np.sin(yaw), np.cos(yaw))
+    whole = np.unwrap(raw)
+    assert whole[-1] - whole[0] > 50.0  # it did wrap, many times
+    for _ in range(3):
+        cuts = np.sort(rng.choice(np.arange(1, len(raw)), 25, replace=False))
+        u = YawUnwrap()
+        pieces = np.concatenate([u(p) for p in np.split(raw, cuts)])
+        assert np.array_equal(pieces, whole)
+    assert np.array_equal(YawUnwrap()(raw), whole)
 
 
 @pytest.mark.slow
-def test_streamed_channels_and_states_equal_the_whole_runs(tmp_path):
+@pytest.mark.parametrize("event, duration", [("autocross", 1.2), ("step_steer", 1.2), ("ride", 0.9), ("skidpad", 0.9)])
+def test_streamed_channels_and_states_equal_the_whole_runs(tmp_path, event, duration):
     from fst_drake.events.runner import simulate
 
-    sc, car = _autocross(1.2)
+    sc, car = _event(event, duration)
     whole = simulate(sc, car)
-    # Chunks of 0.3 s: three flushes in the run and the last one at the end, each carrying rows across.
+    # Chunks of 0.3 s: flushes in the run and the last one at the end, each carrying rows across.
     part = simulate(sc, car, stream_folder=tmp_path, stream_chunk_s=0.3)
     assert part.stream is not None and whole.stream is None
     assert list(part.channels) == list(whole.channels)
     for name, v in whole.channels.items():
         assert np.array_equal(v, part.channels[name], equal_nan=True), name
     assert np.array_equal(whole.sample_states(), part.sample_states())
+    # The event's per-step series (the ride's) is every plant step, streamed or not.
+    assert list(part.full_rate) == list(whole.full_rate)
+    for name, v in whole.full_rate.items():
+        assert len(v) == len(whole.full_times) and np.array_equal(v, part.full_rate[name]), name
+    if event == "ride":
+        assert "sprung_vz_mps" in part.full_rate and len(part.full_rate["time_s"]) > 2 * len(part.times)
     # What is on disk is what was loaded: one row a sample in the channel and the state files.
     n, ncol = len(whole.times), len(whole.channels)
     assert (tmp_path / INDEX_FILE).is_file()
@@ -90,3 +131,20 @@ def test_memory_does_not_grow_with_the_simulated_time(tmp_path, monkeypatch):
     w_long, whole_long = _peak(long, car, None, monkeypatch)
     assert whole_long > 2.5 * whole_short
     assert w_long > 1.7 * w_short, (w_short, w_long)
+
+
+@pytest.mark.slow
+def test_a_non_lap_events_loggers_hold_a_chunk_whatever_the_simulated_time(tmp_path):
+    # The constant-radius test (not a lap event): the rows its state logger held at most, streamed,
+    # for one and for three times the simulated time; collected whole, every step.
+    from fst_drake.events.runner import simulate
+
+    held = {}
+    for d in (0.4, 1.2):
+        sc, car = _event("constant_radius", d)
+        run = simulate(sc, car, stream_folder=tmp_path / f"d{d}", stream_chunk_s=0.1, collect=False)
+        held[d] = run.stream.max_logged
+    per_chunk = 0.1 / sc.time_step
+    assert max(held.values()) <= per_chunk + 15, held  # a chunk and the loop's 20 ms checks
+    whole = simulate(sc, car, collect=True)
+    assert len(whole.full_times) >= 1.2 / sc.time_step - 1
