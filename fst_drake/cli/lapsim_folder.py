@@ -5,9 +5,8 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import numpy as np
-
 from fst_drake.events import run_folder
+from fst_drake.events.lapsim import qss_plots, qss_results
 from fst_drake.lapsim.lap import LapPlan, centre_distance
 from fst_drake.output import write_columns, write_json
 
@@ -47,19 +46,7 @@ def write_lapsim_folder(
             "corner_limit_mps": p.v_corner,
         },
     )
-    results = {
-        "lap_time_s": plan.lap_time_s,
-        "standing_start": plan.standing_start,
-        "track_length_m": plan.track.length,
-        "racing_line_length_m": plan.line.length,
-        "max_speed_kmh": float(np.max(p.v) * 3.6),
-        "mean_speed_kmh": float(
-            (plan.finish_line_s - plan.start_line_s if not plan.track.closed else plan.line.length)
-            / plan.lap_time_s
-            * 3.6
-        ),
-        "max_lateral_g": float(np.max(np.abs(p.ay)) / 9.80665),
-    }
+    results = qss_results(plan)
     if other is not None:
         mb = other.results
         mb_lap = mb.get("best_lap_s")
@@ -81,28 +68,6 @@ def write_lapsim_folder(
         "written": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
     if draw_plots:
-        _plots(plan, partial / "plots", other, results, d)
+        qss_plots(plan, partial / "plots", other, results)
     write_json(partial / "summary.json", summary)
     return run_folder.finish(partial, Path(out), "ok")
-
-
-def _plots(plan: LapPlan, pl: Path, other, results: dict, d: np.ndarray) -> None:
-    from fst_drake.lapsim import plots
-
-    p = plan.profile
-    pl.mkdir()
-    title = f"{plan.track.name}: QSS lap {plan.lap_time_s:.2f} s"
-    xy = plan.line.points
-    if plan.line.closed:
-        v_pts = np.interp(plan.line.s, p.s, p.v)
-    else:
-        v_pts = np.interp(plan.line.s, p.s, p.v, left=np.nan)
-    plots.track_map(pl / "track_speed.png", plan.track, xy, xy, np.nan_to_num(v_pts), title)
-    curves = [("QSS point mass", d, p.v)]
-    if other is not None and results.get("compare_lap_s"):
-        title += f", multibody {results['compare_lap_s']:.2f} s ({results['compare_ratio']:.3f} x)"
-    if other is not None:
-        ch = other.channels
-        curves.append((f"multibody ({other.name})", ch["track_distance_m"], ch["speed_mps"]))
-    plots.speed_distance(pl / "speed_distance.png", curves, title, limit=(d, p.v_corner))
-    plots.gg_envelope(pl / "gg_envelope.png", plan.envelope, [("QSS lap", p.ay, p.ax)], title)
