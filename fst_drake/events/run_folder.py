@@ -22,8 +22,11 @@ name is always whole. A run that diverged is whole but cut short (status
 from __future__ import annotations
 
 import hashlib
+import itertools
 import json
 import platform
+import zipfile
+from collections.abc import Iterable, Iterator
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -40,6 +43,8 @@ PARTIAL_SUFFIX = ".partial"
 INTERRUPTED_SUFFIX = ".interrupted"
 # Statuses of runs that did not get to the end of their event.
 INCOMPLETE_STATUSES = ("interrupted", "diverged")
+# Rows of timeseries.csv parsed at a time by the chunked readers (RunFolder.iter_columns): a few MB.
+CHUNK_ROWS = 500
 
 
 # ----------------------------------------------------------------------------
@@ -130,6 +135,26 @@ def input_hashes(scenario_path: Path, vehicle) -> dict[str, str]:
 
 # ----------------------------------------------------------------------------
 # Reading.
+
+
+def _parse_rows(lines: list[str], path: Path, ncol: int) -> np.ndarray:
+    """Rows of a ``timeseries.csv`` as ``read_columns`` parses them (the same numbers), (n, ncol)."""
+    try:
+        data = np.genfromtxt(lines, delimiter=",", ndmin=2, dtype=float, missing_values="", filling_values=np.nan)
+    except ValueError as exc:
+        raise InputError(path, None, f"expected comma-separated numbers under a header row ({exc})") from None
+    if data.shape[1] != ncol:
+        raise InputError(path, None, f"expected {ncol} columns in every row, got {data.shape[1]}")
+    return data
+
+
+def _skip(f, nbytes: int, piece: int = 1 << 22) -> None:
+    """Read past ``nbytes`` of a (compressed, not seekable at cost) stream, a few MB at a time."""
+    while nbytes > 0:
+        got = len(f.read(min(piece, nbytes)))
+        if not got:
+            break
+        nbytes -= got
 
 
 def read_timeseries(path: Path) -> dict[str, np.ndarray]:
@@ -229,8 +254,99 @@ class RunFolder:
     def time(self) -> np.ndarray:
         return self.channels["time_s"]
 
+    @cached_property
+    def header(self) -> list[str]:
+        """The channel names (``timeseries.csv``'s first row), read without the data."""
+        if "channels" in self.__dict__:
+            return list(self.channels)
+        p = self.path / "timeseries.csv"
+        if not p.is_file():
+            raise InputError(p, None, "file not found (not a run folder?)")
+        with p.open() as f:
+            header = f.readline().strip().split(",")
+        if not header or header[0] != "time_s":
+            raise InputError(p, None, "expected a header row starting with time_s")
+        return header
+
     def has(self, name: str) -> bool:
-        return name in self.channels
+        return name in self.header
+
+    def iter_columns(self, names: list[str], rows: int = CHUNK_ROWS) -> Iterator[dict[str, np.ndarray]]:
+        """The named channels in chunks of ``rows`` samples, in order: a long run read a chunk at a time
+        (the numbers of :attr:`channels`, which holds every channel of every sample at once)."""
+        missing = [n for n in names if not self.has(n)]
+        if missing:
+            raise InputError(self.path / "timeseries.csv", None, f"no channel {missing[0]}")
+        if "channels" in self.__dict__:  # read already
+            n = len(self.time)
+            for k in range(0, n, rows):
+                yield {c: self.channels[c][k : k + rows] for c in names}
+            return
+        p = self.path / "timeseries.csv"
+        header = self.header
+        cols = [header.index(c) for c in names]
+        with p.open() as f:
+            f.readline()
+            while lines := list(itertools.islice(f, rows)):
+                data = _parse_rows(lines, p, len(header))
+                yield {c: data[:, j] for c, j in zip(names, cols)}
+
+    def rows_at(self, samples: Iterable[int]) -> dict[int, dict[str, float]]:
+        """Every channel at each of the samples ``samples``, in one pass over the file."""
+        want = sorted({int(k) for k in samples})
+        out: dict[int, dict[str, float]] = {}
+        if not want:
+            return out
+        base, i = 0, 0
+        for chunk in self.iter_columns(self.header):
+            n = len(chunk["time_s"])
+            while i < len(want) and want[i] < base + n:
+                k = want[i] - base
+                out[want[i]] = {name: float(col[k]) for name, col in chunk.items()}
+                i += 1
+            base += n
+            if i == len(want):
+                break
+        if i < len(want):
+            raise InputError(self.path / "timeseries.csv", None, f"expected a sample {want[i]}, got {base} samples")
+        return out
+
+    def states_at(self, samples: Iterable[int]) -> dict[int, np.ndarray]:
+        """The plant state [q, v] at each of the samples ``samples``, read from ``states.npz`` a row at a
+        time (the numbers of :attr:`states`, which loads every sample's state at once)."""
+        want = sorted({int(k) for k in samples})
+        if not want:
+            return {}
+        if "_npz" in self.__dict__:
+            return {k: self.states[k] for k in want}
+        p = self.path / "states.npz"
+        if not p.is_file():
+            raise InputError(self.path, "states.npz", "missing: the run folder has no plant states")
+        try:
+            with zipfile.ZipFile(p) as z, z.open("x.npy") as f:
+                version = np.lib.format.read_magic(f)
+                read_header = (
+                    np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+                )
+                shape, fortran, dtype = read_header(f)
+                if fortran or len(shape) != 2:
+                    return {k: self.states[k] for k in want}  # not row-major: the whole array
+                width = shape[1] * dtype.itemsize
+                out, at = {}, 0
+                for k in want:
+                    if k >= shape[0]:
+                        raise InputError(p, "x", f"expected a state at sample {k}, got {shape[0]} states")
+                    _skip(f, width * (k - at))
+                    out[k] = np.frombuffer(f.read(width), dtype=dtype).astype(float)
+                    at = k + 1
+            nq, nv = self._dims
+        except KeyError as exc:
+            raise InputError(p, str(exc).strip("'\""), "missing from the saved states") from None
+        except (OSError, ValueError, zipfile.BadZipFile) as exc:
+            raise InputError(p, None, f"cannot be read ({exc})") from None
+        if shape[1] != nq + nv:
+            raise InputError(p, "x", f"expected rows of nq + nv = {nq + nv} numbers, got {shape}")
+        return out
 
     def row(self, k: int) -> dict[str, float]:
         """Every channel at sample ``k``."""
@@ -267,13 +383,29 @@ class RunFolder:
         """Plant state [q, v] at each sample, (n, nq + nv)."""
         return self._npz["x"]
 
+    @cached_property
+    def _dims(self) -> tuple[int, int]:
+        """(nq, nv) of the saved states, read without the states themselves."""
+        if "_npz" in self.__dict__:
+            return self._npz["nq"], self._npz["nv"]
+        p = self.path / "states.npz"
+        if not p.is_file():
+            raise InputError(self.path, "states.npz", "missing: the run folder has no plant states")
+        try:
+            with np.load(p) as z:  # an npz member is read when asked for: these two are one number each
+                return int(z["nq"]), int(z["nv"])
+        except KeyError as exc:
+            raise InputError(p, str(exc).strip("'\""), "missing from the saved states") from None
+        except (OSError, ValueError) as exc:
+            raise InputError(p, None, f"cannot be read ({exc})") from None
+
     @property
     def nq(self) -> int:
-        return self._npz["nq"]
+        return self._dims[0]
 
     @property
     def nv(self) -> int:
-        return self._npz["nv"]
+        return self._dims[1]
 
     def positions(self, i: int) -> np.ndarray:
         """The plant's generalized positions q at sample ``i``."""

@@ -12,19 +12,25 @@ Writes to the output folder:
 - ``deformation.csv`` and ``wheel_deflection.csv``: each governing case's link
   stretches, stresses and safety factors, and the camber/toe change they make;
 - ``plots/envelope_<corner>.png``.
+
+A run is read a chunk of samples at a time (:mod:`fst_drake.loads.runs.envelopes`), and
+of its other channels and its plant states only the samples the tables need: a long run's
+memory stays that of a chunk.
 """
 
 from __future__ import annotations
 
 import dataclasses as dc
 import math
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from fst_drake.events.road_setup import run_folder_road
+from fst_drake.events.run_folder import RunFolder
 from fst_drake.loads.reports.case_tables import deformation_rows, hardpoint_rows, wheel_rows
-from fst_drake.output import write_csv
-from fst_drake.mechanics.deformation import corner_stiffnesses
+from fst_drake.loads.reports.plots import envelope_plot
 from fst_drake.loads.runs.envelopes import (
     LINK_COLUMNS,
     STATE_COLUMNS,
@@ -33,13 +39,13 @@ from fst_drake.loads.runs.envelopes import (
     governing_cases,
     instant_case,
     link_extremes,
+    link_ranges,
+    spool,
 )
-from fst_drake.loads.reports.plots import envelope_plot
+from fst_drake.mechanics.deformation import corner_stiffnesses
 from fst_drake.mechanics.pose import PoseReader
-from fst_drake.events.road_setup import run_folder_road
-from fst_drake.events.run_folder import RunFolder
-from fst_drake.plant.geometry import link_columns
-from fst_drake.plant.geometry import LINK_NAMES, all_corners
+from fst_drake.output import write_csv
+from fst_drake.plant.geometry import LINK_NAMES, all_corners, link_columns
 from fst_drake.plant.layout import CORNERS
 
 
@@ -51,21 +57,38 @@ class RunLoadsResult:
     deformation: list[dict]
     wheels: list[dict]
     min_buckling: tuple[float, str, str]  # (SF, link, case)
+    times: dict[tuple[int, int], float] = dc.field(default_factory=dict)  # (run, sample) -> time_s, of the instants
 
 
-def _state_at(run: RunFolder, k: int, prefix: str) -> dict:
-    out = {f"{prefix}_run": run.name, f"{prefix}_time_s": float(run.time[k])}
+def _state_at(run: RunFolder, row: dict, prefix: str) -> dict:
+    out = {f"{prefix}_run": run.name, f"{prefix}_time_s": float(row["time_s"])}
     for col in STATE_COLUMNS + tuple(TIRE_COLUMNS):
-        out[f"{prefix}_{col}"] = float(run.channels[col][k]) if run.has(col) else math.nan
+        out[f"{prefix}_{col}"] = float(row[col]) if col in row else math.nan
     return out
 
 
-def analyse_runs(runs: list[RunFolder], out: Path, cover: float = 0.95, min_force_N: float = 100.0,
-                 plots: bool = True) -> RunLoadsResult:
+def analyse_runs(
+    runs: list[RunFolder], out: Path, cover: float = 0.95, min_force_N: float = 100.0, plots: bool = True
+) -> RunLoadsResult:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    extremes = link_extremes(runs)
+    with tempfile.TemporaryDirectory(prefix="fst-drake-loads-") as tmp:
+        forces = spool(runs, Path(tmp))
+        extremes = link_extremes(runs, forces)
+        cases = governing_cases(runs, extremes, cover=cover, min_force_N=min_force_N, forces=forces)
+        ranges = link_ranges(runs, forces) if plots else None
     vehicle = runs[0].vehicle
+    # The channels at the instants the tables name (the extremes and the cases), and the cases' states.
+    wanted: dict[int, set[int]] = {}
+    for d in extremes.values():
+        for e in d.values():
+            if e is not None:
+                wanted.setdefault(e.run, set()).add(e.sample)
+    for gc in cases:
+        wanted.setdefault(gc.run, set()).add(gc.sample)
+    rows_at = {r: runs[r].rows_at(ks) for r, ks in wanted.items()}
+    states_at = {r: runs[r].states_at([gc.sample for gc in cases if gc.run == r]) for r in {gc.run for gc in cases}}
+    times = {(r, k): row["time_s"] for r, rr in rows_at.items() for k, row in rr.items()}
 
     # load_cases.csv: one row per link.
     rows = []
@@ -76,35 +99,40 @@ def analyse_runs(runs: list[RunFolder], out: Path, cover: float = 0.95, min_forc
             e = extremes[ch][kind]
             r[f"{kind}_N"] = e.force_N if e is not None else 0.0
             if e is not None:
-                r.update(_state_at(runs[e.run], e.sample, kind))
+                r.update(_state_at(runs[e.run], rows_at[e.run][e.sample], kind))
         rows.append(r)
     cols = ["link", "corner", "name"]
     for kind in ("tension", "compression"):
-        cols += [f"{kind}_N", f"{kind}_run", f"{kind}_time_s"] + [f"{kind}_{c}" for c in STATE_COLUMNS + tuple(TIRE_COLUMNS)]
+        cols += [f"{kind}_N", f"{kind}_run", f"{kind}_time_s"] + [
+            f"{kind}_{c}" for c in STATE_COLUMNS + tuple(TIRE_COLUMNS)
+        ]
     write_csv(out / "load_cases.csv", rows, cols)
 
     # Governing instants.
-    cases = governing_cases(runs, extremes, cover=cover, min_force_N=min_force_N)
     readers: dict[int, PoseReader] = {}
     grows, deform, wheels = [], [], []
     for gc in cases:
         run = runs[gc.run]
         if gc.run not in readers:
             readers[gc.run] = PoseReader(run.car, run_folder_road(run))
-        cl = instant_case(run, readers[gc.run], gc.sample, gc.name)
+        row = rows_at[gc.run][gc.sample]
+        cl = instant_case(run, readers[gc.run], gc.sample, gc.name, row=row, state=states_at[gc.run][gc.sample])
         write_csv(out / f"case_{gc.name}.csv", hardpoint_rows(cl))
         d = deformation_rows(run.vehicle, cl)
         w = wheel_rows(run.vehicle, cl)
         deform += d
         wheels += w
-        g = {"case": gc.name, "run": run.name, "time_s": float(run.time[gc.sample])}
+        g = {"case": gc.name, "run": run.name, "time_s": float(row["time_s"])}
         for col in STATE_COLUMNS + tuple(TIRE_COLUMNS):
-            g[col] = float(run.channels[col][gc.sample]) if run.has(col) else math.nan
+            g[col] = float(row[col]) if col in row else math.nan
         g["covers"] = " ".join(f"{e.link[:-2]}:{'T' if e.kind == 'tension' else 'C'}" for e in gc.covers)
         g["min_buckling_sf"] = min((r["buckling_sf"] for r in d), default=math.inf)
         grows.append(g)
-    write_csv(out / "governing_cases.csv", grows,
-              ["case", "run", "time_s"] + list(STATE_COLUMNS) + TIRE_COLUMNS + ["min_buckling_sf", "covers"])
+    write_csv(
+        out / "governing_cases.csv",
+        grows,
+        ["case", "run", "time_s"] + list(STATE_COLUMNS) + TIRE_COLUMNS + ["min_buckling_sf", "covers"],
+    )
     write_csv(out / "deformation.csv", deform)
     write_csv(out / "wheel_deflection.csv", wheels)
 
@@ -120,18 +148,23 @@ def analyse_runs(runs: list[RunFolder], out: Path, cover: float = 0.95, min_forc
             if e is not None:
                 sf = euler[c][j] / -e.force_N
                 if sf < worst[0]:
-                    worst = (sf, ch[:-2], f"{runs[e.run].name} t = {runs[e.run].time[e.sample]:.2f} s")
+                    worst = (sf, ch[:-2], f"{runs[e.run].name} t = {times[(e.run, e.sample)]:.2f} s")
     if plots:
         pdir = out / "plots"
         pdir.mkdir(exist_ok=True)
         for c in CORNERS:
-            per_run = []
-            for run in runs:
-                F = np.column_stack([run.channels[ch] for ch in link_columns(c)])
-                per_run.append((run.name, np.nanmax(F, axis=0), np.nanmin(F, axis=0)))
+            j = [LINK_COLUMNS.index(ch) for ch in link_columns(c)]
+            per_run = [(run.name, hi[j], lo[j]) for run, (hi, lo) in zip(runs, ranges)]
             envelope_plot(pdir / f"envelope_{c}.png", c, per_run, euler[c])
-    return RunLoadsResult(runs=runs, extremes=extremes, cases=cases, deformation=deform, wheels=wheels,
-                          min_buckling=worst)
+    return RunLoadsResult(
+        runs=runs,
+        extremes=extremes,
+        cases=cases,
+        deformation=deform,
+        wheels=wheels,
+        min_buckling=worst,
+        times=times,
+    )
 
 
 def summary_lines(res: RunLoadsResult) -> list[str]:
@@ -148,7 +181,8 @@ def summary_lines(res: RunLoadsResult) -> list[str]:
     lines.append(f"{len(res.cases)} governing case(s):")
     for gc in res.cases:
         run = res.runs[gc.run]
-        lines.append(f"  {gc.name}: {run.name} t = {run.time[gc.sample]:.2f} s, covers {len(gc.covers)} extreme(s)")
+        t = res.times[(gc.run, gc.sample)] if (gc.run, gc.sample) in res.times else run.time[gc.sample]
+        lines.append(f"  {gc.name}: {run.name} t = {t:.2f} s, covers {len(gc.covers)} extreme(s)")
     sf, link, where = res.min_buckling
     if math.isfinite(sf):
         lines.append(f"lowest buckling safety factor: {sf:.2f} ({link}, {where})")
