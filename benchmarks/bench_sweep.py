@@ -2,6 +2,7 @@
 
     python benchmarks/bench_sweep.py [--scenario scenarios/skidpad.yaml] [--points 4] [--workers 2]
                                      [--vary KEY=START:STOP] [--set KEY=VALUE ...] [--serial]
+    python benchmarks/bench_sweep.py --lapsim [--points 40] [--workers 2]
 
 The points are a grid of ``--points`` values over one key (default
 ``road.friction_scale=0.9:1.0``, which every event reads). Both runs go through
@@ -15,6 +16,12 @@ identical (same code, same inputs, one thread each). ``--set duration=2`` makes
 a quick run; the figures that matter are full runs. On a machine shared with
 other work the ratio is bounded by the cores actually free: the load average
 before and after is printed.
+
+``--lapsim``: the QSS lap (``scenarios/lapsim.yaml``, the ``lapsim`` event: no
+multibody car), 40 points by default with ``output.plots=false`` (a point is
+about half a second of computing, so the per-task overhead of the sweep, the
+scenario and car loaded and the run folder written, is part of what is
+measured, as in a team's sweep of it).
 """
 
 from __future__ import annotations
@@ -50,13 +57,20 @@ def main() -> int:
     from fst_drake.sweep.worker import run_point
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--scenario", type=Path, default=REPO / "scenarios" / "skidpad.yaml")
-    ap.add_argument("--points", type=int, default=4)
+    ap.add_argument("--scenario", type=Path, default=None, help="default scenarios/skidpad.yaml")
+    ap.add_argument("--points", type=int, default=None, help="default 4 (--lapsim: 40)")
+    ap.add_argument("--lapsim", action="store_true", help="the QSS lap event, scenarios/lapsim.yaml, plots off")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--vary", default="road.friction_scale=0.9:1.0", metavar="KEY=START:STOP")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--serial", action="store_true", help="also run the points one after another in this process")
     args = ap.parse_args()
+    if args.scenario is None:
+        args.scenario = REPO / "scenarios" / ("lapsim.yaml" if args.lapsim else "skidpad.yaml")
+    if args.points is None:
+        args.points = 40 if args.lapsim else 4
+    if args.lapsim and not any(o.startswith("output.plots=") for o in args.overrides):
+        args.overrides.append("output.plots=false")
 
     definition = SweepDefinition.build(args.scenario, None, [f"{args.vary}:{args.points}"], None, 0, args.overrides)
     from fst_drake.sweep.design import points as design_points

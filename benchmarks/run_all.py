@@ -43,10 +43,11 @@ SHORTENED = {"endurance": ["endurance.laps=1"]}
 
 
 def default_events() -> list[str]:
-    """Every registered event (fst_drake.events.registry) with a scenario file of its name."""
-    from fst_drake.events.registry import event_names
+    """Every registered multibody event (fst_drake.events.registry) with a scenario file of its name (not
+    the QSS lap, which simulates no car: benchmarks/bench_lapsim.py and bench_sweep.py --lapsim time it)."""
+    from fst_drake.events.registry import event_names, get_event
 
-    return [n for n in event_names() if (REPO / "scenarios" / f"{n}.yaml").is_file()]
+    return [n for n in event_names() if (REPO / "scenarios" / f"{n}.yaml").is_file() and get_event(n).multibody]
 
 
 def machine() -> str:
@@ -202,15 +203,15 @@ def main() -> int:
                 per_step,
                 costs,
                 mem,
-                getattr(run, "setup_time", float("nan")),
+                run.setup_time,
             )
         )
         print(
             f"\n{name}: {run.status}, {run.end_time:.2f} s simulated in {run.wall_time:.2f} s ({cpu:.2f} s CPU): "
             f"RTF {rtf:.2f} wall = {rtf / plain.rtf:.2f} of the bare plant, {cpu_rtf:.2f} CPU = "
             f"{cpu_rtf / plain.cpu_rtf:.2f} of the bare plant; peak memory {mem:.0f} MB; "
-            f"build + initialize {getattr(run, 'setup_time', float('nan')):.1f} s, "
-            f"collect {total - run.wall_time - getattr(run, 'setup_time', 0.0):.1f} s"
+            f"build + initialize {run.setup_time:.1f} s, "
+            f"collect {total - run.wall_time - run.setup_time:.1f} s"
         )
         print(
             f"  CPU per step {per_step * 1e3:.3f} ms: "

@@ -91,13 +91,13 @@ def write_columns(path: Path, columns: dict[str, np.ndarray]) -> None:
     NaN as empty cells, infinities as inf."""
     names = list(columns)
     n = min((len(v) for v in columns.values()), default=0)
-    data = np.column_stack([np.asarray(columns[k], float)[:n] for k in names]) if names else np.zeros((0, 0))
+    cols = [np.asarray(columns[k], float) for k in names]
     with Path(path).open("w", newline="") as f:
         f.write(",".join(names) + "\n")
         # In blocks of rows: the text of a whole long run (a 22 km endurance) would take several
-        # hundred MB at once (fixed-width strings), the table itself a few tens.
+        # hundred MB at once (fixed-width strings), and a table of it a few tens more.
         for k in range(0, n, _ROWS_PER_BLOCK):
-            block = data[k : k + _ROWS_PER_BLOCK]
+            block = np.column_stack([c[k : min(k + _ROWS_PER_BLOCK, n)] for c in cols])
             text = np.char.mod("%.9g", block)  # gives inf / -inf for infinities
             text[np.isnan(block)] = ""
             f.write("\n".join(",".join(row) for row in text) + "\n")

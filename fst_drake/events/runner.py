@@ -81,6 +81,8 @@ class RunData:
         """The plant state at each sample instant (``times``), (n, nq + nv)."""
         if not len(self.full_states):
             return np.zeros((0, 0))
+        if self.full_times is self.times:  # streamed: the states are the samples' already
+            return self.full_states
         idx = np.clip(np.searchsorted(self.full_times, self.times - 1e-9), 0, len(self.full_times) - 1)
         return self.full_states[idx]
 

@@ -148,7 +148,7 @@ class ChannelStream:
             return np.zeros(0), {"time_s": np.zeros(0)}, np.zeros((0, 0))
         data = np.fromfile(self.folder / CHANNELS_FILE, "<f8").reshape(-1, len(self.names))
         states = np.fromfile(self.folder / STATES_FILE, "<f8").reshape(-1, self.nx)
-        ch = {k: data[:, j].copy() for j, k in enumerate(self.names)}
+        ch = {k: data[:, j] for j, k in enumerate(self.names)}  # views: the table is held once
         return ch["time_s"], ch, states
 
     def full_rate(self) -> dict[str, np.ndarray]:
