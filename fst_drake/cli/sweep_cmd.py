@@ -14,6 +14,9 @@ examples:
       --vary vehicle.rear.hardpoints.lower_outboard[2]=0.14:0.16 --workers 2
   fst-drake sweep scenarios/static.yaml --vary vehicle.powertrain.gearbox.ratio=3.5:4.5:3 \\
       --scheduler tcp://127.0.0.1:8786
+  fst-drake sweep scenarios/lapsim.yaml --vary road.friction_scale=0.6:1.0:5 \\
+      --vary vehicle.aero.cla_m2=1.5:3.5:5 --set output.plots=false
+      the QSS lap (no multibody car, ~0.4 s a point); output.plots=false: no figures per point
 
 Run the same command again with the same --out to continue a stopped sweep:
 finished points are not run again. Each point is a run folder DIR/points/pNNNN;

@@ -2,8 +2,8 @@
 
 Without it the runner keeps every plant step's state in the state logger (an
 endurance's 22 km at 2 ms is ~700 000 steps of ~90 numbers, about half a
-gigabyte) and builds the channels at the end. With it (events that set
-``Event.streams``; a long lap event), every ``chunk_s`` of simulated time
+gigabyte) and builds the channels at the end. With it (every event, ``Event.streams``
+by default; a run started by ``run_scenario``), every ``chunk_s`` of simulated time
 :class:`ChannelStream` takes what the loggers hold, clears them, builds the
 channels of the samples it can (:func:`fst_drake.events.runner.compute_channels`,
 the same function, so the numbers are the same) and appends them, and the
