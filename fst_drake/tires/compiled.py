@@ -117,6 +117,46 @@ def _module_source(coeffs) -> str | None:
     return "\n\n\n".join(parts) + "\n"
 
 
+_SOURCES: dict = {}  # the generated module per input key, for this process
+_NONE = "# no module: a coefficient could not be folded\n"
+
+
+def _cached_module_source(coeffs) -> str | None:
+    """:func:`_module_source`, kept on disk beside numba's code: generating it (the formula's partial
+    evaluation, ``ast`` walks of its source) is about a second of every start-up, and it is a pure
+    function of the coefficients, the sources of this module, ``mf_equations`` and ``specialize``,
+    and the Python version (``ast.unparse``), which name the file."""
+    from fst_drake.tires import mf_equations, specialize
+
+    h = hashlib.sha256(repr(sorted(vars(coeffs).items())).encode() + sys.version.encode())
+    for module in (sys.modules[__name__], mf_equations, specialize):
+        h.update(Path(module.__file__).read_bytes())
+    key = h.hexdigest()[:24]
+    if key in _SOURCES:
+        return _SOURCES[key]
+    folder = _cache_dir()
+    path = folder / f"source_{key}.py" if folder is not None else None
+    text = None
+    if path is not None and path.is_file():
+        try:
+            text = path.read_text()
+        except OSError:
+            text = None
+    if text is None:
+        source = _module_source(coeffs)
+        text = _NONE if source is None else source
+        if path is not None:
+            try:
+                path.parent.mkdir(parents=True, exist_ok=True)
+                tmp = path.with_suffix(f".{os.getpid()}.tmp")
+                tmp.write_text(text)
+                tmp.replace(path)  # whole or not at all, for a reader in another process
+            except OSError:
+                pass
+    _SOURCES[key] = None if text == _NONE else text
+    return _SOURCES[key]
+
+
 def _kernel_for(coeffs):
     """The compiled one-wheel kernel for a tire file's coefficients, or None (see :func:`_module_source`).
 
@@ -125,7 +165,7 @@ def _kernel_for(coeffs):
     process loads it instead of compiling; without a usable cache directory it goes to a
     temporary one and is compiled in every process.
     """
-    source = _module_source(coeffs)
+    source = _cached_module_source(coeffs)
     if source is None:
         return None
     digest = hashlib.sha256(source.encode()).hexdigest()[:20]
