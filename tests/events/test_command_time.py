@@ -46,6 +46,10 @@ def test_a_run_keeps_its_command_time_and_the_split(tmp_path, capsys):
     assert sum(split.values()) <= s["command_time_s"] + 1e-6
     assert sum(split.values()) == pytest.approx(s["command_time_s"], rel=0.02, abs=0.05)
     assert f"whole command {s['command_time_s']:.1f} s, simulation {s['wall_time_s']:.1f} s" in out
+    # The wait for the first simulated step is the start-up and the settle (the stream's files opened
+    # between them: milliseconds), and part of the command.
+    assert 0.0 < s["time_to_first_step_s"] < s["command_time_s"]
+    assert s["time_to_first_step_s"] == pytest.approx(split["startup"] + split["settle"], abs=0.05)
 
 
 def _channels(n: int = 200) -> dict[str, np.ndarray]:
