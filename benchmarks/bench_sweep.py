@@ -17,6 +17,10 @@ a quick run; the figures that matter are full runs. On a machine shared with
 other work the ratio is bounded by the cores actually free: the load average
 before and after is printed.
 
+``--warm`` adds the same sweeps on clusters already started (their workers'
+imports done, timed apart): the rate of a long sweep, which a short one's walls
+understate by the start-up they share.
+
 ``--lapsim``: the QSS lap (``scenarios/lapsim.yaml``, the ``lapsim`` event: no
 multibody car), 40 points by default with ``output.plots=false`` (a point is
 about half a second of computing, so the per-task overhead of the sweep, the
@@ -49,6 +53,15 @@ def tree_hash() -> str:
     return h.hexdigest()
 
 
+def warm_up(scenario: str) -> None:
+    """In a worker: the imports a point needs (the runner, the scenario's event and what it imports)."""
+    import fst_drake.events.runner  # noqa: F401
+    from fst_drake.events.registry import get_event
+    from fst_drake.vehicle.yaml_io import read_yaml
+
+    get_event(read_yaml(Path(scenario))["event"])
+
+
 def main() -> int:
     from fst_drake.sweep.design import point_name, point_overrides
     from fst_drake.sweep.run import run_sweep
@@ -64,6 +77,11 @@ def main() -> int:
     ap.add_argument("--vary", default="road.friction_scale=0.9:1.0", metavar="KEY=START:STOP")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--serial", action="store_true", help="also run the points one after another in this process")
+    ap.add_argument(
+        "--warm",
+        action="store_true",
+        help="also time the sweeps on clusters already started, their workers' imports done (a long sweep's rate)",
+    )
     args = ap.parse_args()
     if args.scenario is None:
         args.scenario = REPO / "scenarios" / ("lapsim.yaml" if args.lapsim else "skidpad.yaml")
@@ -84,6 +102,7 @@ def main() -> int:
     code_before = tree_hash()
     walls: dict[str, float] = {}
     tables: dict[str, dict] = {}
+    started: dict[str, float] = {}
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
         if args.serial:
             import fst_drake.events.runner  # noqa: F401  imports done before the clock starts
@@ -114,13 +133,26 @@ def main() -> int:
             if outcome.total != len(pts):
                 print(f"bench_sweep: {label}: {outcome.total} of {len(pts)} points finished", file=sys.stderr)
                 return 1
+        if args.warm:
+            from fst_drake.sweep.cluster import dask_client
+
+            for n in (1, args.workers):
+                label = f"warm workers, {n}"
+                with dask_client(n) as client:
+                    t0 = time.perf_counter()
+                    client.run(warm_up, str(definition.scenario))  # every worker: its imports done
+                    started[label] = time.perf_counter() - t0
+                    t0 = time.perf_counter()
+                    run_sweep(definition, Path(tmp) / f"warm{n}", client=client, plots=False, progress=False)
+                    walls[label] = time.perf_counter() - t0
+                tables[label] = SweepTable(Path(tmp) / f"warm{n}" / "sweep.csv", definition.keys).read()
 
     if tree_hash() != code_before:
         print(
             "WARNING: fst_drake/, models/ or scenarios/ changed during the benchmark: the runs used "
             "different code; run it again"
         )
-    (one, one_rows), (many, many_rows) = list(tables.items())
+    (one, one_rows), (many, many_rows) = list(tables.items())[:2]
     differ = [
         (p, k, one_rows[p].get(k), v)
         for p, row in many_rows.items()
@@ -141,8 +173,21 @@ def main() -> int:
         print(f"{label:<34} {wall:9.1f} {60 * len(pts) / wall:11.2f} {per_point:14.2f}")
     print(
         f"throughput, {args.workers} workers / 1 worker: {walls[one] / walls[many]:.2f}x "
-        f"(ideal {min(args.workers, len(pts))}x)"
+        f"(ideal {min(args.workers, len(pts))}x; each wall includes starting the cluster and the workers' imports)"
     )
+    if args.warm:
+        w1, wn = walls["warm workers, 1"], walls[f"warm workers, {args.workers}"]
+        same = all(
+            tables["warm workers, 1"][p].get(k) == tables[f"warm workers, {args.workers}"][p].get(k)
+            for p, row in one_rows.items()
+            for k in row
+            if k not in ("point", "wall_time_s", "worker")
+        )
+        print(
+            f"throughput on warm workers (cluster started and imports done first: "
+            f"{', '.join(f'{k} {v:.1f} s' for k, v in started.items())}), {args.workers} / 1: {w1 / wn:.2f}x; "
+            f"results identical: {'yes' if same else 'NO'}"
+        )
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
 

@@ -21,7 +21,12 @@ def static_run(tmp_path_factory):
     from fst_drake.events.runner import run_scenario
 
     out = tmp_path_factory.mktemp("static") / "run"
-    folder, run = run_scenario(SCENARIOS / "static.yaml", out=out, progress=False)
+    # Every plant step kept (output.full_rate_loads; a run's channels are otherwise streamed, with
+    # the states at the samples only): the uprights' equilibrium pairs two consecutive steps.
+    folder, run = run_scenario(
+        SCENARIOS / "static.yaml", out=out, progress=False, overrides=["output.full_rate_loads=true"]
+    )
+    assert run.stream is None and len(run.full_times) > len(run.times)
     return folder, run
 
 
