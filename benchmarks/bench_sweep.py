@@ -138,10 +138,11 @@ def main() -> int:
 
             for n in (1, args.workers):
                 label = f"warm workers, {n}"
+                start_label = f"{n} worker{'s' if n > 1 else ''}"
                 with dask_client(n) as client:
                     t0 = time.perf_counter()
                     client.run(warm_up, str(definition.scenario))  # every worker: its imports done
-                    started[label] = time.perf_counter() - t0
+                    started[start_label] = time.perf_counter() - t0
                     t0 = time.perf_counter()
                     run_sweep(definition, Path(tmp) / f"warm{n}", client=client, plots=False, progress=False)
                     walls[label] = time.perf_counter() - t0
@@ -184,7 +185,7 @@ def main() -> int:
             if k not in ("point", "wall_time_s", "worker")
         )
         print(
-            f"throughput on warm workers (cluster started and imports done first: "
+            f"throughput on warm workers (cluster started and imports done first, in "
             f"{', '.join(f'{k} {v:.1f} s' for k, v in started.items())}), {args.workers} / 1: {w1 / wn:.2f}x; "
             f"results identical: {'yes' if same else 'NO'}"
         )
