@@ -123,7 +123,8 @@ _NONE = "# no module: a coefficient could not be folded\n"
 
 def _cached_module_source(coeffs) -> str | None:
     """:func:`_module_source`, kept on disk beside numba's code: generating it (the formula's partial
-    evaluation, ``ast`` walks of its source) is about a second of every start-up, and it is a pure
+    evaluation, ``ast`` walks of its source) took about 35 ms CPU a wheel, 0.13 s of every start-up
+    (a fifth of the diagram's build), reading it back under a millisecond; it is a pure
     function of the coefficients, the sources of this module, ``mf_equations`` and ``specialize``,
     and the Python version (``ast.unparse``), which name the file."""
     from fst_drake.tires import mf_equations, specialize
