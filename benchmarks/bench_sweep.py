@@ -103,6 +103,7 @@ def main() -> int:
     walls: dict[str, float] = {}
     tables: dict[str, dict] = {}
     started: dict[str, float] = {}
+    client_cpu: dict[str, float] = {}  # this process's CPU in a warm sweep: the scheduler, the table
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
         if args.serial:
             import fst_drake.events.runner  # noqa: F401  imports done before the clock starts
@@ -143,9 +144,10 @@ def main() -> int:
                     t0 = time.perf_counter()
                     client.run(warm_up, str(definition.scenario))  # every worker: its imports done
                     started[start_label] = time.perf_counter() - t0
-                    t0 = time.perf_counter()
+                    t0, c0 = time.perf_counter(), time.process_time()
                     run_sweep(definition, Path(tmp) / f"warm{n}", client=client, plots=False, progress=False)
                     walls[label] = time.perf_counter() - t0
+                    client_cpu[label] = time.process_time() - c0
                 tables[label] = SweepTable(Path(tmp) / f"warm{n}" / "sweep.csv", definition.keys).read()
 
     if tree_hash() != code_before:
@@ -188,6 +190,10 @@ def main() -> int:
             f"throughput on warm workers (cluster started and imports done first, in "
             f"{', '.join(f'{k} {v:.1f} s' for k, v in started.items())}), {args.workers} / 1: {w1 / wn:.2f}x; "
             f"results identical: {'yes' if same else 'NO'}"
+        )
+        print(
+            "CPU of this process (client, scheduler, sweep.csv) in the warm sweeps: "
+            + ", ".join(f"{k} {v:.1f} s ({1e3 * v / len(pts):.0f} ms a point)" for k, v in client_cpu.items())
         )
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
