@@ -210,7 +210,7 @@ def main() -> int:
             f"\n{name}: {run.status}, {run.end_time:.2f} s simulated in {run.wall_time:.2f} s ({cpu:.2f} s CPU): "
             f"RTF {rtf:.2f} wall = {rtf / plain.rtf:.2f} of the bare plant, {cpu_rtf:.2f} CPU = "
             f"{cpu_rtf / plain.cpu_rtf:.2f} of the bare plant; peak memory {mem:.0f} MB; "
-            f"build + initialize {run.setup_time:.1f} s, "
+            f"build + initialize {run.setup_time:.2f} s, "
             f"collect {total - run.wall_time - run.setup_time:.1f} s"
         )
         print(
@@ -234,8 +234,8 @@ def main() -> int:
     print(
         f"\nstart-up: imports {t_imports:.1f} s; settle (once per time step) "
         + ", ".join(f"{k[0] * 1e3:g} ms {v:.1f} s" for k, v in settle_s.items())
-        + "; build + initialize (to the first step) per event: "
-        + ", ".join(f"{r[0]} {r[9]:.1f} s" for r in rows)
+        + "; build + initialize (to the first step; the settle's build before it loaded the compiled kernels "
+        "and the imports) per event: " + ", ".join(f"{r[0]} {r[9]:.2f} s" for r in rows)
     )
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
