@@ -394,7 +394,8 @@ def _simulate_and_write(
     t_plots = time.perf_counter()
     run.timings["channels_and_link_forces"] = run.timings.get("channels_and_link_forces", 0.0) + t_plots - t_results
     wait_plots = None
-    if run.status != "interrupted" and scenario.output.plots:  # the user asked to stop: no time for figures
+    # No figures when the scenario says so (output.plots), nor when the user asked to stop: no time for them.
+    if run.status != "interrupted" and scenario.output.plots:
         plots = partial / "plots"
         plots.mkdir(exist_ok=True)
         if worker is not None:  # drawn while the rest is written; waited for before the summary
