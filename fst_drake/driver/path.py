@@ -278,7 +278,9 @@ class Path:
         if s_hint is None:
             i0, i1 = 0, n_seg
         else:
-            i0 = max(0, bisect.bisect_right(self._s_list, s_hint - behind_m) - 1)
+            # A hint past the end (a car driven on beyond its path) searches the last segment, which
+            # extends forwards: the window is never empty and never past the end.
+            i0 = min(max(0, bisect.bisect_right(self._s_list, s_hint - behind_m) - 1), n_seg - 1)
             i1 = min(n_seg, bisect.bisect_left(self._s_list, s_hint + ahead_m) + 1)
             i1 = max(i1, i0 + 1)
         px, py = float(point[0]), float(point[1])

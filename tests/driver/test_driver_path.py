@@ -85,8 +85,11 @@ def test_bad_paths_are_refused():
 def test_compiled_nearest_segment_equals_numpy():
     """The compiled nearest-segment loop the projection uses gives numpy's answer bit for bit:
     random polylines, points and search windows, whole paths (extended ends) included."""
-    pytest.importorskip("numba")
     from fst_drake.driver import path as path_module
+    from fst_drake.tires.compiled import numba_available
+
+    if not numba_available():
+        pytest.skip("numba is not installed, or FST_DRAKE_NUMBA=0: the numpy search is the only one")
 
     compiled = path_module._nearest_compiled()
     assert compiled is not None
@@ -102,3 +105,12 @@ def test_compiled_nearest_segment_equals_numpy():
             i0, i1 = 0, n
         args = (p._pts, p._seg, p._seg_len2, float(q[0]), float(q[1]), i0, i1, n)
         assert tuple(compiled(*args)) == path_module._nearest_numpy(*args)
+
+
+def test_a_hint_past_the_end_projects_onto_the_extended_last_segment():
+    """A car driven on past its path's end (a constant-radius run longer than its ramp): the search
+    window stays on the path and the last segment extends forwards (it was an empty window)."""
+    p = Path.line((0.0, 0.0), (10.0, 0.0), spacing_m=1.0)
+    proj = p.project((25.0, 1.5), s_hint=40.0)
+    assert proj.s == pytest.approx(25.0) and proj.lateral == pytest.approx(1.5)
+    assert proj.index == len(p.arc_lengths) - 2

@@ -14,6 +14,10 @@ import numpy as np
 import pytest
 
 pytest.importorskip("numba")
+from fst_drake.tires.compiled import numba_available  # noqa: E402
+
+if not numba_available():
+    pytest.skip("FST_DRAKE_NUMBA=0: the Python sums are the only ones", allow_module_level=True)
 
 from fst_drake.forces.compiled_wrenches import compiled_aero, compiled_reaction  # noqa: E402
 from fst_drake.forces.drive_reaction import add_reaction  # noqa: E402
