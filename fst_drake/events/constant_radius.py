@@ -165,8 +165,12 @@ def plots(run, folder) -> None:
 
 def layout(cr: ConstantRadiusDef) -> GroundLayout:
     """The left-hand circle of ``radius_m`` the car drives, centred at (0, radius_m)."""
-    lay = GroundLayout("constant_radius")
-    r = cr.radius_m
+    return circle_layout("constant_radius", cr.radius_m)
+
+
+def circle_layout(name: str, r: float) -> GroundLayout:
+    """A left-hand circle of radius ``r`` (m) centred at (0, r), for the circle events' drawing."""
+    lay = GroundLayout(name)
     n = max(160, int(8 * r))
     a = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
     lay.bands.append(Band("circle", np.column_stack([r * np.cos(a), r + r * np.sin(a)]), closed=True))

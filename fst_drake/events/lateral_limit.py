@@ -38,8 +38,9 @@ from fst_drake.constants import G
 from fst_drake.driver.config import SpeedTargetDef
 from fst_drake.driver.path import Path as DriverPath
 from fst_drake.events import plots as event_plots
-from fst_drake.events.base import Band, Event, GroundLayout
+from fst_drake.events.base import Event, GroundLayout
 from fst_drake.events.common import ch_at, channel, closed_loop, driver_def, make_driver_system
+from fst_drake.events.constant_radius import circle_layout
 from fst_drake.events.initial import start_settled
 from fst_drake.output import figure, save_figure
 from fst_drake.vehicle.yaml_io import positive
@@ -212,14 +213,7 @@ def plots(run, folder) -> None:
 
 def layout(st: LateralLimitDef) -> GroundLayout:
     """The left-hand circle of ``radius_m`` the rear axle follows, centred at (0, radius_m)."""
-    lay = GroundLayout("lateral_limit")
-    r = st.radius_m
-    n = max(160, int(8 * r))
-    a = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
-    lay.bands.append(Band("circle", np.column_stack([r * np.cos(a), r + r * np.sin(a)]), closed=True))
-    lay.pad = (-r - 5.0, r + 5.0, -5.0, 2.0 * r + 5.0)
-    lay.notes = {"radius": r, "centre_y": r}
-    return lay
+    return circle_layout("lateral_limit", st.radius_m)
 
 
 # The radii fst-drake measure-limit drives by default, m: the skid pad's size to an autocross's fast
