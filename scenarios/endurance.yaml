@@ -1,8 +1,8 @@
 # FS endurance: flying laps of a closed track to 22 km (the FS rules), the
 # number of laps from the track's length (endurance.laps overrides). Default
 # track: models/tracks/endurance.yaml (the project's own layout, 439 m: 51 laps).
-# A full 22 km is about 1340 s of simulated time (51 laps of 26.3 s at the 25 kW below), about
-# 10-20 min of one core (2.4 simulated s per CPU s on an AMD EPYC core): try --set endurance.laps=2 first.
+# A full 22 km is about 1350 s of simulated time (51 laps of 26.4 s at the 25 kW below), about
+# 7 min of one idle AMD EPYC core (3.4 simulated s per CPU s): try --set endurance.laps=2 first.
 event: endurance
 description: "FS endurance, the project's layout, dry"
 time_step: 0.002
@@ -32,5 +32,7 @@ endurance:
   # the representative 6.8 kWh pack is empty at 14.8 km (regeneration is off in powertrain.yaml);
   # 3 laps measured: 40 kW 25.2 s a lap, 0.316 kWh/km; 30 kW 25.8 s, 0.271 kWh/km (22 km would
   # need 5.97 kWh, near the ~5.9 kWh the pack gives before it cannot supply 2 kW). At 25 kW the
-  # whole 22.4 km: 51 laps of 26.30 s, 5.42 kWh, final SOC 0.19. 0: the car's own limit.
+  # whole 22.4 km on the computed envelope at 0.80: 51 laps of 26.30 s, 5.42 kWh, final SOC 0.19; on
+  # the measured one at 0.87 (this file): 51 laps of 26.41-26.46 s, no cones, 5.35 kWh, SOC 0.20.
+  # 0: the car's own limit.
   power_limit_W: 25000.0
