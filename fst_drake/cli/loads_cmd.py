@@ -158,6 +158,7 @@ def _loads(args) -> int:
     runs = []
     for path in args.runs:
         run = RunFolder(path)
+        run.require_car("give link loads")
         run.require_complete(args.allow_incomplete)
         status = run.status
         if status != "ok":
@@ -222,6 +223,7 @@ def _compare(args) -> int:
     out = _out_folder(args.out, "compare")
     a, b = RunFolder(args.run_a), RunFolder(args.run_b)
     for run in (a, b):
+        run.require_car("compare")
         run.require_complete(args.allow_incomplete)
     from fst_drake.loads.runs.compare import event_mismatch
 

@@ -36,9 +36,11 @@ def register(sub) -> None:
 
 def _view(args) -> int:
     from fst_drake.errors import InputError
+    from fst_drake.events.run_folder import RunFolder
 
     if not args.fps > 0:
         raise InputError("--fps", str(args.fps), "expected a positive number of frames per second")
+    RunFolder(args.run_folder).require_car("replay")
     if args.html is not None:
         from fst_drake.output import check_writable
         from fst_drake.viewer.html_export import export_html
@@ -49,7 +51,6 @@ def _view(args) -> int:
         print(f"wrote {args.html} ({size / 1e6:.1f} MB, {replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps)")
         return 0
 
-    from fst_drake.events.run_folder import RunFolder
     from fst_drake.viewer.replay import record_replay
     from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, web_url
 

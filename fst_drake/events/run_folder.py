@@ -244,6 +244,17 @@ class RunFolder:
                 "its last samples are not a result (--allow-incomplete to use it)",
             )
 
+    def require_car(self, what: str) -> None:
+        """Refuse a run of an event without the multibody car (the QSS lap) for ``what`` needs the car."""
+        from fst_drake.events.registry import event_names, get_event
+
+        if self.event in event_names() and not get_event(self.event).multibody:
+            raise InputError(
+                self.path,
+                "event",
+                f"a {self.event} run is the point-mass lap, without the multibody car: it has nothing to {what}",
+            )
+
     # --- the data ---
 
     @cached_property

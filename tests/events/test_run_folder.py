@@ -125,3 +125,25 @@ def test_a_step_coarser_than_the_converged_one_is_flagged():
     assert time_step_warnings(make_scenario("step_steer", time_step=0.001, duration=1.0)) == []
     (w,) = time_step_warnings(make_scenario("step_steer", time_step=0.02, duration=1.0))
     assert "0.02 s is coarser than the 0.002 s" in w
+
+
+def test_a_lapsim_run_is_refused_by_what_needs_the_car(tmp_path, capsys):
+    """A run of the QSS lap (no multibody car) gets one line and exit 2 from the replay, the link
+    loads and the comparison, naming the folder and why, and the refused analysis leaves no folder."""
+    from fst_drake.cli.main import main
+    from tests.conftest import SCENARIOS
+
+    run = tmp_path / "lap"
+    assert main(["run", str(SCENARIOS / "lapsim.yaml"), "--out", str(run), "--set", "output.plots=false"]) == 0
+    capsys.readouterr()
+    for argv in (
+        ["view", str(run), "--html", str(tmp_path / "lap.html")],
+        ["loads", str(run), "--out", str(tmp_path / "loads")],
+        ["compare", str(run), str(run), "--out", str(tmp_path / "cmp")],
+    ):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        assert exc.value.code == 2, argv
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and str(run) in err[0] and "without the multibody car" in err[0], err
+    assert not any((tmp_path / name).exists() for name in ("lap.html", "loads", "cmp"))
