@@ -40,12 +40,12 @@ def _view(args) -> int:
 
     if not args.fps > 0:
         raise InputError("--fps", str(args.fps), "expected a positive number of frames per second")
-    RunFolder(args.run_folder).require_car("replay")
     if args.html is not None:
         from fst_drake.output import check_writable
         from fst_drake.viewer.html_export import export_html
 
         check_writable(args.html, "--html")
+        RunFolder(args.run_folder).require_car("replay")
 
         size, replay = export_html(args.run_folder, args.html, fps=args.fps, follow=not args.fixed_camera)
         print(f"wrote {args.html} ({size / 1e6:.1f} MB, {replay.plan.n_frames} frames at {replay.plan.fps:.0f} fps)")
@@ -55,6 +55,7 @@ def _view(args) -> int:
     from fst_drake.viewer.server import serve_until_interrupted, start_meshcat, web_url
 
     run = RunFolder(args.run_folder)
+    run.require_car("replay")
     meshcat = start_meshcat(args.host, args.port, quiet=True)  # the URL is printed below
     replay = record_replay(meshcat, run, fps=args.fps, follow=not args.fixed_camera)
     print(

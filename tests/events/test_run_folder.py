@@ -141,9 +141,7 @@ def test_a_lapsim_run_is_refused_by_what_needs_the_car(tmp_path, capsys):
         ["loads", str(run), "--out", str(tmp_path / "loads")],
         ["compare", str(run), str(run), "--out", str(tmp_path / "cmp")],
     ):
-        with pytest.raises(SystemExit) as exc:
-            main(argv)
-        assert exc.value.code == 2, argv
+        assert main(argv) == 2, argv
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and str(run) in err[0] and "without the multibody car" in err[0], err
     assert not any((tmp_path / name).exists() for name in ("lap.html", "loads", "cmp"))
