@@ -221,6 +221,11 @@ def layout(st: LateralLimitDef) -> GroundLayout:
 DEFAULT_RADII_M = (8.0, 15.0, 30.0, 50.0)
 
 
+# The second attempt's settings at a radius the car did not settle onto (see :func:`measure`).
+RETRY_SETTINGS = ("lateral_limit.settle_s", "lateral_limit.start_fraction")
+RETRY_OVERRIDES = ("lateral_limit.settle_s=6", "lateral_limit.start_fraction=0.5")
+
+
 def measure(vehicle_dir, radii_m=DEFAULT_RADII_M, out=None, scenario_path=None, overrides=()):
     """Run the event at each radius (one run folder each under ``out``) and return the car's measured
     lateral limit (:class:`fst_drake.vehicle.lateral_limit_def.LateralLimit`) and the run folders."""
@@ -238,27 +243,39 @@ def measure(vehicle_dir, radii_m=DEFAULT_RADII_M, out=None, scenario_path=None, 
     vehicle = load_vehicle(vehicle_dir)
     out = Path(out) if out else Path("runs") / f"measure-limit-{datetime.datetime.now():%Y%m%d-%H%M%S}"
     out.mkdir(parents=True, exist_ok=False)
-    points, folders = [], []
+    points, folders, retried = [], [], []
+    # A car that does not settle onto a big radius from its straight start (it leaves the circle
+    # before its limit) gets a second run with a longer settle from a lower start, unless those are
+    # the user's own settings already.
+    own = any(o.startswith(tuple(f"{k}=" for k in RETRY_SETTINGS)) for o in overrides)
     for r in radii_m:
-        folder, run = run_scenario(
-            scenario_path,
-            vehicle_dir,
-            out / f"radius_{r:g}m",
-            [*overrides, f"lateral_limit.radius_m={r}"],
-            progress=False,
-        )
-        folders.append(folder)
-        res = run.results
-        if not res.get("lateral_limit_mps2") or not res.get("limit_reached"):
+        attempts = [list(overrides)] + ([] if own else [[*overrides, *RETRY_OVERRIDES]])
+        for k, extra in enumerate(attempts):
+            folder, run = run_scenario(
+                scenario_path,
+                vehicle_dir,
+                out / (f"radius_{r:g}m" + ("_settled" if k else "")),
+                [*extra, f"lateral_limit.radius_m={r}"],
+                progress=False,
+            )
+            folders.append(folder)
+            res = run.results
+            reached = bool(res.get("lateral_limit_mps2")) and bool(res.get("limit_reached"))
+            if reached:
+                break
+        if not reached:
             from fst_drake.errors import InputError
 
+            tried = "" if own else f" (also with {' '.join(RETRY_OVERRIDES)})"
             raise InputError(
                 folder,
                 "results",
-                f"the car did not reach its limit on the {r:g} m radius ({run.reason}); for a car that does not "
-                "settle onto a big radius from its straight start: --set lateral_limit.settle_s=6 "
-                "--set lateral_limit.start_fraction=0.5",
+                f"the car did not reach its limit on the {r:g} m radius{tried} ({run.reason}); for a car that "
+                "does not settle onto a big radius from its straight start: a longer lateral_limit.settle_s "
+                "and a lower lateral_limit.start_fraction",
             )
+        if k:
+            retried.append(r)
         points.append(
             LimitPoint(
                 radius_m=float(r),
@@ -282,6 +299,12 @@ def measure(vehicle_dir, radii_m=DEFAULT_RADII_M, out=None, scenario_path=None, 
             f"until the car leaves it; v^2/r of the CG, best {sc.window_s:g} s mean within {sc.hold_m:g} m of "
             f"the radius; v^2/R rising {sc.ay_rate_mps2_per_s:g} m/s^2 a second; time step {run.scenario.time_step:g} s, "
             f"compliant links {run.scenario.compliant_links}, friction scale {run.scenario.road.friction_scale:g})"
+            + (
+                f"; at {', '.join(f'{r:g}' for r in retried)} m the car left the circle before its limit and "
+                f"was measured again with {' '.join(RETRY_OVERRIDES)}"
+                if retried
+                else ""
+            )
         ),
         measured=(
             f"{datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC, fst-drake {version}, "

@@ -116,3 +116,19 @@ def test_measure_limit_writes_the_file_the_laps_then_plan_on(tmp_path):
     assert s["method"]["envelope_lateral_limit"] == "measured"
     # Bad radii: one line, exit 2.
     assert main(["measure-limit", "--vehicle", str(car), "--radii", "15,x"]) == 2
+
+
+@pytest.mark.slow
+def test_a_radius_the_car_does_not_settle_onto_is_measured_again_with_a_longer_settle(tmp_path):
+    """The ev4wd leaves the 50 m circle from its straight start before its limit: the first run at
+    that radius does not reach the limit, the second (a longer settle from a lower start) does, and
+    the measured point is the second run's, with the file's method saying so."""
+    import json
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[2]
+    ll, folders = lateral_limit.measure(repo / "models" / "ev4wd", (50.0,), tmp_path / "m")
+    first, second = (json.loads((Path(f) / "summary.json").read_text())["results"] for f in folders)
+    assert not (first.get("lateral_limit_mps2") and first.get("limit_reached"))
+    assert second["limit_reached"] and second["lateral_limit_mps2"] == ll.points[0].lateral_limit_mps2
+    assert "measured again" in ll.method and "settle_s=6" in ll.method
