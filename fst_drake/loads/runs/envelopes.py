@@ -103,50 +103,48 @@ def _sources(runs, forces: list[RunForces] | None) -> list[RunForces]:
     return forces if forces is not None else [RunForces(run) for run in runs]
 
 
-def link_extremes(runs: list[RunFolder], forces: list[RunForces] | None = None) -> dict[str, dict[str, Extreme | None]]:
-    """``{channel: {"tension": Extreme|None, "compression": Extreme|None}}`` over all runs."""
-    out: dict[str, dict[str, Extreme | None]] = {c: {"tension": None, "compression": None} for c in LINK_COLUMNS}
+def run_peaks(src: RunForces) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """One run's every link's first largest and first smallest force and their samples, in one pass over
+    its chunks: ``(hi, k_hi, lo, k_lo, finite)`` in LINK_COLUMNS order (NaN and -1 for a link always NaN;
+    ``finite``: the link has a finite force somewhere)."""
     nl = len(LINK_COLUMNS)
-    for r, src in enumerate(_sources(runs, forces)):
-        # Running per link: the first largest and smallest (value, sample), and whether any is finite.
-        hi: list[tuple[float, int] | None] = [None] * nl
-        lo: list[tuple[float, int] | None] = [None] * nl
-        finite = np.zeros(nl, bool)
-        base = 0
-        for F in src.chunks():
-            finite |= np.isfinite(F).any(axis=0)
-            for j in range(nl):
-                col = F[:, j]
-                if np.isnan(col).all():
-                    continue
-                k_max, k_min = int(np.nanargmax(col)), int(np.nanargmin(col))
-                if hi[j] is None or col[k_max] > hi[j][0]:
-                    hi[j] = (col[k_max], base + k_max)
-                if lo[j] is None or col[k_min] < lo[j][0]:
-                    lo[j] = (col[k_min], base + k_min)
-            base += len(F)
+    hi, lo = np.full(nl, np.nan), np.full(nl, np.nan)
+    k_hi, k_lo = np.full(nl, -1), np.full(nl, -1)
+    finite = np.zeros(nl, bool)
+    base = 0
+    for F in src.chunks():
+        finite |= np.isfinite(F).any(axis=0)
+        for j in range(nl):
+            col = F[:, j]
+            if np.isnan(col).all():
+                continue
+            k_max, k_min = int(np.nanargmax(col)), int(np.nanargmin(col))
+            if k_hi[j] < 0 or col[k_max] > hi[j]:
+                hi[j], k_hi[j] = col[k_max], base + k_max
+            if k_lo[j] < 0 or col[k_min] < lo[j]:
+                lo[j], k_lo[j] = col[k_min], base + k_min
+        base += len(F)
+    return hi, k_hi, lo, k_lo, finite
+
+
+def link_extremes(
+    runs: list[RunFolder], forces: list[RunForces] | None = None, peaks: list[tuple] | None = None
+) -> dict[str, dict[str, Extreme | None]]:
+    """``{channel: {"tension": Extreme|None, "compression": Extreme|None}}`` over all runs (``peaks``: the
+    runs' :func:`run_peaks`, when taken already)."""
+    out: dict[str, dict[str, Extreme | None]] = {c: {"tension": None, "compression": None} for c in LINK_COLUMNS}
+    if peaks is None:
+        peaks = [run_peaks(src) for src in _sources(runs, forces)]
+    for r, (hi, k_hi, lo, k_lo, finite) in enumerate(peaks):
         for j, ch in enumerate(LINK_COLUMNS):
             if not finite[j]:
                 continue
-            (f_max, k_max), (f_min, k_min) = hi[j], lo[j]
+            f_max, k_max, f_min, k_min = float(hi[j]), int(k_hi[j]), float(lo[j]), int(k_lo[j])
             t, cpr = out[ch]["tension"], out[ch]["compression"]
             if f_max > 0.0 and (t is None or f_max > t.force_N):
-                out[ch]["tension"] = Extreme(ch, "tension", float(f_max), r, k_max)
+                out[ch]["tension"] = Extreme(ch, "tension", f_max, r, k_max)
             if f_min < 0.0 and (cpr is None or f_min < cpr.force_N):
-                out[ch]["compression"] = Extreme(ch, "compression", float(f_min), r, k_min)
-    return out
-
-
-def link_ranges(runs: list[RunFolder], forces: list[RunForces] | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per run, every link's largest and smallest force (NaN for a link never finite), LINK_COLUMNS order."""
-    out = []
-    for src in _sources(runs, forces):
-        hi = np.full(len(LINK_COLUMNS), np.nan)
-        lo = np.full(len(LINK_COLUMNS), np.nan)
-        for F in src.chunks():
-            hi = np.fmax(hi, np.fmax.reduce(F, axis=0))
-            lo = np.fmin(lo, np.fmin.reduce(F, axis=0))
-        out.append((hi, lo))
+                out[ch]["compression"] = Extreme(ch, "compression", f_min, r, k_min)
     return out
 
 

@@ -39,7 +39,7 @@ from fst_drake.loads.runs.envelopes import (
     governing_cases,
     instant_case,
     link_extremes,
-    link_ranges,
+    run_peaks,
     spool,
 )
 from fst_drake.mechanics.deformation import corner_stiffnesses
@@ -74,9 +74,10 @@ def analyse_runs(
     out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="fst-drake-loads-") as tmp:
         forces = spool(runs, Path(tmp))
-        extremes = link_extremes(runs, forces)
+        peaks = [run_peaks(src) for src in forces]  # one pass: the extremes and the plots' ranges
+        extremes = link_extremes(runs, peaks=peaks)
         cases = governing_cases(runs, extremes, cover=cover, min_force_N=min_force_N, forces=forces)
-        ranges = link_ranges(runs, forces) if plots else None
+    ranges = [(hi, lo) for hi, _, lo, _, _ in peaks]  # per run, every link's largest and smallest
     vehicle = runs[0].vehicle
     # The channels at the instants the tables name (the extremes and the cases), and the cases' states.
     wanted: dict[int, set[int]] = {}
