@@ -82,13 +82,18 @@ def track_of(settings):
     return read_track(settings.track)
 
 
+def car_key(vehicle) -> str:
+    """What of the car a lap plan depends on, as a cache key: its parts and its measured lateral limit."""
+    parts = (vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain, vehicle.brakes)
+    return repr(parts) + repr(getattr(vehicle, "lateral_limit", None))
+
+
 def plans(settings, vehicle, friction_scale: float, standing_start: bool):
     """(the QSS lap plan on the car's own envelope, the driver's plan on the envelope less its margins),
     cached per track, car and road."""
     key = (
         settings.track,
-        repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain, vehicle.brakes)),
-        repr(getattr(vehicle, "lateral_limit", None)),
+        car_key(vehicle),
         friction_scale,
         standing_start,
         settings.lateral_margin,

@@ -59,7 +59,7 @@ def plan(scenario, vehicle):
         standing,
         st.staging_m,
         scenario.road.friction_scale,
-        repr((vehicle.chassis, vehicle.front, vehicle.rear, vehicle.aero, vehicle.powertrain, vehicle.brakes)),
+        lap.car_key(vehicle),
     )
     if key not in _LAST:
         _LAST.clear()  # one plan kept: a sweep's worker runs many cars
