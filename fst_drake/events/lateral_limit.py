@@ -58,12 +58,26 @@ class LateralLimitDef:
     run_wide_m: float = positive(2.0, unit="m", optional=True, doc="off the radius: the run ends")
 
 
+_ENVELOPES: dict = {}  # the computed envelope of the last car: the driver, the start and the results ask
+
+
+def _computed_envelope(vehicle, friction_scale: float):
+    """:func:`fst_drake.lapsim.envelope.car_envelope`, once per car and road (a quarter second)."""
+    from fst_drake.events.lap import car_key
+    from fst_drake.lapsim.envelope import car_envelope
+
+    key = (car_key(vehicle), friction_scale)
+    if key not in _ENVELOPES:
+        _ENVELOPES.clear()  # one kept: measure-limit runs one car at several radii
+        _ENVELOPES[key] = car_envelope(vehicle, friction_scale)
+    return _ENVELOPES[key]
+
+
 def computed_limit(vehicle, radius_m: float, friction_scale: float) -> tuple[float, float]:
     """(speed, lateral acceleration) at the computed envelope's limit on ``radius_m``."""
-    from fst_drake.lapsim.envelope import car_envelope
     from fst_drake.lapsim.qss import corner_limit
 
-    env = car_envelope(vehicle, friction_scale)
+    env = _computed_envelope(vehicle, friction_scale)
     v = float(corner_limit(np.array([1.0 / radius_m]), env)[0])
     return v, v * v / radius_m
 
@@ -174,9 +188,7 @@ def results(run) -> dict:
     i = int(np.flatnonzero(h["on"])[np.argmax(h["mean"][h["on"]])])
     lo, hi = max(i - h["n"] // 2, 0), i + (h["n"] - h["n"] // 2)
     v = float(np.mean(h["v"][lo:hi]))
-    from fst_drake.lapsim.envelope import car_envelope
-
-    ay_c = float(car_envelope(run.vehicle, run.scenario.road.friction_scale).ay(v))
+    ay_c = float(_computed_envelope(run.vehicle, run.scenario.road.friction_scale).ay(v))
     a = float(h["mean"][i])
     out.update(
         lateral_limit_mps2=a,
