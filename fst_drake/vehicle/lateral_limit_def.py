@@ -15,24 +15,24 @@ The file is data the command writes, not a description to edit: measure again
 after changing the car (or the simulator's model of it).
 """
 
-from __future__ import annotations
-
 import dataclasses as dc
 import hashlib
 
 from fst_drake.errors import InputError
+from fst_drake.vehicle.yaml_io import optional, positive
 
 FILE_NAME = "lateral_limit.yaml"
 # The parts of a car whose content the measurement depends on (vehicle.yaml's files).
 _PARTS = ("chassis", "front", "rear", "steering", "materials", "aero", "powertrain", "brakes")
 
 
+# The file's schema (no ``from __future__ import annotations`` here: Drake's YAML loader reads the types).
 @dc.dataclass
 class LimitPoint:
-    radius_m: float
-    speed_mps: float  # the CG's speed at the limit
-    lateral_limit_mps2: float  # the most the car held (v^2/r of its CG, over the event's window)
-    computed_mps2: float  # the computed envelope's lateral limit at that speed
+    radius_m: float = positive(unit="m")
+    speed_mps: float = positive(unit="m/s", doc="the CG's speed at the limit")
+    lateral_limit_mps2: float = positive(unit="m/s^2", doc="the most the car held: v^2/r of its CG, over a window")
+    computed_mps2: float = positive(unit="m/s^2", doc="the computed envelope's lateral limit at that speed")
 
     @property
     def ratio(self) -> float:
@@ -41,11 +41,11 @@ class LimitPoint:
 
 @dc.dataclass
 class LateralLimit:
-    vehicle_hash: str
-    points: list[LimitPoint]
-    method: str = ""
-    measured: str = ""  # when, with which code, on which machine
-    file: str = ""  # where it was read from
+    vehicle_hash: str = ""
+    points: list[LimitPoint] = dc.field(default_factory=list)
+    method: str = optional("")
+    measured: str = optional("")  # when, with which code, on which machine
+    file: str = optional("")  # where it was read from (not in the file)
 
 
 def vehicle_hash(vehicle) -> str:
@@ -77,42 +77,22 @@ def vehicle_hash(vehicle) -> str:
     return h.hexdigest()
 
 
-def _number(data, key: str, file: str) -> float:
-    v = data.get(key) if isinstance(data, dict) else None
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-        raise InputError(file, key, f"expected a positive number, got {v!r}")
-    return float(v)
-
-
 def parse(data, file: str) -> LateralLimit:
     """The file's content into a :class:`LateralLimit` (one line naming file and key on bad input)."""
-    if not isinstance(data, dict):
-        raise InputError(file, None, "expected a mapping (vehicle_hash, points, ...)")
-    h = data.get("vehicle_hash")
-    if not isinstance(h, str) or len(h) != 64:
-        raise InputError(file, "vehicle_hash", f"expected a SHA-256 in hex, got {h!r}")
-    rows = data.get("points")
-    if not isinstance(rows, list) or not rows:
+    from pathlib import Path
+
+    from fst_drake.vehicle.yaml_io import load_typed
+
+    if isinstance(data, dict) and "file" in data:
+        raise InputError(file, "file", "unknown key (the file's own name is not written in it)")
+    ll = load_typed(Path(file), LateralLimit, data=data, display=file)
+    if len(ll.vehicle_hash) != 64:
+        raise InputError(file, "vehicle_hash", f"expected a SHA-256 in hex, got {ll.vehicle_hash!r}")
+    if not ll.points:
         raise InputError(file, "points", "expected a list of measured points")
-    points = []
-    for i, row in enumerate(rows):
-        f = f"{file}: points[{i}]"
-        points.append(
-            LimitPoint(
-                radius_m=_number(row, "radius_m", f),
-                speed_mps=_number(row, "speed_mps", f),
-                lateral_limit_mps2=_number(row, "lateral_limit_mps2", f),
-                computed_mps2=_number(row, "computed_mps2", f),
-            )
-        )
-    points.sort(key=lambda p: p.speed_mps)
-    return LateralLimit(
-        vehicle_hash=h,
-        points=points,
-        method=str(data.get("method", "")),
-        measured=str(data.get("measured", "")),
-        file=file,
-    )
+    ll.points.sort(key=lambda p: p.speed_mps)
+    ll.file = file
+    return ll
 
 
 def read(folder) -> LateralLimit | None:
