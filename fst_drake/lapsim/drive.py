@@ -125,25 +125,21 @@ class _SlipTable:
 
 def _shaft_torque_at_battery_limit(pt, w_m: np.ndarray, n_motors: int) -> np.ndarray:
     """The torque each motor gives at shaft speed ``w_m`` with the motors together drawing the battery's
-    limit, N m (no limit: inf)."""
+    limit, N m (no limit: inf). With an efficiency map: the motor controller's own power cap
+    (:func:`fst_drake.forces.motor_efficiency.apply_power_cap_mapped_n`) on the torque that would draw
+    the limit at an efficiency of one (the most it can be)."""
     p = pt.accumulator.power_limit_W
     em = pt.motor.efficiency_map
     wm = np.maximum(w_m, 1e-6)
     if em is None:
         return p * pt.motor.efficiency / n_motors / wm
-    from fst_drake.forces.motor_efficiency import EfficiencyMap
+    from fst_drake.forces.motor_efficiency import EfficiencyMap, apply_power_cap_mapped_n
 
     eta = EfficiencyMap(em)
     out = np.empty(len(wm))
-    for i, w in enumerate(wm):
-        lo, hi = 0.0, p / n_motors / w  # eta <= 1: the torque at eta = 1 draws at least the limit
-        for _ in range(50):
-            t = 0.5 * (lo + hi)
-            if n_motors * t * w / eta(t, w) > p:
-                hi = t
-            else:
-                lo = t
-        out[i] = lo
+    for i, w in enumerate(wm.tolist()):
+        torques, _, _ = apply_power_cap_mapped_n([p / n_motors / w] * n_motors, [w] * n_motors, eta, p, 0.0)
+        out[i] = torques[0]
     return out
 
 

@@ -123,3 +123,24 @@ def test_steer_table_starts_with_the_linear_bicycles_understeer_gradient():
     assert tab.at(0.0, 0.0) == 0.0
     assert tab.at(0.0, ay) == pytest.approx(K * ay, rel=0.15, abs=2e-5)
     assert tab.at(0.0, -ay) == pytest.approx(-tab.at(0.0, ay))
+
+
+def test_a_flat_efficiency_map_drives_as_its_constant_efficiency(car):
+    """The power chain with an efficiency map (the motor controller's own mapped power cap) against the
+    constant efficiency the map is flat at: the same drive at every speed, power-limited or not."""
+    import copy
+
+    import numpy as np
+
+    from fst_drake.lapsim.envelope import car_envelope
+    from fst_drake.vehicle.motor_map_def import EfficiencyMapDef
+
+    vehicle, env = car
+    mapped = copy.deepcopy(vehicle)
+    eta = mapped.powertrain.motor.efficiency
+    mapped.powertrain.motor.efficiency_map = EfficiencyMapDef(
+        torque_Nm=[0.0, 1000.0], speed_rpm=[0.0, 30000.0], efficiency=[[eta, eta], [eta, eta]]
+    )
+    flat = car_envelope(mapped)
+    assert np.any(env._motor < 0.99 * np.max(env._motor))  # some speeds power-limited
+    np.testing.assert_allclose(flat._motor, env._motor, rtol=1e-6)
