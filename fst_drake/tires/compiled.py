@@ -121,17 +121,37 @@ _SOURCES: dict = {}  # the generated module per input key, for this process
 _NONE = "# no module: a coefficient could not be folded\n"
 
 
+def _write_whole(path: Path, text: str) -> None:
+    """``text`` into ``path`` whole or not at all (a temporary file renamed), for a reader in another process."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+_GENERATOR: list[bytes] = []  # the digest of the generating sources, read once a process
+
+
+def _generator_digest() -> bytes:
+    """SHA-256 of the sources that generate the module (this one, ``mf_equations``, ``specialize``)."""
+    if not _GENERATOR:
+        from fst_drake.tires import mf_equations, specialize
+
+        h = hashlib.sha256()
+        for module in (sys.modules[__name__], mf_equations, specialize):
+            h.update(Path(module.__file__).read_bytes())
+        _GENERATOR.append(h.digest())
+    return _GENERATOR[0]
+
+
 def _cached_module_source(coeffs) -> str | None:
     """:func:`_module_source`, kept on disk beside numba's code: generating it (the formula's partial
     evaluation, ``ast`` walks of its source) took about 35 ms CPU a wheel, 0.13 s of every start-up
     (a fifth of the diagram's build), reading it back under a millisecond; it is a pure
     function of the coefficients, the sources of this module, ``mf_equations`` and ``specialize``,
     and the Python version (``ast.unparse``), which name the file."""
-    from fst_drake.tires import mf_equations, specialize
-
     h = hashlib.sha256(repr(sorted(vars(coeffs).items())).encode() + sys.version.encode())
-    for module in (sys.modules[__name__], mf_equations, specialize):
-        h.update(Path(module.__file__).read_bytes())
+    h.update(_generator_digest())
     key = h.hexdigest()[:24]
     if key in _SOURCES:
         return _SOURCES[key]
@@ -148,10 +168,7 @@ def _cached_module_source(coeffs) -> str | None:
         text = _NONE if source is None else source
         if path is not None:
             try:
-                path.parent.mkdir(parents=True, exist_ok=True)
-                tmp = path.with_suffix(f".{os.getpid()}.tmp")
-                tmp.write_text(text)
-                tmp.replace(path)  # whole or not at all, for a reader in another process
+                _write_whole(path, text)
             except OSError:
                 pass
     _SOURCES[key] = None if text == _NONE else text
@@ -180,9 +197,7 @@ def _kernel_for(coeffs):
             d.mkdir(parents=True, exist_ok=True)
             path = d / f"tires_{digest}.py"
             if not path.is_file() or path.read_text() != source:
-                tmp = path.with_suffix(f".{os.getpid()}.tmp")
-                tmp.write_text(source)
-                tmp.replace(path)
+                _write_whole(path, source)
             break
         except OSError:
             path = None
