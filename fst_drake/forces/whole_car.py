@@ -137,6 +137,15 @@ class _WheelPath:
         tau[self.spin_dof] += axis[0] * mx + axis[1] * my + axis[2] * mz
 
 
+def _spans(parts: list[tuple[str, int]]) -> tuple[dict[str, tuple[int, int]], int]:
+    """Where each of the named ``parts`` (name, size) of a vector laid end to end starts and ends, and its size."""
+    spans, at = {}, 0
+    for name, size in parts:
+        spans[name] = (at, at + size)
+        at += size
+    return spans, at
+
+
 class _WholeCarCore(LeafSystem):
     """The computation of :class:`WholeCarForces`: one output ``step``, no state of its own.
 
@@ -234,9 +243,7 @@ class _WholeCarCore(LeafSystem):
             ("brake_channels", len(BRAKE_CHANNELS)),
             ("tire_forces", N_FORCE * len(CORNERS)),
         ]
-        starts = np.cumsum([0] + [size for _, size in self._parts])
-        self._at = {name: (int(a), int(a) + size) for (name, size), a in zip(self._parts, starts)}
-        self._n_step = int(starts[-1])
+        self._at, self._n_step = _spans(self._parts)
 
         # One input, its parts in this order (a multiplexer beside it joins them in C++: one read a
         # step instead of four): the plant state, the controls, as declared the aero state, the memory.
@@ -247,9 +254,8 @@ class _WholeCarCore(LeafSystem):
         self.input_parts = [("plant_state", nx), ("controls", len(CONTROLS))]
         self.input_parts += [("aero_state", 9)] if self._has_aero else []
         self.input_parts += [("held", self.memory_size)]
-        ends = np.cumsum([size for _, size in self.input_parts]).tolist()
-        self._in = {name: (end - size, end) for (name, size), end in zip(self.input_parts, ends)}
-        self._inputs_port = self.DeclareVectorInputPort("inputs", int(ends[-1]))
+        self._in, n_inputs = _spans(self.input_parts)
+        self._inputs_port = self.DeclareVectorInputPort("inputs", n_inputs)
         self._step_port = self.DeclareVectorOutputPort("step", self._n_step, self._calc_step)
         if battery is not None:
             self.DeclareVectorOutputPort(
@@ -490,9 +496,10 @@ class WholeCarForces(Diagram):
             arithmetic only, not added to the diagram; its state of charge and power limits are
             in this system's memory, updated at the same instant as the separate system updates
             them), or None.
-        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`) and
-            suspension (:mod:`fst_drake.forces.compiled_suspension`) where they apply; False:
-            always the Python models.
+        compiled_tires: use the numba-compiled tires (:mod:`fst_drake.tires.compiled`), suspension
+            (:mod:`fst_drake.forces.compiled_suspension`), aero and reaction sums
+            (:mod:`fst_drake.forces.compiled_wrenches`) and motor controller with the battery
+            (:mod:`fst_drake.forces.compiled_powertrain`) where they apply; False: always the Python models.
 
     Input ports: ``plant_state``, ``controls`` (steering-wheel angle rad, throttle
     0..1, brake pedal N), and as declared ``aero_state``.
