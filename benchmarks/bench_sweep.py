@@ -53,6 +53,16 @@ def tree_hash() -> str:
     return h.hexdigest()
 
 
+def differences(rows_a: dict, rows_b: dict) -> list[tuple]:
+    """(point, key, a, b) wherever two sweeps' tables differ, but in the columns that time the run."""
+    return [
+        (p, k, rows_a[p].get(k), v)
+        for p, row in rows_b.items()
+        for k, v in row.items()
+        if k not in ("point", "wall_time_s", "worker") and rows_a[p].get(k) != v
+    ]
+
+
 def warm_up(scenario: str) -> None:
     """In a worker: the imports a point needs (the runner, the scenario's event and what it imports)."""
     import fst_drake.events.runner  # noqa: F401
@@ -156,12 +166,7 @@ def main() -> int:
             "different code; run it again"
         )
     (one, one_rows), (many, many_rows) = list(tables.items())[:2]
-    differ = [
-        (p, k, one_rows[p].get(k), v)
-        for p, row in many_rows.items()
-        for k, v in row.items()
-        if k not in ("point", "wall_time_s", "worker") and one_rows[p].get(k) != v
-    ]
+    differ = differences(one_rows, many_rows)
     for p, k, a, b in differ[:5]:
         print(f"  differs: {p} {k}: 1 worker {a!r}, {args.workers} workers {b!r}")
     statuses = sorted({r["status"] for r in one_rows.values()})
@@ -180,12 +185,7 @@ def main() -> int:
     )
     if args.warm:
         w1, wn = walls["warm workers, 1"], walls[f"warm workers, {args.workers}"]
-        same = all(
-            tables["warm workers, 1"][p].get(k) == tables[f"warm workers, {args.workers}"][p].get(k)
-            for p, row in one_rows.items()
-            for k in row
-            if k not in ("point", "wall_time_s", "worker")
-        )
+        same = not differences(tables["warm workers, 1"], tables[f"warm workers, {args.workers}"])
         print(
             f"throughput on warm workers (cluster started and imports done first, in "
             f"{', '.join(f'{k} {v:.1f} s' for k, v in started.items())}), {args.workers} / 1: {w1 / wn:.2f}x; "
